@@ -1,0 +1,8 @@
+foreach(app ehsa-demo ehsa-sim ehsa-campaign ehsa-hil)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/CMakeLists.txt)
+    add_subdirectory(${app})
+  endif()
+endforeach()
+if(EHSA_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ehsa-bench/CMakeLists.txt)
+  add_subdirectory(ehsa-bench)
+endif()

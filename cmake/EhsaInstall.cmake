@@ -1,0 +1,29 @@
+# install() + exported package: another project does
+#   find_package(ehsa_phm CONFIG REQUIRED)  and links  ehsa::core
+include(CMakePackageConfigHelpers)
+
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/ehsa
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
+
+set(_ehsa_export_targets ehsa_core)
+if(TARGET ehsa_eval)
+  list(APPEND _ehsa_export_targets ehsa_eval)
+endif()
+install(TARGETS ${_ehsa_export_targets} ehsa_build_flags
+        EXPORT ehsa_phmTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The warnings target is private to our build; exported targets link it only at build time.
+install(TARGETS ehsa_warnings EXPORT ehsa_phmTargets)
+
+set(_ehsa_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ehsa_phm)
+install(EXPORT ehsa_phmTargets NAMESPACE ehsa:: DESTINATION ${_ehsa_cmake_dir})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ehsa_phmConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/ehsa_phmConfig.cmake INSTALL_DESTINATION ${_ehsa_cmake_dir})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/ehsa_phmConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/ehsa_phmConfig.cmake
+              ${PROJECT_BINARY_DIR}/ehsa_phmConfigVersion.cmake
+        DESTINATION ${_ehsa_cmake_dir})

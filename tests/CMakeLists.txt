@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# tests/support: shared helpers (allocation counter, golden-file compare, synthetic data).
+add_subdirectory(support)
+
+# ehsa_add_gtest(<name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>])
+# One executable per unit; tests are discovered so ctest lists every TEST as its own entry.
+function(ehsa_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  ehsa_target_defaults(${name})
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${ARG_LABELS}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(module core signal detect prognosis engine eval plant sim apps install)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    if(EHSA_CORE_ONLY AND module MATCHES "^(plant|sim|apps|install)$")
+      continue()
+    endif()
+    add_subdirectory(${module})
+  endif()
+endforeach()
