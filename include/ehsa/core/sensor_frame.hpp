@@ -39,6 +39,8 @@ struct SensorFrame {
   std::uint32_t valid = kAllChannels;  ///< validity bit per SensorChannel
   Phase phase = Phase::kIdle;   ///< operating phase (BIT stimulus running or not)
   std::uint16_t bit_id = 0;     ///< BIT run counter, increments per pre/post-flight test
+  double usage_h = 0.0;         ///< accumulated operating time at this sample (flight hours):
+                                ///< the prognosis time base (features once per BIT/flight)
 };
 
 }  // namespace ehsa::core
