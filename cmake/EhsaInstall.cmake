@@ -6,8 +6,13 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/ehsa
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
 
+# Exported names match the in-tree aliases: ehsa::core, ehsa::eval.
+set_target_properties(ehsa_core PROPERTIES EXPORT_NAME core)
+set_target_properties(ehsa_build_flags PROPERTIES EXPORT_NAME build_flags)
+set_target_properties(ehsa_warnings PROPERTIES EXPORT_NAME warnings)
 set(_ehsa_export_targets ehsa_core)
 if(TARGET ehsa_eval)
+  set_target_properties(ehsa_eval PROPERTIES EXPORT_NAME eval)
   list(APPEND _ehsa_export_targets ehsa_eval)
 endif()
 install(TARGETS ${_ehsa_export_targets} ehsa_build_flags

@@ -1,0 +1,16 @@
+# Installs this build into a scratch prefix, then configures, builds and runs a separate
+# consumer project that does find_package(ehsa_phm CONFIG REQUIRED) and links ehsa::core.
+# Proves the exported package works from outside the source tree.
+if(NOT EHSA_INSTALL)
+  return()
+endif()
+add_test(NAME install.ConsumerProjectFindsAndLinksCore
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+    -DCONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+set_tests_properties(install.ConsumerProjectFindsAndLinksCore PROPERTIES
+  LABELS install TIMEOUT 300 PASS_REGULAR_EXPRESSION "consumer: ok")

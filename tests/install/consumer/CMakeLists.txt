@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.25)
+project(ehsa_consumer LANGUAGES CXX)
+find_package(ehsa_phm 0.1 CONFIG REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE ehsa::core)
