@@ -16,7 +16,7 @@ target_compile_options(ehsa_core PRIVATE -fno-exceptions -fno-rtti)
 target_compile_definitions(ehsa_core PRIVATE EIGEN_NO_MALLOC)
 ehsa_target_defaults(ehsa_core)
 
-foreach(module core signal detect prognosis engine)
+foreach(module core signal features detect prognosis engine)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

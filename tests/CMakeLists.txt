@@ -17,7 +17,7 @@ function(ehsa_add_gtest name)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core signal detect prognosis engine eval plant sim apps install)
+foreach(module core signal features detect prognosis engine eval plant sim apps install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     if(EHSA_CORE_ONLY AND module MATCHES "^(plant|sim|apps|install)$")
       continue()

@@ -1,0 +1,53 @@
+#pragma once
+// Pressure-gain feature from one BIT run: the slope K_p = d(dP)/d(x_s) of the differential
+// pressure against the spool position near null, fitted by least squares with an intercept
+// (so a servo-valve null bias does not read as a gain change). Seed 001 eq. (20) F_Aw1 =
+// |dP_a / x_s|; PHM.md: internal leakage lowers it, because a leak path across the piston
+// drains the pressure the valve builds (blocked-load K_p = K_q / (K_c + k_leak)).
+//
+// The BIT holds the rod still (against a stop or a known load) and sweeps the spool slowly
+// through null; only samples with |x_s - x_centre| <= band and |rod speed| <= speed limit are
+// used, so flow to move the piston does not enter the fit. Accumulation is O(1) per sample in
+// compensated sums (centred on the first accepted sample, so the sums do not cancel).
+#include <cstdint>
+
+#include "ehsa/core/status.hpp"
+
+namespace ehsa::features {
+
+struct PressureGainConfig {
+  double spool_band_m = 50e-6;       ///< half-width of the spool window around its centre (m)
+  double max_rod_speed_m_s = 2e-3;   ///< samples with faster rod motion are skipped (m/s)
+  std::uint32_t min_samples = 200;   ///< fewer accepted samples -> no feature (kNotReady)
+  double min_spool_spread_m = 5e-6;  ///< required sd of x_s in the fit, else the slope is noise
+};
+
+class PressureGainFeature {
+ public:
+  // kInvalidArgument for non-finite, negative or zero band/speed/spread, or min_samples < 3.
+  core::Status configure(const PressureGainConfig& config) noexcept;
+  // Starts a BIT run: forgets the previous run's sums.
+  void begin(double spool_centre_m = 0.0) noexcept;
+  // One conditioned sample. Non-finite values are refused (kNotFinite) and not counted;
+  // samples outside the window return kOk and are only counted as skipped.
+  core::Status add(double spool_m, double dp_pa, double rod_speed_m_s) noexcept;
+  // Ends the run: gain_pa_per_m = |slope| of dP versus x_s (Pa/m). kNotReady with too few
+  // samples or too little spool spread; gain left unchanged then.
+  core::Status finish(double& gain_pa_per_m) const noexcept;
+
+  std::uint32_t accepted() const noexcept { return n_; }
+  std::uint32_t skipped() const noexcept { return skipped_; }
+  bool configured() const noexcept { return configured_; }
+
+ private:
+  PressureGainConfig config_{};
+  bool configured_ = false;
+  double centre_m_ = 0.0;
+  // Sums of deviations from the first accepted sample (x0, y0): shift-invariant LS slope.
+  double x0_ = 0.0, y0_ = 0.0;
+  double sx_ = 0.0, sy_ = 0.0, sxx_ = 0.0, sxy_ = 0.0;
+  std::uint32_t n_ = 0;
+  std::uint32_t skipped_ = 0;
+};
+
+}  // namespace ehsa::features

@@ -1,0 +1,1 @@
+target_sources(ehsa_core PRIVATE pressure_gain.cpp)

@@ -1,0 +1,70 @@
+#include "ehsa/features/pressure_gain.hpp"
+
+#include <cmath>
+
+namespace ehsa::features {
+
+using core::Status;
+
+namespace {
+bool positive_finite(double v) noexcept { return std::isfinite(v) && v > 0.0; }
+}  // namespace
+
+Status PressureGainFeature::configure(const PressureGainConfig& config) noexcept {
+  if (!positive_finite(config.spool_band_m) || !positive_finite(config.max_rod_speed_m_s) ||
+      !positive_finite(config.min_spool_spread_m) || config.min_samples < 3) {
+    return Status::kInvalidArgument;
+  }
+  config_ = config;
+  configured_ = true;
+  begin(centre_m_);
+  return Status::kOk;
+}
+
+void PressureGainFeature::begin(double spool_centre_m) noexcept {
+  centre_m_ = std::isfinite(spool_centre_m) ? spool_centre_m : 0.0;
+  x0_ = y0_ = 0.0;
+  sx_ = sy_ = sxx_ = sxy_ = 0.0;
+  n_ = 0;
+  skipped_ = 0;
+}
+
+Status PressureGainFeature::add(double spool_m, double dp_pa, double rod_speed_m_s) noexcept {
+  if (!configured_) return Status::kNotInitialized;
+  if (!std::isfinite(spool_m) || !std::isfinite(dp_pa) || !std::isfinite(rod_speed_m_s)) {
+    return Status::kNotFinite;
+  }
+  if (std::fabs(spool_m - centre_m_) > config_.spool_band_m ||
+      std::fabs(rod_speed_m_s) > config_.max_rod_speed_m_s) {
+    ++skipped_;
+    return Status::kOk;
+  }
+  if (n_ == 0) {
+    x0_ = spool_m;
+    y0_ = dp_pa;
+  }
+  const double dx = spool_m - x0_;
+  const double dy = dp_pa - y0_;
+  sx_ += dx;
+  sy_ += dy;
+  sxx_ += dx * dx;
+  sxy_ += dx * dy;
+  ++n_;
+  return Status::kOk;
+}
+
+Status PressureGainFeature::finish(double& gain_pa_per_m) const noexcept {
+  if (!configured_) return Status::kNotInitialized;
+  if (n_ < config_.min_samples) return Status::kNotReady;
+  const double n = static_cast<double>(n_);
+  const double sxx_c = sxx_ - sx_ * sx_ / n;  // n * var(x)
+  const double sxy_c = sxy_ - sx_ * sy_ / n;  // n * cov(x, dp)
+  const double spread_m = std::sqrt(sxx_c > 0.0 ? sxx_c / n : 0.0);
+  if (!(spread_m >= config_.min_spool_spread_m)) return Status::kNotReady;
+  const double slope = sxy_c / sxx_c;
+  if (!std::isfinite(slope)) return Status::kDegenerate;
+  gain_pa_per_m = std::fabs(slope);
+  return Status::kOk;
+}
+
+}  // namespace ehsa::features

@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "alloc_counter.hpp"
+#include "ehsa/core/rng.hpp"
+#include "ehsa/features/pressure_gain.hpp"
+
+using ehsa::core::Rng;
+using ehsa::core::Status;
+using ehsa::features::PressureGainConfig;
+using ehsa::features::PressureGainFeature;
+
+class PressureGainTest : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_EQ(f_.configure(PressureGainConfig{}), Status::kOk); }
+  // A slow triangle sweep of the spool through +/- amp around a null bias, dP linear in it.
+  void sweep(double gain, double bias_m, double amp_m, double noise_pa, int n, Rng& rng) {
+    f_.begin(bias_m);
+    for (int i = 0; i < n; ++i) {
+      const double phase = static_cast<double>(i) / n;
+      const double tri = phase < 0.5 ? 4 * phase - 1 : 3 - 4 * phase;  // -1..1..-1
+      const double xs = bias_m + amp_m * tri;
+      const double dp = gain * (xs - bias_m) + noise_pa * rng.normal();
+      ASSERT_EQ(f_.add(xs, dp, 0.0), Status::kOk);
+    }
+  }
+  PressureGainFeature f_;
+};
+
+TEST_F(PressureGainTest, RecoversTheSlopeExactlyWithoutNoise) {
+  Rng rng(1);
+  sweep(2.0e11, 0.0, 40e-6, 0.0, 1000, rng);
+  double g = 0;
+  ASSERT_EQ(f_.finish(g), Status::kOk);
+  EXPECT_NEAR(g, 2.0e11, 2.0e11 * 1e-9);  // pure rounding: LS of exact linear data
+}
+
+TEST_F(PressureGainTest, NullBiasDoesNotChangeTheGain) {
+  Rng rng(2);
+  sweep(1.5e11, 30e-6, 40e-6, 0.0, 1000, rng);
+  double g = 0;
+  ASSERT_EQ(f_.finish(g), Status::kOk);
+  EXPECT_NEAR(g, 1.5e11, 1.5e11 * 1e-9);
+}
+
+TEST_F(PressureGainTest, NoisyFitIsWithinItsStandardError) {
+  // LS slope sd = sigma / sqrt(n var(x)); triangle of amplitude A has var(x) = A^2 / 3.
+  Rng rng(3);
+  const double sigma = 2e4, amp = 40e-6;
+  const int n = 4000;
+  sweep(2.0e11, 0.0, amp, sigma, n, rng);
+  double g = 0;
+  ASSERT_EQ(f_.finish(g), Status::kOk);
+  const double se = sigma / std::sqrt(n * amp * amp / 3.0);
+  EXPECT_NEAR(g, 2.0e11, 5 * se);
+}
+
+TEST_F(PressureGainTest, SkipsSamplesOutsideTheWindowAndWhileTheRodMoves) {
+  f_.begin(0.0);
+  EXPECT_EQ(f_.add(1e-3, 1e6, 0.0), Status::kOk);   // far outside the spool band
+  EXPECT_EQ(f_.add(0.0, 1e6, 0.1), Status::kOk);    // rod moving at 0.1 m/s
+  EXPECT_EQ(f_.accepted(), 0u);
+  EXPECT_EQ(f_.skipped(), 2u);
+}
+
+TEST_F(PressureGainTest, RefusesNonFiniteSamplesWithoutCountingThem) {
+  f_.begin(0.0);
+  EXPECT_EQ(f_.add(NAN, 0.0, 0.0), Status::kNotFinite);
+  EXPECT_EQ(f_.add(0.0, INFINITY, 0.0), Status::kNotFinite);
+  EXPECT_EQ(f_.accepted(), 0u);
+  EXPECT_EQ(f_.skipped(), 0u);
+}
+
+TEST_F(PressureGainTest, TooFewSamplesOrNoSpreadGivesNotReadyAndLeavesOutputAlone) {
+  f_.begin(0.0);
+  for (int i = 0; i < 50; ++i) ASSERT_EQ(f_.add(1e-6 * i, 1.0 * i, 0.0), Status::kOk);
+  double g = -1;
+  EXPECT_EQ(f_.finish(g), Status::kNotReady);  // 50 < min_samples
+  f_.begin(0.0);
+  for (int i = 0; i < 500; ++i) ASSERT_EQ(f_.add(1e-7, 1.0 * i, 0.0), Status::kOk);
+  EXPECT_EQ(f_.finish(g), Status::kNotReady);  // spool constant: slope undefined
+  EXPECT_EQ(g, -1);
+}
+
+TEST_F(PressureGainTest, RejectsInvalidConfigurationAndKeepsThePreviousOne) {
+  PressureGainConfig bad;
+  bad.spool_band_m = -1;
+  EXPECT_EQ(f_.configure(bad), Status::kInvalidArgument);
+  bad = PressureGainConfig{};
+  bad.min_samples = 2;
+  EXPECT_EQ(f_.configure(bad), Status::kInvalidArgument);
+  EXPECT_TRUE(f_.configured());
+}
+
+TEST_F(PressureGainTest, AccumulatingDoesNotAllocate) {
+  Rng rng(4);
+  ehsa::test::AllocScope scope;
+  sweep(2.0e11, 0.0, 40e-6, 1e4, 20000, rng);
+  double g = 0;
+  const Status s = f_.finish(g);
+  const auto stats = scope.stop();
+  EXPECT_EQ(s, Status::kOk);
+  EXPECT_EQ(stats.allocations, 0u);
+}
