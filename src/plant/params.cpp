@@ -1,0 +1,74 @@
+#include "ehsa/plant/params.hpp"
+
+#include <cmath>
+#include <string>
+#include <type_traits>
+
+#include "ehsa/plant/errors.hpp"
+
+namespace ehsa::plant {
+
+namespace {
+
+std::string range_text(const ParamInfo& info) {
+  return "range [" + ParameterError::format(info.min) + ", " + ParameterError::format(info.max) +
+         "] " + info.unit;
+}
+
+struct RangeCheck {
+  template <class T>
+  void operator()(std::string_view path, const T& field, const ParamInfo& info) const {
+    if constexpr (std::is_same_v<T, double>) {
+      if (!std::isfinite(field))
+        throw ParameterError(std::string(path), field, "finiteness (" + range_text(info) + ")");
+      if (field < info.min || field > info.max)
+        throw ParameterError(std::string(path), field, range_text(info));
+    } else if constexpr (std::is_same_v<T, int>) {
+      if (field < info.min || field > info.max)
+        throw ParameterError(std::string(path), field, range_text(info));
+    } else if constexpr (std::is_same_v<T, bool>) {
+      (void)field;
+    } else {  // ConstParamEnum
+      if (field.value < 0 || field.value >= field.count)
+        throw ParameterError(std::string(path), field.value,
+                             "enum index range [0, " + std::to_string(field.count - 1) + "]");
+    }
+  }
+};
+
+void require(bool ok, const char* path, double value, const std::string& limit) {
+  if (!ok) throw ParameterError(path, value, limit);
+}
+
+void check_channel(const ChannelParams& c, const char* path_max) {
+  require(c.range_max > c.range_min, path_max, c.range_max,
+          "range_max > range_min = " + ParameterError::format(c.range_min));
+}
+
+}  // namespace
+
+void validate(const EhsaParams& p) {
+  visit_params(p, RangeCheck{});
+  // Cross-field rules.
+  const auto& s = p.servovalve;
+  const double strength2 = s.magnet_strength * s.magnet_strength;
+  const double k_total = s.armature_stiffness_n_m_rad - s.magnetic_spring_n_m_rad * strength2 +
+                         s.wire_stiffness_n_m * (s.flapper_length_m + s.wire_length_m) *
+                             (s.flapper_length_m + s.wire_length_m);
+  // A torque motor whose magnetic spring beats armature + wire stiffness latches to a nozzle.
+  require(k_total > 0.0, "servovalve.magnetic_spring_n_m_rad", s.magnetic_spring_n_m_rad,
+          "K_a + K_w (r + b)^2 - K_m s^2 > 0 (statically stable armature)");
+  require(std::fabs(p.mechanics.initial_position_m) < 0.5 * p.actuator.stroke_m,
+          "mechanics.initial_position_m", p.mechanics.initial_position_m,
+          "|x0| < stroke / 2 = " + ParameterError::format(0.5 * p.actuator.stroke_m));
+  const auto& n = p.sensors;
+  check_channel(n.rod_lvdt.ch, "sensors.rod_lvdt.range_max_m");
+  check_channel(n.spool_lvdt.ch, "sensors.spool_lvdt.range_max_m");
+  check_channel(n.dp, "sensors.dp.range_max_pa");
+  check_channel(n.chamber_pressure, "sensors.chamber_pressure.range_max_pa");
+  check_channel(n.current, "sensors.current.range_max_a");
+  check_channel(n.oil_temp, "sensors.oil_temp.range_max_k");
+  check_channel(n.supply, "sensors.supply.range_max_pa");
+}
+
+}  // namespace ehsa::plant
