@@ -1,0 +1,29 @@
+#pragma once
+// Loading config/scenarios.yaml: a top-level `scenarios:` sequence of mappings, each validated
+// through a FieldTable built for its `type` (keys of another type are rejected, ranges
+// checked, unknown keys get a did-you-mean). BIT profiles carry a `segments:` sequence.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ehsa/sim/scenario.hpp"
+
+namespace ehsa::sim {
+
+struct ScenarioSet {
+  std::string file;                     ///< where the set was loaded from (for messages)
+  std::vector<ScenarioSpec> scenarios;  ///< in file order, names unique
+
+  // The scenario called `name`; ConfigError (with a did-you-mean) if there is none.
+  const ScenarioSpec& find(std::string_view name) const;
+};
+
+ScenarioSet load_scenarios_text(std::string_view text, const std::string& file);
+ScenarioSet load_scenarios_file(const std::string& path);
+// The copy of config/scenarios.yaml embedded in the binary ("<builtin>/scenarios.yaml").
+ScenarioSet load_builtin_scenarios();
+
+// Whole file as text; ConfigError naming the file if it cannot be read.
+std::string read_text_file(const std::string& path);
+
+}  // namespace ehsa::sim

@@ -1,0 +1,36 @@
+# ehsa::sim: host-side simulation support: validated configuration (YAML through one field
+# table), scenarios and command generators, the run loop and CSV output behind ehsa-sim.
+# Allocates, throws (typed ConfigError / the plant's errors) and does I/O: never on target.
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+include(EhsaEmbed)
+
+add_library(ehsa_sim STATIC
+  embedded.cpp
+  field_table.cpp
+  yaml_fields.cpp
+  scenario.cpp
+  scenario_config.cpp)
+add_library(ehsa::sim ALIAS ehsa_sim)
+set_target_properties(ehsa_sim PROPERTIES OUTPUT_NAME ehsa_sim POSITION_INDEPENDENT_CODE ON)
+target_compile_features(ehsa_sim PUBLIC cxx_std_17)
+target_include_directories(ehsa_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+# SensorFrame (core, plain data) is how the plant's output reaches the CSV.
+target_link_libraries(ehsa_sim PUBLIC ehsa::core PRIVATE yaml-cpp spdlog::spdlog)
+if(TARGET ehsa_plant)
+  target_link_libraries(ehsa_sim PUBLIC ehsa::plant)
+endif()
+ehsa_target_defaults(ehsa_sim)
+
+# The files of config/ are the built-in defaults: embedded so the apps run with no arguments.
+set(_ehsa_embedded_configs "")
+foreach(_cfg ehsa_reference.yaml scenarios.yaml)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/config/${_cfg})
+    list(APPEND _ehsa_embedded_configs ${PROJECT_SOURCE_DIR}/config/${_cfg})
+  endif()
+endforeach()
+ehsa_embed_files(ehsa_sim
+  NAMESPACE ehsa::sim
+  HEADER ehsa/sim/embedded.hpp
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_configs.cpp
+  FILES ${_ehsa_embedded_configs})
