@@ -1,0 +1,127 @@
+#pragma once
+// Time-varying tunable degradation model: the "one time-dependent tunable model" of seed 001
+// sec. 6.2 (after Orchard & Vachtsevanos 2009 and De Martin et al. 2017). State
+// [x, a]: x the fault indicator (the feature), a the growth parameter, which does a random
+// walk so the filter tunes it as measurements arrive.
+//
+//   exponential: dx/dt = a x        -> x_{k+1} = x_k exp(a dt)             (exact)
+//   power law:   dx/dt = a x^p      -> x_{k+1}^{1-p} = x_k^{1-p} + (1-p) a dt (exact, p != 1)
+//   linear:      dx/dt = a          -> x_{k+1} = x_k + a dt
+//   then         x_{k+1} += q_x sqrt(dt) n_1,   a_{k+1} = a_k + s q_a sqrt(dt) n_2
+//
+// Process noise is a Wiener increment: its standard deviation scales with sqrt(dt) (variance
+// with dt), so the spread after time T does not depend on how T is cut into steps. q_x and q_a
+// are standard deviations over one unit of time. s is the adaptation scale (1 unless the
+// filter's innovation loop changes it).
+// Measurement: y = x + v, v ~ N(0, r^2); r must be configured (> 0): there is no default.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "ehsa/core/rng.hpp"
+#include "ehsa/core/status.hpp"
+
+namespace ehsa::prognosis {
+
+enum class GrowthForm : std::uint8_t { kExponential, kPowerLaw, kLinear };
+
+struct GrowthModelConfig {
+  GrowthForm form = GrowthForm::kExponential;
+  double power_exponent = 2.0;  // p of the power law, != 1, > 0
+  // Prior of the initial particle set (normal; sd >= 0).
+  double x0_mean = 0.0;
+  double x0_sd = 0.0;
+  double a0_mean = 0.0;
+  double a0_sd = 0.0;
+  // Process noise, standard deviation over one unit of time (>= 0).
+  double x_noise_sd_per_sqrt_time = 0.0;
+  double a_noise_sd_per_sqrt_time = 0.0;
+  // Measurement noise standard deviation (> 0, required: 0 is rejected, never a default).
+  double measurement_sd = 0.0;
+};
+
+class GrowthModel {
+ public:
+  using State = std::array<double, 2>;
+  static constexpr std::size_t kStateDim = 2;
+  static constexpr std::size_t kX = 0;  // fault indicator
+  static constexpr std::size_t kA = 1;  // growth parameter
+  // Indicator values are clamped to +/- kXLimit so that blow-ups (power law) stay finite and
+  // their squares do not overflow: such a particle gets a log-likelihood of about -1e300.
+  static constexpr double kXLimit = 1e150;
+
+  core::Status configure(const GrowthModelConfig& config) noexcept;
+  bool configured() const noexcept { return configured_; }
+  const GrowthModelConfig& config() const noexcept { return config_; }
+
+  State sample_initial(core::Rng& rng) const noexcept {
+    return State{rng.normal(config_.x0_mean, config_.x0_sd),
+                 rng.normal(config_.a0_mean, config_.a0_sd)};
+  }
+
+  State transition(const State& s, double dt, core::Rng& rng) const noexcept {
+    const double x = s[kX];
+    const double a = s[kA];
+    double x_next = x;
+    switch (config_.form) {
+      case GrowthForm::kExponential:
+        x_next = x * std::exp(a * dt);
+        break;
+      case GrowthForm::kLinear:
+        x_next = x + a * dt;
+        break;
+      case GrowthForm::kPowerLaw:
+        x_next = power_law_step(x, a, dt);
+        break;
+    }
+    const double sqrt_dt = std::sqrt(dt);
+    x_next += x_noise_ * sqrt_dt * rng.normal();
+    const double a_next = a + noise_scale_ * a_noise_ * sqrt_dt * rng.normal();
+    if (x_next > kXLimit) x_next = kXLimit;
+    if (x_next < -kXLimit) x_next = -kXLimit;
+    return State{x_next, a_next};
+  }
+
+  // log p(y | x) up to a constant (the constant cancels in the weight normalisation).
+  double log_likelihood(const State& s, double measurement) const noexcept {
+    const double e = (measurement - s[kX]) * inv_measurement_sd_;
+    return -0.5 * e * e;
+  }
+  double predicted_measurement(const State& s) const noexcept { return s[kX]; }
+  double measurement_variance() const noexcept {
+    return config_.measurement_sd * config_.measurement_sd;
+  }
+  // The value compared with the hazard zone.
+  double indicator(const State& s) const noexcept { return s[kX]; }
+
+  // Adaptation hook (ParticleFilter's innovation loop): multiplies the growth parameter's
+  // random-walk sd. Must be finite and > 0, otherwise ignored and kInvalidArgument.
+  core::Status set_noise_scale(double scale) noexcept {
+    if (!std::isfinite(scale) || !(scale > 0.0)) return core::Status::kInvalidArgument;
+    noise_scale_ = scale;
+    return core::Status::kOk;
+  }
+  double noise_scale() const noexcept { return noise_scale_; }
+
+ private:
+  double power_law_step(double x, double a, double dt) const noexcept {
+    // Growth is defined for x > 0 only; x <= 0 does not grow (x^p undefined for real p).
+    if (!(x > 0.0)) return x;
+    const double one_minus_p = 1.0 - config_.power_exponent;
+    const double base = std::pow(x, one_minus_p) + one_minus_p * a * dt;
+    // p > 1: base <= 0 is the finite-time blow-up of dx/dt = a x^p; p < 1: base <= 0 is the
+    // decay reaching zero.
+    if (!(base > 0.0)) return one_minus_p < 0.0 ? kXLimit : 0.0;
+    return std::pow(base, 1.0 / one_minus_p);
+  }
+
+  GrowthModelConfig config_{};
+  double x_noise_ = 0.0;
+  double a_noise_ = 0.0;
+  double inv_measurement_sd_ = 0.0;
+  double noise_scale_ = 1.0;
+  bool configured_ = false;
+};
+
+}  // namespace ehsa::prognosis

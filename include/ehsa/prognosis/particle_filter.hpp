@@ -1,0 +1,417 @@
+#pragma once
+// SIR particle filter with long-term failure prediction (seed 001 sec. 6.2, eqs. (16)-(18);
+// Orchard & Vachtsevanos 2009; Acuna & Orchard 2018). Allocation-free after construction: every
+// buffer is a member sized by the compile-time capacities, so the object is large (see
+// sizeof; put it in static storage or inside an owner that is). Never throws; fallible calls
+// return core::Status and leave the filter unchanged on bad input.
+//
+// Model concept (static polymorphism; GrowthModel is the reference implementation):
+//   using State = ...;                                   // operator[] over kStateDim doubles
+//   static constexpr std::size_t kStateDim;
+//   bool configured() const;
+//   State sample_initial(core::Rng&) const;
+//   State transition(const State&, double dt, core::Rng&) const;   // with process noise
+//   double log_likelihood(const State&, double measurement) const; // up to a constant
+//   double predicted_measurement(const State&) const;
+//   double measurement_variance() const;
+//   double indicator(const State&) const;                // compared with the hazard zone
+//   core::Status set_noise_scale(double); double noise_scale() const;  // adaptation hook
+//
+// Weights: log-domain, normalised by log-sum-exp after every update (eq. (18) in logs:
+// log w_t = log w_{t-1} + log p(y_t | x_t) - log sum), so likelihoods far below the double
+// range (e.g. all about exp(-1e4)) still give a proper weight set. Only when every log-weight
+// is -inf does update() report kDegenerate (and keep the previous particle set).
+//
+// Innovation-based adaptation (outer loop, optional): nu^2 = (y - E[y])^2 / (Var[x] + r^2)
+// from the prior (propagated, not yet re-weighted) particle set; its exponential moving
+// average should be 1 when the model fits. Above `high` the growth parameter's random-walk sd
+// is scaled up by up_factor per update, below `low` down by down_factor, within
+// [min_scale, max_scale].
+//
+// Prediction: each particle of a separate copy is propagated with the model (process noise
+// included, no measurements) for up to horizon_steps; with m_i(0) = w_i,
+//   P(T = k) = sum_i m_i(k) h(x_i(k)),  m_i(k+1) = m_i(k) (1 - h(x_i(k)))
+// which is sum_i w_i h_i(k) prod_{j<k} (1 - h_i(j)); k = 0 is the hazard at the current time.
+// sum_i m_i(K + 1) is the mass beyond the horizon. Particles with m_i = 0 are no longer
+// propagated. The work can be split: continue_prediction(budget) visits at most `budget`
+// (particle, step) pairs and returns kBudgetExhausted until done; the order of operations and
+// random draws does not depend on the split, so the result is bit-identical.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+#include "ehsa/core/rng.hpp"
+#include "ehsa/core/status.hpp"
+#include "ehsa/prognosis/hazard_zone.hpp"
+#include "ehsa/prognosis/resampling.hpp"
+#include "ehsa/prognosis/rul_summary.hpp"
+
+namespace ehsa::prognosis {
+
+enum class ResamplingPolicy : std::uint8_t {
+  kEveryStep,     // resample after every update (plain SIR)
+  kWhenEssBelow,  // resample when ESS < ess_threshold * N; otherwise weights are multiplied
+};
+
+struct AdaptationConfig {
+  bool enabled = false;
+  double smoothing = 0.8;    // EWMA factor on nu^2, in [0, 1)
+  double high = 2.0;         // EWMA above: innovations persistently large
+  double low = 0.5;          // EWMA below: persistently small
+  double up_factor = 1.25;   // > 1
+  double down_factor = 0.95; // in (0, 1)
+  double min_scale = 0.25;
+  double max_scale = 16.0;
+};
+
+struct FilterConfig {
+  std::size_t particle_count = 0;  // 1 .. capacity
+  ResamplingScheme scheme = ResamplingScheme::kSystematic;
+  ResamplingPolicy policy = ResamplingPolicy::kEveryStep;
+  double ess_threshold = 0.5;  // fraction of N, in [0, 1], for kWhenEssBelow
+  std::uint64_t seed = 1;
+  AdaptationConfig adaptation{};
+};
+
+struct PredictionConfig {
+  HazardZone hazard{};
+  double dt = 0.0;                // prediction step (> 0), the unit of the RUL
+  std::size_t horizon_steps = 0;  // 1 .. kMaxHorizon
+  RulSummaryConfig summary{};
+};
+
+template <typename Model, std::size_t kMaxParticles, std::size_t kMaxHorizon = 512>
+class ParticleFilter {
+  static_assert(kMaxParticles >= 1, "capacity must be at least one particle");
+  static_assert(kMaxHorizon >= 1, "horizon capacity must be at least one step");
+
+ public:
+  using State = typename Model::State;
+  static constexpr std::size_t kCapacity = kMaxParticles;
+  static constexpr std::size_t kHorizonCapacity = kMaxHorizon;
+  // Random streams: the filter's draws and each prediction's draws are separate sequences of
+  // the same seed, so predictions do not change the filter's future.
+  static constexpr std::uint64_t kFilterStream = 0;
+  static constexpr std::uint64_t kPredictionStreamBase = 0x9000000000000000ULL;
+
+  // Configures and draws the initial particle set from the model's prior.
+  core::Status init(const Model& model, const FilterConfig& config) noexcept {
+    const core::Status s = check_config(model, config);
+    if (s != core::Status::kOk) return s;
+    model_ = model;
+    config_ = config;
+    n_ = config.particle_count;
+    rng_.reseed(config.seed, kFilterStream);
+    cur_ = 0;
+    const double log_w = -std::log(static_cast<double>(n_));
+    const double w = 1.0 / static_cast<double>(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      particles_[0][i] = model_.sample_initial(rng_);
+      log_w_[i] = log_w;
+      w_[i] = w;
+    }
+    ess_ = static_cast<double>(n_);
+    reset_run_state();
+    initialized_ = true;
+    return core::Status::kOk;
+  }
+
+  // Replaces the particle set (e.g. a known test configuration or a restored state).
+  // log_weights need not be normalised; they are, here. Needs init() first.
+  core::Status set_particles(const State* states, const double* log_weights,
+                             std::size_t n) noexcept {
+    if (!initialized_) return core::Status::kNotInitialized;
+    if (states == nullptr || log_weights == nullptr || n == 0)
+      return core::Status::kInvalidArgument;
+    if (n > kMaxParticles) return core::Status::kCapacityExceeded;
+    double m = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::isnan(log_weights[i]) || log_weights[i] == std::numeric_limits<double>::infinity())
+        return core::Status::kNotFinite;
+      for (std::size_t d = 0; d < Model::kStateDim; ++d)
+        if (!std::isfinite(states[i][d])) return core::Status::kNotFinite;
+      if (log_weights[i] > m) m = log_weights[i];
+    }
+    if (m == -std::numeric_limits<double>::infinity()) return core::Status::kDegenerate;
+    n_ = n;
+    cur_ = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      particles_[0][i] = states[i];
+      tmp_[i] = log_weights[i];
+    }
+    normalise_from_tmp(m);
+    return core::Status::kOk;
+  }
+
+  // One filter step: propagate by dt, weight by the measurement, maybe resample, adapt.
+  core::Status update(double measurement, double dt) noexcept {
+    if (!initialized_) return core::Status::kNotInitialized;
+    if (!std::isfinite(measurement) || !std::isfinite(dt)) return core::Status::kNotFinite;
+    if (!(dt > 0.0)) return core::Status::kInvalidArgument;
+
+    const std::size_t nxt = 1 - cur_;
+    State* src = particles_[cur_].data();
+    State* dst = particles_[nxt].data();
+    const double neg_inf = -std::numeric_limits<double>::infinity();
+    double m = neg_inf;
+    double mean_y = 0.0, mean_y2 = 0.0;  // prior predictive moments for the innovation
+    for (std::size_t i = 0; i < n_; ++i) {
+      dst[i] = model_.transition(src[i], dt, rng_);
+      const double yi = model_.predicted_measurement(dst[i]);
+      mean_y += w_[i] * yi;
+      mean_y2 += w_[i] * yi * yi;
+      double lw = log_w_[i] + model_.log_likelihood(dst[i], measurement);
+      if (!(lw > neg_inf)) lw = neg_inf;  // NaN likelihoods count as impossible
+      tmp_[i] = lw;
+      if (lw > m) m = lw;
+    }
+    if (m == neg_inf) {
+      ++degenerate_count_;
+      return core::Status::kDegenerate;  // particles_[cur_] and the weights are untouched
+    }
+    cur_ = nxt;
+    normalise_from_tmp(m);
+
+    resampled_last_ = config_.policy == ResamplingPolicy::kEveryStep ||
+                      ess_ < config_.ess_threshold * static_cast<double>(n_);
+    if (resampled_last_) resample_now();
+
+    if (config_.adaptation.enabled) adapt(measurement, mean_y, mean_y2);
+    ++update_count_;
+    return core::Status::kOk;
+  }
+
+  // --- prediction -----------------------------------------------------------------------
+  core::Status start_prediction(const PredictionConfig& config) noexcept {
+    if (!initialized_) return core::Status::kNotInitialized;
+    if (!config.hazard.configured() || !std::isfinite(config.dt) || !(config.dt > 0.0) ||
+        config.horizon_steps == 0)
+      return core::Status::kInvalidArgument;
+    if (config.horizon_steps > kMaxHorizon) return core::Status::kCapacityExceeded;
+    const core::Status s = validate(config.summary);
+    if (s != core::Status::kOk) return s;
+    pred_config_ = config;
+    pred_model_ = model_;
+    pred_rng_.reseed(config_.seed, kPredictionStreamBase + update_count_);
+    const State* src = particles_[cur_].data();
+    for (std::size_t i = 0; i < n_; ++i) {
+      pred_[i] = src[i];
+      alive_mass_[i] = w_[i];
+    }
+    pred_n_ = n_;
+    for (std::size_t k = 0; k <= config.horizon_steps; ++k) pmf_[k] = 0.0;
+    pred_step_ = 0;
+    pred_index_ = 0;
+    pred_alive_ = 0;
+    pred_active_ = true;
+    pred_done_ = false;
+    return core::Status::kOk;
+  }
+
+  // Visits at most `budget` (particle, step) pairs; kBudgetExhausted until the prediction is
+  // complete, then kOk (and rul() is valid).
+  core::Status continue_prediction(std::size_t budget) noexcept {
+    if (!pred_active_) return pred_done_ ? core::Status::kOk : core::Status::kNotReady;
+    if (budget == 0) return core::Status::kInvalidArgument;
+    const HazardZone& hz = pred_config_.hazard;
+    const double dt = pred_config_.dt;
+    const std::size_t horizon = pred_config_.horizon_steps;
+    while (pred_step_ <= horizon) {
+      double p_k = pmf_[pred_step_];
+      std::size_t alive = pred_alive_;
+      std::size_t i = pred_index_;
+      for (; i < pred_n_ && budget > 0; ++i, --budget) {
+        const double mass = alive_mass_[i];
+        if (!(mass > 0.0)) continue;
+        if (pred_step_ > 0) pred_[i] = pred_model_.transition(pred_[i], dt, pred_rng_);
+        const double h = hz.probability(pred_model_.indicator(pred_[i]));
+        p_k += mass * h;
+        const double left = mass * (1.0 - h);
+        alive_mass_[i] = left;
+        if (left > 0.0) ++alive;
+      }
+      pmf_[pred_step_] = p_k;
+      if (i < pred_n_) {  // budget ran out inside this step
+        pred_index_ = i;
+        pred_alive_ = alive;
+        return core::Status::kBudgetExhausted;
+      }
+      pred_index_ = 0;
+      pred_alive_ = 0;
+      ++pred_step_;
+      if (alive == 0) break;  // every particle has failed: later pmf entries stay 0
+      if (budget == 0 && pred_step_ <= horizon) return core::Status::kBudgetExhausted;
+    }
+    double beyond = 0.0;
+    for (std::size_t i = 0; i < pred_n_; ++i) beyond += alive_mass_[i];
+    pred_active_ = false;
+    pred_done_ = true;
+    return summarize_failure_pmf(pmf_.data(), horizon + 1, beyond, dt, pred_config_.summary,
+                                 rul_);
+  }
+
+  core::Status predict(const PredictionConfig& config) noexcept {
+    const core::Status s = start_prediction(config);
+    if (s != core::Status::kOk) return s;
+    return continue_prediction(std::numeric_limits<std::size_t>::max());
+  }
+
+  // --- observers --------------------------------------------------------------------------
+  bool initialized() const noexcept { return initialized_; }
+  std::size_t size() const noexcept { return n_; }
+  const State& particle(std::size_t i) const noexcept { return particles_[cur_][i]; }
+  double weight(std::size_t i) const noexcept { return w_[i]; }
+  double log_weight(std::size_t i) const noexcept { return log_w_[i]; }
+  double ess() const noexcept { return ess_; }
+  bool resampled_last() const noexcept { return resampled_last_; }
+  std::uint64_t update_count() const noexcept { return update_count_; }
+  std::uint64_t degenerate_count() const noexcept { return degenerate_count_; }
+  double innovation_ewma() const noexcept { return innovation_ewma_; }
+  double noise_scale() const noexcept { return model_.noise_scale(); }
+  const Model& model() const noexcept { return model_; }
+  const FilterConfig& config() const noexcept { return config_; }
+
+  // Weighted mean of state component d.
+  double mean(std::size_t d) const noexcept {
+    double s = 0.0;
+    for (std::size_t i = 0; i < n_; ++i) s += w_[i] * particles_[cur_][i][d];
+    return s;
+  }
+  double variance(std::size_t d) const noexcept {
+    const double mu = mean(d);
+    double s = 0.0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double e = particles_[cur_][i][d] - mu;
+      s += w_[i] * e * e;
+    }
+    return s;
+  }
+
+  bool prediction_done() const noexcept { return pred_done_; }
+  const RulSummary& rul() const noexcept { return rul_; }
+  // P(T = k), k = 0 .. horizon_steps (valid once prediction_done()).
+  std::size_t pmf_size() const noexcept { return pred_config_.horizon_steps + 1; }
+  double pmf(std::size_t k) const noexcept { return pmf_[k]; }
+  const double* pmf_data() const noexcept { return pmf_.data(); }
+  double prediction_dt() const noexcept { return pred_config_.dt; }
+
+ private:
+  static core::Status check_config(const Model& model, const FilterConfig& c) noexcept {
+    if (!model.configured()) return core::Status::kNotInitialized;
+    if (c.particle_count == 0) return core::Status::kInvalidArgument;
+    if (c.particle_count > kMaxParticles) return core::Status::kCapacityExceeded;
+    if (!std::isfinite(c.ess_threshold) || c.ess_threshold < 0.0 || c.ess_threshold > 1.0)
+      return core::Status::kInvalidArgument;
+    if (c.scheme != ResamplingScheme::kSystematic && c.scheme != ResamplingScheme::kStratified &&
+        c.scheme != ResamplingScheme::kResidual && c.scheme != ResamplingScheme::kMultinomial)
+      return core::Status::kInvalidArgument;
+    const AdaptationConfig& a = c.adaptation;
+    if (a.enabled) {
+      if (!(a.smoothing >= 0.0 && a.smoothing < 1.0) || !(a.low > 0.0 && a.low < a.high) ||
+          !(a.up_factor > 1.0) || !(a.down_factor > 0.0 && a.down_factor < 1.0) ||
+          !(a.min_scale > 0.0 && a.min_scale <= 1.0 && a.max_scale >= 1.0) ||
+          !std::isfinite(a.high) || !std::isfinite(a.up_factor) || !std::isfinite(a.max_scale))
+        return core::Status::kInvalidArgument;
+    }
+    return core::Status::kOk;
+  }
+
+  void reset_run_state() noexcept {
+    resampled_last_ = false;
+    update_count_ = 0;
+    degenerate_count_ = 0;
+    innovation_ewma_ = 1.0;
+    pred_active_ = false;
+    pred_done_ = false;
+  }
+
+  // tmp_ holds unnormalised log-weights with maximum m (finite): log-sum-exp normalisation.
+  // One exp per particle; the log of the sum once.
+  void normalise_from_tmp(double m) noexcept {
+    double s = 0.0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double e = std::exp(tmp_[i] - m);
+      w_[i] = e;
+      s += e;
+    }
+    // s >= 1: the maximum contributes exp(0).
+    const double log_s = std::log(s);
+    const double inv_s = 1.0 / s;
+    double s2 = 0.0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      log_w_[i] = tmp_[i] - m - log_s;
+      w_[i] *= inv_s;
+      s2 += w_[i] * w_[i];
+    }
+    ess_ = 1.0 / s2;
+  }
+
+  void resample_now() noexcept {
+    // Cannot fail: n_ >= 1 and the weights are normalised with a positive sum.
+    (void)resample(config_.scheme, w_.data(), n_, rng_, idx_.data(), tmp_.data());
+    const std::size_t nxt = 1 - cur_;
+    const State* src = particles_[cur_].data();
+    State* dst = particles_[nxt].data();
+    for (std::size_t k = 0; k < n_; ++k) dst[k] = src[idx_[k]];
+    cur_ = nxt;
+    const double log_w = -std::log(static_cast<double>(n_));
+    const double w = 1.0 / static_cast<double>(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      log_w_[i] = log_w;
+      w_[i] = w;
+    }
+    ess_ = static_cast<double>(n_);
+  }
+
+  void adapt(double y, double mean_y, double mean_y2) noexcept {
+    const AdaptationConfig& a = config_.adaptation;
+    double var = mean_y2 - mean_y * mean_y;
+    if (var < 0.0) var = 0.0;
+    const double e = y - mean_y;
+    const double nu2 = e * e / (var + model_.measurement_variance());
+    if (!std::isfinite(nu2)) return;
+    innovation_ewma_ = a.smoothing * innovation_ewma_ + (1.0 - a.smoothing) * nu2;
+    double scale = model_.noise_scale();
+    if (innovation_ewma_ > a.high) scale *= a.up_factor;
+    else if (innovation_ewma_ < a.low) scale *= a.down_factor;
+    if (scale > a.max_scale) scale = a.max_scale;
+    if (scale < a.min_scale) scale = a.min_scale;
+    (void)model_.set_noise_scale(scale);  // finite and > 0 by the clamps
+  }
+
+  Model model_{};
+  FilterConfig config_{};
+  core::Rng rng_{};
+  std::size_t n_ = 0;
+  std::size_t cur_ = 0;
+  std::array<std::array<State, kMaxParticles>, 2> particles_{};
+  std::array<double, kMaxParticles> log_w_{};
+  std::array<double, kMaxParticles> w_{};
+  std::array<double, kMaxParticles> tmp_{};
+  std::array<std::size_t, kMaxParticles> idx_{};
+  double ess_ = 0.0;
+  bool initialized_ = false;
+  bool resampled_last_ = false;
+  std::uint64_t update_count_ = 0;
+  std::uint64_t degenerate_count_ = 0;
+  double innovation_ewma_ = 1.0;
+
+  // Prediction: its own particle copy, model copy and random stream.
+  PredictionConfig pred_config_{};
+  Model pred_model_{};
+  core::Rng pred_rng_{};
+  std::array<State, kMaxParticles> pred_{};
+  std::array<double, kMaxParticles> alive_mass_{};
+  std::array<double, kMaxHorizon + 1> pmf_{};
+  std::size_t pred_n_ = 0;
+  std::size_t pred_step_ = 0;
+  std::size_t pred_index_ = 0;
+  std::size_t pred_alive_ = 0;
+  bool pred_active_ = false;
+  bool pred_done_ = false;
+  RulSummary rul_{};
+};
+
+}  // namespace ehsa::prognosis

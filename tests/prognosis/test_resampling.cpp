@@ -1,0 +1,184 @@
+// Resampling schemes: the traps of PHM.md (particle 0 unreachable, zero-weight picks, biased
+// means) and the defining properties of each scheme.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "ehsa/core/rng.hpp"
+#include "ehsa/prognosis/resampling.hpp"
+
+namespace ehsa::prognosis {
+namespace {
+
+using core::Rng;
+using core::Status;
+
+const ResamplingScheme kAllSchemes[] = {ResamplingScheme::kSystematic,
+                                        ResamplingScheme::kStratified, ResamplingScheme::kResidual,
+                                        ResamplingScheme::kMultinomial};
+
+std::vector<std::size_t> counts_of(const std::vector<std::size_t>& idx, std::size_t n) {
+  std::vector<std::size_t> c(n, 0);
+  for (std::size_t i : idx) c[i]++;
+  return c;
+}
+
+TEST(ResamplingTest, EverySchemeSelectsParticleZeroWhenItHoldsAllMass) {
+  const std::size_t n = 50;
+  std::vector<double> w(n, 0.0);
+  w[0] = 1.0;
+  std::vector<std::size_t> idx(n, 99);
+  std::vector<double> scratch(n);
+  for (ResamplingScheme s : kAllSchemes) {
+    for (std::uint64_t seed = 0; seed < 20; ++seed) {
+      Rng rng(seed);
+      ASSERT_EQ(resample(s, w.data(), n, rng, idx.data(), scratch.data()), Status::kOk);
+      for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(idx[k], 0u) << static_cast<int>(s);
+    }
+  }
+}
+
+TEST(ResamplingTest, SystematicGivesParticleZeroItsShareFloorOrCeil) {
+  // Systematic resampling places exactly floor(n w_i) or ceil(n w_i) copies of particle i
+  // (the points are 1/n apart). A 1-based off-by-one loses particle 0's first copy.
+  const std::size_t n = 100;
+  std::vector<double> w(n, 0.4 / static_cast<double>(n - 1));
+  w[0] = 0.6;
+  std::vector<std::size_t> idx(n);
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    Rng rng(seed);
+    ASSERT_EQ(resample(ResamplingScheme::kSystematic, w.data(), n, rng, idx.data(), nullptr),
+              Status::kOk);
+    const std::vector<std::size_t> c = counts_of(idx, n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double expected = w[i] * static_cast<double>(n);
+      ASSERT_GE(static_cast<double>(c[i]), std::floor(expected) - 1e-9) << i;
+      ASSERT_LE(static_cast<double>(c[i]), std::ceil(expected) + 1e-9) << i;
+    }
+    ASSERT_GE(c[0], 60u);
+  }
+}
+
+TEST(ResamplingTest, ResidualKeepsAtLeastTheIntegerPartOfEveryShare) {
+  const std::size_t n = 64;
+  Rng gen(3);
+  std::vector<double> w(n);
+  double total = 0.0;
+  for (double& v : w) total += (v = gen.uniform() * gen.uniform());
+  for (double& v : w) v /= total;
+  std::vector<std::size_t> idx(n);
+  std::vector<double> scratch(n);
+  Rng rng(11);
+  ASSERT_EQ(resample(ResamplingScheme::kResidual, w.data(), n, rng, idx.data(), scratch.data()),
+            Status::kOk);
+  const std::vector<std::size_t> c = counts_of(idx, n);
+  for (std::size_t i = 0; i < n; ++i)
+    EXPECT_GE(static_cast<double>(c[i]), std::floor(w[i] * static_cast<double>(n))) << i;
+}
+
+TEST(ResamplingTest, NoSchemeEverSelectsAZeroWeightParticle) {
+  const std::size_t n = 40;
+  std::vector<double> w(n, 0.0);
+  for (std::size_t i = 1; i < n; i += 3) w[i] = 1.0 / 13.0;  // 13 carriers, first and last zero
+  std::vector<std::size_t> idx(n);
+  std::vector<double> scratch(n);
+  for (ResamplingScheme s : kAllSchemes) {
+    for (std::uint64_t seed = 0; seed < 200; ++seed) {
+      Rng rng(seed);
+      ASSERT_EQ(resample(s, w.data(), n, rng, idx.data(), scratch.data()), Status::kOk);
+      for (std::size_t k = 0; k < n; ++k) ASSERT_GT(w[idx[k]], 0.0) << static_cast<int>(s);
+    }
+  }
+}
+
+TEST(ResamplingTest, EverySchemePreservesTheWeightedMeanWithinSamplingError) {
+  // Bound: multinomial resampling's mean has variance Var_w(x) / n; stratified and residual
+  // have at most that (Douc et al. 2005), systematic in practice less. Over R replicates,
+  //  (1) unbiasedness: |average error| <= 4 sqrt(Var_w / n / R)  (4 standard errors), and
+  //  (2) RMS error <= 1.2 sqrt(Var_w / n): the RMS estimate from R = 400 replicates has a
+  //      relative sd of about 1 / sqrt(2 R) = 3.5 %, so 20 % slack is about 6 of those.
+  const std::size_t n = 200;
+  const int replicates = 400;
+  Rng gen(5);
+  std::vector<double> x(n), w(n);
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = gen.normal(3.0, 2.0);
+    total += (w[i] = std::exp(gen.normal()));
+  }
+  double mean = 0.0;
+  for (std::size_t i = 0; i < n; ++i) mean += (w[i] /= total) * x[i];
+  double var = 0.0;
+  for (std::size_t i = 0; i < n; ++i) var += w[i] * (x[i] - mean) * (x[i] - mean);
+  const double sd_mean = std::sqrt(var / static_cast<double>(n));
+
+  std::vector<std::size_t> idx(n);
+  std::vector<double> scratch(n);
+  for (ResamplingScheme s : kAllSchemes) {
+    Rng rng(17);
+    double sum_err = 0.0, sum_err2 = 0.0;
+    for (int r = 0; r < replicates; ++r) {
+      ASSERT_EQ(resample(s, w.data(), n, rng, idx.data(), scratch.data()), Status::kOk);
+      double m = 0.0;
+      for (std::size_t k = 0; k < n; ++k) m += x[idx[k]];
+      const double err = m / static_cast<double>(n) - mean;
+      sum_err += err;
+      sum_err2 += err * err;
+    }
+    const double avg = sum_err / replicates;
+    const double rms = std::sqrt(sum_err2 / replicates);
+    EXPECT_LE(std::fabs(avg), 4.0 * sd_mean / std::sqrt(static_cast<double>(replicates)))
+        << static_cast<int>(s);
+    EXPECT_LE(rms, 1.2 * sd_mean) << static_cast<int>(s);
+  }
+}
+
+TEST(ResamplingTest, MultinomialCountsHaveBinomialSpread) {
+  // Multinomial (unlike the low-variance schemes) gives count_i ~ Binomial(n, w_i): over many
+  // replicates the variance of particle 0's count is n w_0 (1 - w_0); within 15 % (the sd of
+  // a variance estimate from 2000 replicates is about 3 %).
+  const std::size_t n = 20;
+  std::vector<double> w(n, 0.5 / 19.0);
+  w[0] = 0.5;
+  std::vector<std::size_t> idx(n);
+  Rng rng(23);
+  const int reps = 2000;
+  double s = 0.0, s2 = 0.0;
+  for (int r = 0; r < reps; ++r) {
+    ASSERT_EQ(resample(ResamplingScheme::kMultinomial, w.data(), n, rng, idx.data(), nullptr),
+              Status::kOk);
+    const double c = static_cast<double>(counts_of(idx, n)[0]);
+    s += c;
+    s2 += c * c;
+  }
+  const double mean = s / reps, var = s2 / reps - mean * mean;
+  EXPECT_NEAR(mean, 10.0, 4.0 * std::sqrt(5.0 / reps));
+  EXPECT_NEAR(var, 5.0, 0.15 * 5.0);
+}
+
+TEST(ResamplingTest, RejectsEmptyOrMasslessWeights) {
+  std::vector<double> w(4, 0.0);
+  std::vector<std::size_t> idx(4);
+  Rng rng(1);
+  EXPECT_EQ(resample(ResamplingScheme::kSystematic, w.data(), 0, rng, idx.data(), nullptr),
+            Status::kInvalidArgument);
+  EXPECT_EQ(resample(ResamplingScheme::kSystematic, w.data(), 4, rng, idx.data(), nullptr),
+            Status::kInvalidArgument);
+  w[2] = 1.0;
+  EXPECT_EQ(resample(ResamplingScheme::kResidual, w.data(), 4, rng, idx.data(), nullptr),
+            Status::kInvalidArgument);  // residual needs its scratch buffer
+}
+
+TEST(EffectiveSampleSizeTest, MatchesOneOverSumOfSquares) {
+  const std::vector<double> uniform(10, 0.1);
+  EXPECT_NEAR(effective_sample_size(uniform.data(), 10), 10.0, 1e-12);
+  const std::vector<double> one_hot{0.0, 1.0, 0.0};
+  EXPECT_DOUBLE_EQ(effective_sample_size(one_hot.data(), 3), 1.0);
+  const std::vector<double> w{0.5, 0.25, 0.25};  // 1 / (0.25 + 0.0625 + 0.0625) = 8 / 3
+  EXPECT_NEAR(effective_sample_size(w.data(), 3), 8.0 / 3.0, 1e-15);
+}
+
+}  // namespace
+}  // namespace ehsa::prognosis
