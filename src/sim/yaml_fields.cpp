@@ -56,7 +56,7 @@ struct Walker {
   const std::string& file;
   const std::string& display_prefix;
   const std::vector<std::string>& skip;
-  std::set<std::string> assigned;
+  std::map<std::string, SourceLocation> assigned;  // table path -> value location
   std::map<std::string, SourceLocation> sections;  // table-relative section path -> location
 
   [[noreturn]] void fail(const SourceLocation& at, const std::string& path,
@@ -99,7 +99,7 @@ struct Walker {
           fail(at, path, std::string("expected a single value, got ") + node_kind_name(value));
         }
         assign_field(*f, value.Scalar(), value.Tag() == "!", at, display_prefix + path);
-        assigned.insert(path);
+        assigned[path] = at;
       } else if (table.is_section(path)) {
         if (!value.IsMap()) {
           fail(value.IsNull() ? key_at : location_of(value, file), path,
@@ -186,10 +186,12 @@ YAML::Node parse_mapping_document(std::string_view text, const std::string& file
 }
 
 void load_mapping(const YAML::Node& map, const FieldTable& table, const std::string& file,
-                  const std::string& display_prefix, const std::vector<std::string>& skip) {
+                  const std::string& display_prefix, const std::vector<std::string>& skip,
+                  std::map<std::string, SourceLocation>* value_at) {
   Walker w{table, file, display_prefix, skip, {}, {}};
   w.walk(map, "");
   w.check_missing(location_of(map, file));
+  if (value_at != nullptr) *value_at = std::move(w.assigned);
 }
 
 std::string require_scalar(const YAML::Node& node, const std::string& file,

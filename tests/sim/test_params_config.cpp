@@ -1,0 +1,167 @@
+// EhsaParams through the YAML loader and --param, on the real plant table and the committed
+// reference file config/ehsa_reference.yaml.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "ehsa/plant/params.hpp"
+#include "ehsa/sim/config_error.hpp"
+#include "ehsa/sim/embedded.hpp"
+#include "ehsa/sim/params_config.hpp"
+#include "ehsa/sim/scenario_config.hpp"
+
+namespace ehsa::sim {
+namespace {
+
+const std::string kReferencePath = std::string(EHSA_SOURCE_DIR) + "/config/ehsa_reference.yaml";
+
+// 1-based line of the first occurrence of `needle` in `text`, computed independently of yaml-cpp.
+int line_of(const std::string& text, const std::string& needle) {
+  const auto pos = text.find(needle);
+  EXPECT_NE(pos, std::string::npos) << needle;
+  int line = 1;
+  for (std::size_t i = 0; i < pos; ++i) line += text[i] == '\n' ? 1 : 0;
+  return line;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+class ParamsConfigTest : public ::testing::Test {
+ protected:
+  ConfigError load_error(const std::string& text) {
+    try {
+      (void)load_params_text(text, "ref.yaml");
+    } catch (const ConfigError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "no ConfigError";
+    return ConfigError("", 0, 0, "", "");
+  }
+  const std::string reference_ = read_text_file(kReferencePath);
+};
+
+TEST_F(ParamsConfigTest, ReferenceFileLoadsToExactlyTheStructDefaults) {
+  const plant::EhsaParams loaded = load_params_file(kReferencePath);
+  // %.17g texts are equal exactly when the doubles are (IEEE-754 round trip).
+  EXPECT_EQ(param_values(loaded), param_values(plant::EhsaParams{}));
+}
+
+TEST_F(ParamsConfigTest, BuiltinParametersAreTheStructDefaults) {
+  EXPECT_EQ(param_values(load_builtin_params()), param_values(plant::EhsaParams{}));
+}
+
+TEST_F(ParamsConfigTest, EmbeddedCopiesEqualTheFilesOnDisk) {
+  EXPECT_EQ(std::string(embedded_file("ehsa_reference.yaml")), reference_);
+  EXPECT_EQ(std::string(embedded_file("scenarios.yaml")),
+            read_text_file(std::string(EHSA_SOURCE_DIR) + "/config/scenarios.yaml"));
+}
+
+TEST_F(ParamsConfigTest, UnknownBuiltinFileIsAConfigErrorNamingIt) {
+  try {
+    (void)embedded_file("nope.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "<builtin>/nope.yaml");
+  }
+}
+
+TEST_F(ParamsConfigTest, TableCoversEveryFieldOnceWithAUnitlessDash) {
+  plant::EhsaParams p;
+  const FieldTable t = param_table(p);
+  const auto paths = t.paths();
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    for (std::size_t j = i + 1; j < paths.size(); ++j) EXPECT_NE(paths[i], paths[j]);
+  }
+  const Field* f = t.find("fluid.air_content");
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->unit, "");  // the plant's "-" means dimensionless: not printed
+  EXPECT_EQ(t.find("servovalve.rated_current_a")->unit, "A");
+}
+
+TEST_F(ParamsConfigTest, OutOfRangeValueNamesFileLineKeyValueAndLimit) {
+  const std::string text =
+      replaced(reference_, "  rated_current_a: 0.01 ", "  rated_current_a: -3   ");
+  const ConfigError e = load_error(text);
+  const int line = line_of(text, "rated_current_a: -3");
+  EXPECT_EQ(std::string(e.what()), "ref.yaml:" + std::to_string(line) +
+                                       ":20: servovalve.rated_current_a: value -3 below minimum "
+                                       "0.001 (A)");
+}
+
+TEST_F(ParamsConfigTest, MisspelledKeyGetsADidYouMeanAndItsLine) {
+  const std::string text = replaced(reference_, "  k1_m3_s_pa:", "  k1_m3_s_p:");
+  const ConfigError e = load_error(text);
+  EXPECT_EQ(e.line(), line_of(text, "k1_m3_s_p:"));
+  EXPECT_EQ(e.key_path(), "leakage.k1_m3_s_p");
+  EXPECT_NE(std::string(e.what()).find("did you mean 'leakage.k1_m3_s_pa'"), std::string::npos)
+      << e.what();
+}
+
+TEST_F(ParamsConfigTest, MissingKeyIsNamedWithItsSectionsLine) {
+  const std::string from = "  viscous_n_s_m: 3000";
+  const auto start = reference_.find(from);
+  ASSERT_NE(start, std::string::npos);
+  std::string text = reference_;
+  text.erase(start, text.find('\n', start) - start + 1);
+  const ConfigError e = load_error(text);
+  EXPECT_EQ(e.key_path(), "friction.viscous_n_s_m");
+  // yaml-cpp marks a block mapping at its first key: the line after "friction:".
+  EXPECT_EQ(e.line(), line_of(text, "friction:\n") + 1);
+  EXPECT_NE(std::string(e.what()).find("missing key (required in the mapping 'friction'"),
+            std::string::npos)
+      << e.what();
+}
+
+TEST_F(ParamsConfigTest, CrossFieldRuleOfThePlantIsReportedAtTheKeysLine) {
+  // K_m = 50 beats K_a + K_w (r + b)^2 = 3.6 N m/rad: in range, but a latching torque motor.
+  const std::string text =
+      replaced(reference_, "magnetic_spring_n_m_rad: 1.6 ", "magnetic_spring_n_m_rad: 50  ");
+  const ConfigError e = load_error(text);
+  EXPECT_EQ(e.key_path(), "servovalve.magnetic_spring_n_m_rad");
+  EXPECT_EQ(e.line(), line_of(text, "magnetic_spring_n_m_rad: 50"));
+}
+
+TEST_F(ParamsConfigTest, EnumFieldRejectsAnUnknownFluid) {
+  const ConfigError e = load_error(replaced(reference_, "type: MIL-PRF-5606", "type: Skydrol"));
+  EXPECT_EQ(e.key_path(), "fluid.type");
+  EXPECT_NE(std::string(e.what()).find("MIL-PRF-83282"), std::string::npos);
+}
+
+TEST_F(ParamsConfigTest, OverrideChangesOnlyTheNamedField) {
+  plant::EhsaParams p;
+  apply_param_overrides(p, {"leakage.k1_m3_s_pa=2e-13", "fluid.type=MIL-PRF-83282"});
+  EXPECT_EQ(p.leakage.k1_m3_s_pa, 2e-13);
+  EXPECT_EQ(p.fluid.type, plant::kFluidMil83282);
+  plant::EhsaParams expected;
+  expected.leakage.k1_m3_s_pa = 2e-13;
+  expected.fluid.type = plant::kFluidMil83282;
+  EXPECT_EQ(param_values(p), param_values(expected));
+}
+
+TEST_F(ParamsConfigTest, BadOverrideNamesTheKeyAndLeavesParamsUnchanged) {
+  plant::EhsaParams p;
+  try {
+    apply_param_overrides(p, {"leakage.k1_m3_s_pa=2e-13", "leakage.k1_m3_s_pa=abc"});
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "--param");
+    EXPECT_EQ(e.key_path(), "leakage.k1_m3_s_pa");
+    EXPECT_NE(std::string(e.what()).find("expected a number, got 'abc'"), std::string::npos);
+  }
+  EXPECT_EQ(param_values(p), param_values(plant::EhsaParams{}));
+  try {
+    apply_param_override(p, "servovalve.magnetic_spring_n_m_rad=50");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "servovalve.magnetic_spring_n_m_rad");
+  }
+  EXPECT_EQ(p.servovalve.magnetic_spring_n_m_rad, plant::EhsaParams{}.servovalve.magnetic_spring_n_m_rad);
+}
+
+}  // namespace
+}  // namespace ehsa::sim
