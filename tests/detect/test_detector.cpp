@@ -1,0 +1,499 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "alloc_counter.hpp"
+#include "ehsa/core/rng.hpp"
+#include "ehsa/detect/detector.hpp"
+
+using ehsa::core::Rng;
+using ehsa::core::Status;
+using ehsa::detect::DetectionResult;
+using ehsa::detect::Detector;
+using ehsa::detect::DetectorConfig;
+using ehsa::detect::DetectorState;
+using ehsa::detect::Direction;
+using ehsa::detect::ThresholdMethod;
+
+namespace {
+
+// Independent binomial cdf P(K <= k) by a direct lgamma sum (see test_statistics.cpp).
+double reference_cdf(long k, long n, double p) {
+  if (k < 0) return 0.0;
+  if (k >= n) return 1.0;
+  double sum = 0.0;
+  for (long i = 0; i <= k; ++i) {
+    const double di = static_cast<double>(i);
+    sum += std::exp(std::lgamma(static_cast<double>(n) + 1.0) - std::lgamma(di + 1.0) -
+                    std::lgamma(static_cast<double>(n - i) + 1.0) + di * std::log(p) +
+                    static_cast<double>(n - i) * std::log1p(-p));
+  }
+  return sum;
+}
+// Smallest exceedance count whose confidence P(K < k) reaches the level.
+long reference_k_star(long m, double p0, double level) {
+  for (long k = 1; k <= m; ++k) {
+    if (reference_cdf(k - 1, m, p0) >= level) return k;
+  }
+  return m + 1;
+}
+double phi(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
+// Type-6 quantile from a sorted copy, written independently of the library.
+double sorted_quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double h = (static_cast<double>(v.size()) + 1.0) * q;
+  const auto j = static_cast<std::size_t>(std::floor(h));
+  return v[j - 1] + (h - std::floor(h)) * (v[j] - v[j - 1]);
+}
+
+class DetectorTest : public ::testing::Test {
+ protected:
+  // Feeds a N(mean, sd) baseline; returns the values.
+  std::vector<double> feed_baseline(Detector& d, Rng& rng, double mean = 0.0, double sd = 1.0) {
+    std::vector<double> v;
+    for (std::size_t i = 0; i < d.config().baseline_count; ++i) {
+      v.push_back(rng.normal(mean, sd));
+      const DetectionResult r = d.update(v.back());
+      EXPECT_EQ(r.status, Status::kOk);
+    }
+    EXPECT_EQ(d.state(), DetectorState::kMonitoring);
+    return v;
+  }
+  // Flushes the window with values that cannot exceed (between the thresholds). If the seeded
+  // window (newest baseline values) happened to hold k* exceedances, the alarm may have latched
+  // during the flush: clear it and flush again, so the test starts monitoring from a clean
+  // window and an unlatched detector.
+  void flush_window(Detector& d) {
+    double lo = 0.0;
+    double hi = 0.0;
+    ASSERT_EQ(d.threshold(lo, hi), Status::kOk);
+    const double mid = std::isfinite(lo) && std::isfinite(hi) ? 0.5 * (lo + hi)
+                       : std::isfinite(hi)                    ? hi - 1.0
+                                                              : lo + 1.0;
+    for (int pass = 0; pass < 2; ++pass) {
+      for (std::size_t i = 0; i < d.config().window; ++i) (void)d.update(mid);
+      if (d.state() != DetectorState::kAlarm) break;
+      d.reset_alarm();
+    }
+    const DetectionResult r = d.update(mid);
+    ASSERT_EQ(r.exceedances, 0u);
+    ASSERT_EQ(r.window_fill, d.config().window);
+    ASSERT_EQ(r.state, DetectorState::kMonitoring);
+  }
+};
+
+}  // namespace
+
+TEST_F(DetectorTest, RejectsConfigurationsOutsideCapacityOrRangeAndKeepsThePrevious) {
+  Detector d;
+  EXPECT_EQ(d.update(1.0).status, Status::kNotInitialized);
+  double lo = 0.0;
+  double hi = 0.0;
+  EXPECT_EQ(d.threshold(lo, hi), Status::kNotInitialized);
+  DetectorConfig c;
+  ASSERT_EQ(d.configure(c), Status::kOk);
+  auto with = [](auto mutate) {
+    DetectorConfig x;
+    mutate(x);
+    return x;
+  };
+  EXPECT_EQ(d.configure(with([](DetectorConfig& x) { x.baseline_count = 513; })),
+            Status::kCapacityExceeded);
+  EXPECT_EQ(d.configure(with([](DetectorConfig& x) { x.window = 257; })),
+            Status::kCapacityExceeded);
+  EXPECT_EQ(d.configure(with([](DetectorConfig& x) { x.persistence_n = 65; })),
+            Status::kCapacityExceeded);
+  EXPECT_EQ(d.configure(with([](DetectorConfig& x) { x.window = 0; })), Status::kInvalidArgument);
+  EXPECT_EQ(d.configure(with([](DetectorConfig& x) { x.baseline_count = 1; })),
+            Status::kInvalidArgument);
+  EXPECT_EQ(d.configure(with([](DetectorConfig& x) { x.threshold_quantile = 0.0; })),
+            Status::kInvalidArgument);
+  EXPECT_EQ(d.configure(with([](DetectorConfig& x) { x.threshold_quantile = 1.0; })),
+            Status::kInvalidArgument);
+  EXPECT_EQ(d.configure(with([](DetectorConfig& x) {
+              x.threshold_quantile = std::numeric_limits<double>::quiet_NaN();
+            })),
+            Status::kInvalidArgument);
+  EXPECT_EQ(d.configure(with([](DetectorConfig& x) { x.confidence_level = 1.0; })),
+            Status::kInvalidArgument);
+  EXPECT_EQ(d.configure(with([](DetectorConfig& x) { x.persistence_k = 0; })),
+            Status::kInvalidArgument);
+  EXPECT_EQ(d.configure(with([](DetectorConfig& x) {
+              x.persistence_k = 3;
+              x.persistence_n = 2;
+            })),
+            Status::kInvalidArgument);
+  // (100 + 1) * 0.999 = 100.9 > 100: the empirical threshold would be the baseline maximum.
+  EXPECT_EQ(d.configure(with([](DetectorConfig& x) { x.threshold_quantile = 0.999; })),
+            Status::kInvalidArgument);
+  // ...which the normal fit can represent.
+  Detector other;
+  EXPECT_EQ(other.configure(with([](DetectorConfig& x) {
+              x.threshold_quantile = 0.999;
+              x.threshold_method = ThresholdMethod::kNormalFit;
+            })),
+            Status::kOk);
+  // One value, p0 = 0.05: the best confidence is P(K < 1 | 1) = 0.95 < 0.99: never alarms.
+  EXPECT_EQ(d.configure(with([](DetectorConfig& x) {
+              x.window = 1;
+              x.confidence_level = 0.99;
+            })),
+            Status::kInvalidArgument);
+  EXPECT_EQ(d.config().window, 20u);
+  EXPECT_EQ(d.config().baseline_count, 100u);
+  EXPECT_EQ(d.state(), DetectorState::kCollectingBaseline);
+}
+
+TEST_F(DetectorTest, CollectsTheBaselineWithZeroConfidenceThenMonitors) {
+  Detector d;
+  ASSERT_EQ(d.configure(DetectorConfig{}), Status::kOk);
+  double lo = 0.0;
+  double hi = 0.0;
+  EXPECT_EQ(d.threshold(lo, hi), Status::kNotReady);  // empty baseline
+  Rng rng(41);
+  std::vector<double> v;
+  for (int i = 0; i < 100; ++i) {
+    v.push_back(rng.normal(5.0, 0.5));
+    const DetectionResult r = d.update(v.back());
+    ASSERT_EQ(r.status, Status::kOk);
+    EXPECT_EQ(r.confidence, 0.0);
+    EXPECT_EQ(r.sample_index, static_cast<std::uint64_t>(i));
+    EXPECT_FALSE(r.alarm_condition);
+    if (i < 99) {
+      EXPECT_EQ(r.state, DetectorState::kCollectingBaseline);
+      EXPECT_EQ(d.threshold(lo, hi), Status::kNotReady);
+    }
+  }
+  EXPECT_EQ(d.state(), DetectorState::kMonitoring);
+  // Baseline statistics against a two-pass computation (1e-12: 100 values of order 5).
+  double mean = 0.0;
+  for (double x : v) mean += x;
+  mean /= 100.0;
+  double ss = 0.0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  const DetectionResult r = d.update(5.0);
+  EXPECT_NEAR(r.baseline_mean, mean, 1e-12);
+  EXPECT_NEAR(r.baseline_sd, std::sqrt(ss / 99.0), 1e-12);
+  EXPECT_EQ(r.state, DetectorState::kMonitoring);
+  EXPECT_EQ(r.window_fill, 20u);  // seeded by the last 20 baseline values, plus this one
+}
+
+TEST_F(DetectorTest, ThresholdEqualsTheEmpiricalQuantileOfTheSortedBaseline) {
+  for (Direction dir : {Direction::kRising, Direction::kFalling, Direction::kTwoSided}) {
+    Detector d;
+    DetectorConfig c;
+    c.direction = dir;
+    ASSERT_EQ(d.configure(c), Status::kOk);
+    Rng rng(42);
+    const std::vector<double> v = feed_baseline(d, rng, 2.0, 3.0);
+    double lo = 0.0;
+    double hi = 0.0;
+    ASSERT_EQ(d.threshold(lo, hi), Status::kOk);
+    // Interpolation between two neighbours of magnitude ~10: a few ulps.
+    if (dir == Direction::kRising) {
+      EXPECT_NEAR(hi, sorted_quantile(v, 0.95), 1e-13);
+      EXPECT_EQ(lo, -std::numeric_limits<double>::infinity());
+    } else if (dir == Direction::kFalling) {
+      EXPECT_NEAR(lo, sorted_quantile(v, 0.05), 1e-13);
+      EXPECT_EQ(hi, std::numeric_limits<double>::infinity());
+    } else {
+      EXPECT_NEAR(lo, sorted_quantile(v, 0.025), 1e-13);
+      EXPECT_NEAR(hi, sorted_quantile(v, 0.975), 1e-13);
+    }
+    // About 5 % of the baseline lies beyond: type 6 puts the rank at (N+1) q, so exactly
+    // floor((N + 1) p0) = 5 of 100 values are strictly beyond (2 + 2 for the two-sided split).
+    long beyond = 0;
+    for (double x : v) beyond += (x > hi || x < lo) ? 1 : 0;
+    EXPECT_EQ(beyond, dir == Direction::kTwoSided ? 4 : 5);
+  }
+}
+
+TEST_F(DetectorTest, NormalFitThresholdIsMeanPlusZTimesSd) {
+  Detector d;
+  DetectorConfig c;
+  c.threshold_method = ThresholdMethod::kNormalFit;
+  c.direction = Direction::kTwoSided;
+  ASSERT_EQ(d.configure(c), Status::kOk);
+  Rng rng(43);
+  const std::vector<double> v = feed_baseline(d, rng, -1.0, 0.2);
+  double mean = 0.0;
+  for (double x : v) mean += x;
+  mean /= static_cast<double>(v.size());
+  double ss = 0.0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  const double sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  double lo = 0.0;
+  double hi = 0.0;
+  ASSERT_EQ(d.threshold(lo, hi), Status::kOk);
+  // z_0.975 = 1.959963984540054 (tables); Welford vs two-pass differ by ~1e-15 here.
+  EXPECT_NEAR(hi, mean + 1.959963984540054 * sd, 1e-12);
+  EXPECT_NEAR(lo, mean - 1.959963984540054 * sd, 1e-12);
+}
+
+TEST_F(DetectorTest, RefusesNonFiniteValuesCountsThemAndKeepsState) {
+  Detector d;
+  ASSERT_EQ(d.configure(DetectorConfig{}), Status::kOk);
+  Rng rng(44);
+  for (int i = 0; i < 50; ++i) ASSERT_EQ(d.update(rng.normal()).status, Status::kOk);
+  const DetectionResult r = d.update(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(r.status, Status::kNotFinite);
+  EXPECT_EQ(r.rejected, 1u);
+  EXPECT_EQ(r.sample_index, 50u);  // the index it would have taken
+  EXPECT_EQ(d.accepted(), 50u);
+  EXPECT_EQ(d.update(std::numeric_limits<double>::infinity()).rejected, 2u);
+  EXPECT_EQ(d.state(), DetectorState::kCollectingBaseline);
+  for (int i = 0; i < 50; ++i) ASSERT_EQ(d.update(rng.normal()).status, Status::kOk);
+  EXPECT_EQ(d.state(), DetectorState::kMonitoring);  // exactly 100 accepted values
+  for (int i = 0; i < 30; ++i) (void)d.update(rng.normal());
+  const DetectionResult before = d.update(0.0);
+  const DetectionResult after = d.update(-std::numeric_limits<double>::infinity());
+  EXPECT_EQ(after.status, Status::kNotFinite);
+  EXPECT_EQ(after.exceedances, before.exceedances);
+  EXPECT_EQ(after.confidence, before.confidence);
+  EXPECT_EQ(after.state, before.state);
+  EXPECT_EQ(after.rejected, 3u);
+}
+
+TEST_F(DetectorTest, ConfidenceIsTheBinomialTailOfTheExceedancesInTheWindow) {
+  Detector d;
+  DetectorConfig c;
+  c.window = 30;
+  ASSERT_EQ(d.configure(c), Status::kOk);
+  Rng rng(45);
+  std::vector<double> all = feed_baseline(d, rng);
+  double lo = 0.0;
+  double hi = 0.0;
+  ASSERT_EQ(d.threshold(lo, hi), Status::kOk);
+  // A slowly rising mean so the counts sweep from healthy to alarm.
+  for (int i = 0; i < 400; ++i) {
+    all.push_back(rng.normal(0.004 * i, 1.0));
+    const DetectionResult r = d.update(all.back());
+    long k = 0;
+    for (std::size_t j = all.size() - 30; j < all.size(); ++j) k += all[j] > hi ? 1 : 0;
+    ASSERT_EQ(r.exceedances, static_cast<std::size_t>(k));
+    ASSERT_EQ(r.window_fill, 30u);
+    // Independent lgamma sum vs the library's log recurrence: 1e-12 absolute on a probability.
+    ASSERT_NEAR(r.confidence, reference_cdf(k - 1, 30, 0.05), 1e-12) << "i " << i;
+    ASSERT_EQ(r.alarm_condition, r.confidence >= 0.95);
+  }
+}
+
+TEST_F(DetectorTest, FalseAlarmRateOnHealthyDataStaysWithinTheConfidenceLevel) {
+  // 200 healthy histories, each with its own baseline, 3000 monitoring updates of the same
+  // N(0, 1). Per history the threshold t_h is random, so the per-sample exceedance probability
+  // is p_h = 1 - Phi(t_h) (not exactly p0), and the probability that a given update raises the
+  // alarm condition is a_h = P(Binom(M, p_h) >= k*). The expected rate is mean_h a_h.
+  const long m = 20;
+  const long k_star = reference_k_star(m, 0.05, 0.95);
+  ASSERT_EQ(k_star, 4);  // the figure quoted for the default window
+  const int histories = 200;
+  const int updates = 3000;
+  double expected = 0.0;
+  long alarms = 0;
+  for (int h = 0; h < histories; ++h) {
+    Detector d;
+    ASSERT_EQ(d.configure(DetectorConfig{}), Status::kOk);
+    ASSERT_EQ(d.alarm_exceedances(), static_cast<std::size_t>(k_star));
+    Rng rng(46, static_cast<std::uint64_t>(h));
+    (void)feed_baseline(d, rng);
+    double lo = 0.0;
+    double hi = 0.0;
+    ASSERT_EQ(d.threshold(lo, hi), Status::kOk);
+    const double p_h = 1.0 - phi(hi);
+    expected += (1.0 - reference_cdf(k_star - 1, m, p_h)) / histories;
+    // Skip the first M updates: their windows still hold baseline values, which are not
+    // independent of the threshold.
+    for (int i = 0; i < updates + m; ++i) {
+      const DetectionResult r = d.update(rng.normal());
+      if (i >= m && r.alarm_condition) ++alarms;
+    }
+  }
+  const double rate = static_cast<double>(alarms) / (static_cast<double>(histories) * updates);
+  // The alarm condition at the nominal p0 has probability 1 - P(K < k*) = 0.0159 <= 1 - level.
+  EXPECT_LE(1.0 - reference_cdf(k_star - 1, m, 0.05), 0.05);
+  // The claim: the measured per-update false-alarm rate is at most what the level allows.
+  EXPECT_LE(rate, 0.05);
+  EXPECT_LE(expected, 0.05);
+  // And it agrees with the expectation. Overlapping windows correlate ~2M consecutive updates,
+  // so the effective count is N_eff = histories * updates / (2M) = 15000; 5 sd of a Bernoulli
+  // mean with N_eff trials bounds the sampling error (a false failure chance below 1e-6).
+  const double n_eff = static_cast<double>(histories) * updates / (2.0 * m);
+  EXPECT_NEAR(rate, expected, 5.0 * std::sqrt(expected * (1.0 - expected) / n_eff));
+}
+
+TEST_F(DetectorTest, LargeStepLatchesAfterExactlyKStarValuesFromACleanWindow) {
+  Detector d;
+  ASSERT_EQ(d.configure(DetectorConfig{}), Status::kOk);
+  Rng rng(47);
+  (void)feed_baseline(d, rng);
+  flush_window(d);
+  // Every post-step value exceeds (10 sd), none leaves the window before k* of them arrive
+  // (k* = 4 < M = 20), so the count reaches k* on the k*-th value and not before.
+  const std::size_t k_star = d.alarm_exceedances();
+  for (std::size_t i = 1; i <= k_star; ++i) {
+    const DetectionResult r = d.update(rng.normal(10.0, 1.0));
+    EXPECT_EQ(r.exceedances, i);
+    EXPECT_EQ(r.latched_now, i == k_star) << "i " << i;
+    EXPECT_EQ(r.state, i == k_star ? DetectorState::kAlarm : DetectorState::kMonitoring);
+  }
+}
+
+TEST_F(DetectorTest, ThreeSigmaStepIsDetectedWithinOneWindow) {
+  // After a shift of 3 sd every value exceeds the threshold t with p1 = 1 - Phi(t - 3) (0.91 at
+  // t = 1.645). Once the window holds only post-step values (M updates), the chance of still
+  // being below k* is P(Binom(M, p1) < k*), computed per history: their sum bounds the chance
+  // that any history misses the M-update deadline by luck. The delay is at least k* (the count
+  // must grow from 0 in a clean window) and at most M.
+  const long m = 20;
+  double miss_bound = 0.0;
+  for (int h = 0; h < 50; ++h) {
+    Detector d;
+    ASSERT_EQ(d.configure(DetectorConfig{}), Status::kOk);
+    Rng rng(48, static_cast<std::uint64_t>(h));
+    (void)feed_baseline(d, rng);
+    flush_window(d);
+    double lo = 0.0;
+    double hi = 0.0;
+    ASSERT_EQ(d.threshold(lo, hi), Status::kOk);
+    const double p1 = 1.0 - phi(hi - 3.0);
+    miss_bound += reference_cdf(static_cast<long>(d.alarm_exceedances()) - 1, m, p1);
+    long delay = -1;
+    for (long i = 1; i <= m && delay < 0; ++i) {
+      if (d.update(rng.normal(3.0, 1.0)).state == DetectorState::kAlarm) delay = i;
+    }
+    EXPECT_GE(delay, static_cast<long>(d.alarm_exceedances())) << "history " << h;
+    EXPECT_GT(delay, 0) << "history " << h << " not detected within M";
+  }
+  EXPECT_LT(miss_bound, 1e-6);  // the seeds' histories make a chance failure negligible
+}
+
+TEST_F(DetectorTest, SlowRampIsDetectedBeforeTheDerivedBound) {
+  // Mean rises by r = 0.005 sd per update. Once the oldest value in the window is 2.5 sd above
+  // the threshold, every value exceeds with probability >= Phi(2.5) = 0.9938, and
+  // P(Binom(20, 0.9938) < 4) < 1e-30: detection must have happened by
+  // t_bound = (t + 2.5) / r + M updates after the ramp starts.
+  for (int h = 0; h < 20; ++h) {
+    Detector d;
+    ASSERT_EQ(d.configure(DetectorConfig{}), Status::kOk);
+    Rng rng(49, static_cast<std::uint64_t>(h));
+    (void)feed_baseline(d, rng);
+    flush_window(d);
+    d.reset_alarm();  // the flush cannot alarm, but start from a clean latch explicitly
+    double lo = 0.0;
+    double hi = 0.0;
+    ASSERT_EQ(d.threshold(lo, hi), Status::kOk);
+    const double r = 0.005;
+    const long bound = static_cast<long>(std::ceil((hi + 2.5) / r)) + 20;
+    long detected = -1;
+    for (long i = 0; i <= bound && detected < 0; ++i) {
+      if (d.update(rng.normal(r * static_cast<double>(i), 1.0)).latched_now) detected = i;
+    }
+    EXPECT_GE(detected, 0) << "history " << h;
+  }
+}
+
+TEST_F(DetectorTest, PersistenceDelaysTheLatchByKMinusOneUpdates) {
+  // From a clean window and a 10 sd step the alarm condition holds from the k*-th post-step
+  // value on, on every update; k-of-n persistence then latches on the (k* + k - 1)-th.
+  for (auto kn : {std::pair<std::size_t, std::size_t>{1, 1}, {3, 3}, {2, 5}, {6, 10}}) {
+    Detector d;
+    DetectorConfig c;
+    c.persistence_k = kn.first;
+    c.persistence_n = kn.second;
+    ASSERT_EQ(d.configure(c), Status::kOk);
+    Rng rng(50);
+    (void)feed_baseline(d, rng);
+    flush_window(d);
+    const std::size_t expected = d.alarm_exceedances() + kn.first - 1;
+    std::size_t latched_at = 0;
+    for (std::size_t i = 1; i <= 40 && latched_at == 0; ++i) {
+      if (d.update(rng.normal(10.0, 1.0)).latched_now) latched_at = i;
+    }
+    EXPECT_EQ(latched_at, expected) << kn.first << " of " << kn.second;
+  }
+}
+
+TEST_F(DetectorTest, FallingDirectionDetectsADropAndIgnoresARise) {
+  Detector d;
+  DetectorConfig c;
+  c.direction = Direction::kFalling;
+  ASSERT_EQ(d.configure(c), Status::kOk);
+  Rng rng(51);
+  (void)feed_baseline(d, rng, 100.0, 1.0);
+  flush_window(d);
+  for (int i = 0; i < 200; ++i) {
+    const DetectionResult r = d.update(rng.normal(110.0, 1.0));  // a rise: never beyond low
+    ASSERT_EQ(r.exceedances, 0u);
+    ASSERT_EQ(r.state, DetectorState::kMonitoring);
+  }
+  std::size_t latched_at = 0;
+  for (std::size_t i = 1; i <= 20 && latched_at == 0; ++i) {
+    if (d.update(rng.normal(90.0, 1.0)).latched_now) latched_at = i;
+  }
+  EXPECT_EQ(latched_at, d.alarm_exceedances());
+}
+
+TEST_F(DetectorTest, TwoSidedDetectsBothDirections) {
+  for (double shift : {-10.0, 10.0}) {
+    Detector d;
+    DetectorConfig c;
+    c.direction = Direction::kTwoSided;
+    ASSERT_EQ(d.configure(c), Status::kOk);
+    Rng rng(52);
+    (void)feed_baseline(d, rng);
+    flush_window(d);
+    std::size_t latched_at = 0;
+    for (std::size_t i = 1; i <= 20 && latched_at == 0; ++i) {
+      if (d.update(rng.normal(shift, 1.0)).latched_now) latched_at = i;
+    }
+    EXPECT_EQ(latched_at, d.alarm_exceedances()) << "shift " << shift;
+  }
+}
+
+TEST_F(DetectorTest, AlarmStaysLatchedUntilResetAndResetRecollectsTheBaseline) {
+  Detector d;
+  ASSERT_EQ(d.configure(DetectorConfig{}), Status::kOk);
+  Rng rng(53);
+  (void)feed_baseline(d, rng);
+  for (int i = 0; i < 20; ++i) (void)d.update(10.0);
+  ASSERT_EQ(d.state(), DetectorState::kAlarm);
+  // Healthy values flush the window: the condition clears, the latch does not.
+  for (int i = 0; i < 100; ++i) {
+    const DetectionResult r = d.update(rng.normal(-1.0, 0.1));
+    EXPECT_EQ(r.state, DetectorState::kAlarm);
+    EXPECT_FALSE(r.latched_now);
+  }
+  EXPECT_LT(d.update(-1.0).confidence, 0.95);
+  d.reset_alarm();
+  EXPECT_EQ(d.state(), DetectorState::kMonitoring);
+  double lo = 0.0;
+  double hi = 0.0;
+  EXPECT_EQ(d.threshold(lo, hi), Status::kOk);  // baseline kept
+  d.reset();
+  EXPECT_EQ(d.state(), DetectorState::kCollectingBaseline);
+  EXPECT_EQ(d.threshold(lo, hi), Status::kNotReady);
+  EXPECT_EQ(d.update(1.0).confidence, 0.0);
+}
+
+TEST_F(DetectorTest, MakesNoHeapAllocationAcrossBaselineAndMonitoring) {
+  Detector d;
+  DetectorConfig c;
+  c.baseline_count = 512;  // the sort at baseline completion runs inside the scope
+  c.window = 256;
+  c.persistence_k = 3;
+  c.persistence_n = 64;
+  ASSERT_EQ(d.configure(c), Status::kOk);
+  Rng rng(54);
+  ehsa::test::AllocScope scope;
+  long ok_count = 0;
+  for (int i = 0; i < 20000; ++i) {
+    ok_count += d.update(rng.normal(0.0001 * i, 1.0)).status == Status::kOk ? 1 : 0;
+  }
+  EXPECT_EQ(scope.stop().allocations, 0u);
+  EXPECT_EQ(ok_count, 20000);
+  EXPECT_EQ(d.state(), DetectorState::kAlarm);  // the ramp (2 sd by the end) was found
+}
