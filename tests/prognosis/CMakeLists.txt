@@ -4,3 +4,7 @@ ehsa_add_gtest(test_prognosis_hazard_zone SOURCES test_hazard_zone.cpp
   LIBS ehsa::core LABELS prognosis)
 ehsa_add_gtest(test_prognosis_growth_model SOURCES test_growth_model.cpp
   LIBS ehsa::core LABELS prognosis)
+ehsa_add_gtest(test_prognosis_particle_filter SOURCES test_particle_filter.cpp
+  LIBS ehsa::core ehsa::eval LABELS prognosis)
+ehsa_add_gtest(test_prognosis_particle_filter_alloc SOURCES test_particle_filter_alloc.cpp
+  LIBS ehsa::core ehsa_test_alloc_counter LABELS prognosis)
