@@ -9,6 +9,16 @@ using core::Status;
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kSqrt2 = 1.41421356237309504880;
+
+// y + lo + inc by TwoSum (Knuth): returns the rounded sum and leaves in lo what rounding dropped,
+// so increments smaller than half an ulp of y accumulate instead of vanishing.
+inline double accumulate(double y, double& lo, double inc) noexcept {
+  const double t = inc + lo;
+  const double s = y + t;
+  const double tb = s - y;
+  lo = (y - (s - tb)) + (t - tb);
+  return s;
+}
 }  // namespace
 
 Status validate_cutoff(double cutoff_hz, double sample_hz) noexcept {
@@ -38,7 +48,7 @@ Status LowPass1::update(double x) noexcept {
   if (!configured_) return Status::kNotInitialized;
   if (!std::isfinite(x)) return Status::kNotFinite;
   // y = b0 x + b0 x1 - a1 y1 with -a1 = 1 - 2 b0, rearranged so a constant input is a fixed point.
-  y1_ = y1_ + b0_ * ((x + x1_) - 2.0 * y1_);
+  y1_ = accumulate(y1_, y1_lo_, b0_ * ((x + x1_) - 2.0 * y1_));
   x1_ = x;
   return Status::kOk;
 }
@@ -46,6 +56,7 @@ Status LowPass1::update(double x) noexcept {
 void LowPass1::reset(double value) noexcept {
   x1_ = value;
   y1_ = value;
+  y1_lo_ = 0.0;
 }
 
 FirstOrderCoefficients LowPass1::coefficients() const noexcept {
@@ -82,13 +93,8 @@ Status LowPass2::update(double x) noexcept {
   // y = y1 + a2 (y1 - y2) + b0 (x + 2 x1 + x2 - 4 y1): constant input is an exact fixed point.
   const double s = (x + 2.0 * x1_) + x2_;
   const double inc = a2_ * dy1_ + b0_ * (s - 4.0 * y1_);
-  // y1 + y1_lo + inc by TwoSum (Knuth): y takes the rounded sum, y1_lo_ what rounding dropped.
-  const double t = inc + y1_lo_;
-  const double y = y1_ + t;
-  const double tb = y - y1_;
-  y1_lo_ = (y1_ - (y - tb)) + (t - tb);
-  dy1_ = inc;
-  y1_ = y;
+  y1_ = accumulate(y1_, y1_lo_, inc);
+  dy1_ = inc;  // the exact state difference y - y1 (the rounded-off part sits in y1_lo_)
   x2_ = x1_;
   x1_ = x;
   return Status::kOk;

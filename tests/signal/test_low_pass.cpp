@@ -149,6 +149,17 @@ TEST(LowPass2Test, StepResponseSettlesToExactlyOneAtSeedCutOff) {
   EXPECT_NEAR(peak, 1.0 + std::exp(-kPi), 1e-4);
 }
 
+TEST(LowPass2Test, StepResponseHasNoRoundingDeadBandAtVeryLowCutOff) {
+  // At 0.05 Hz / 1 kHz b0 = 2.5e-8: an uncompensated update stops moving once 4 b0 e < ulp/2,
+  // i.e. e ~ 1e-9 short of the target. With the carried rounding error it must get within a few
+  // ulps. 200 s = 44 / (zeta w_c) leaves a transient of exp(-44) ~ 1e-19.
+  LowPass2 lp;
+  ASSERT_EQ(lp.configure(0.05, 1000.0), Status::kOk);
+  lp.reset(0.0);
+  for (int n = 0; n < 200000; ++n) ASSERT_EQ(lp.update(1.0), Status::kOk);
+  EXPECT_NEAR(lp.value(), 1.0, 4.0 * std::numeric_limits<double>::epsilon());
+}
+
 TEST(LowPass2Test, ConstantInputAfterSettlingIsAnExactFixedPoint) {
   LowPass2 lp;
   ASSERT_EQ(lp.configure(0.5, 1000.0), Status::kOk);
@@ -290,6 +301,16 @@ TEST(LowPass1Test, StepResponseMatchesTheBilinearClosedForm) {
     ASSERT_NEAR(lp.value(), expected, 1e-11) << "n " << n;
   }
   EXPECT_NEAR(lp.value(), 1.0, 1e-12);  // e[2e4] = exp(-62.8): DC gain exactly one
+}
+
+TEST(LowPass1Test, StepResponseHasNoRoundingDeadBandAtVeryLowCutOff) {
+  // 0.005 Hz / 1 kHz: b0 = 1.6e-5, uncompensated dead band e ~ ulp / (4 b0) ~ 3.5e-12.
+  // 1.3e6 samples = 41 tau leave exp(-41) ~ 1.6e-18.
+  LowPass1 lp;
+  ASSERT_EQ(lp.configure(0.005, 1000.0), Status::kOk);
+  lp.reset(0.0);
+  for (int n = 0; n < 1300000; ++n) ASSERT_EQ(lp.update(1.0), Status::kOk);
+  EXPECT_NEAR(lp.value(), 1.0, 4.0 * std::numeric_limits<double>::epsilon());
 }
 
 TEST(LowPass1Test, SimulatedSineAtCutOffIsAttenuatedByThreeDecibels) {

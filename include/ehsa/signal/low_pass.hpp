@@ -12,9 +12,10 @@
 // A constant input X in steady state gives exactly y = X in floating point (the increment is
 // b0 * 0), whatever the rounding of b0 and a2. Coefficients are computed in double.
 // Dead band: near the fixed point the order-2 increment 4 b0 e (b0 = 2.5e-6 at 0.5 Hz / 1 kHz)
-// falls below half an ulp of y once e ~ 1e-11, and y would stop short of its target. LowPass2
-// therefore adds its increment with a compensated (TwoSum) accumulation that carries the rounded-off
-// part to the next sample, so the state converges to within an ulp of the exact value.
+// falls below half an ulp of y once e ~ 1e-11, and y would stop short of its target (order 1:
+// 2 b0 e, e ~ 3e-14 at 0.5 Hz, worse for lower cut-offs). Both filters therefore add their
+// increment with a compensated (TwoSum) accumulation that carries the rounded-off part to the
+// next sample, so the state converges to within an ulp of the exact value.
 //
 // No allocation, no exceptions: configure() and update() return a Status; bad input leaves the
 // filter untouched.
@@ -63,6 +64,7 @@ class LowPass1 {
   double b0_ = 0.0;  // K / (1 + K)
   double x1_ = 0.0;
   double y1_ = 0.0;
+  double y1_lo_ = 0.0;  // low-order part of y1 lost to rounding (error feedback)
   double cutoff_hz_ = 0.0;
   double sample_hz_ = 0.0;
   bool configured_ = false;
