@@ -1,0 +1,1 @@
+target_sources(ehsa_core PRIVATE phm_engine.cpp)

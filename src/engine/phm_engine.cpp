@@ -1,0 +1,352 @@
+#include "ehsa/engine/phm_engine.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace ehsa::engine {
+
+using core::Status;
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Two-sided 90 % interval of a normal: the fault estimate's band.
+constexpr double kZ90 = 1.6448536269514722;
+// Floor of the data-driven measurement noise (indicator units): a baseline of identical
+// values would otherwise give sd = 0, which the growth model refuses.
+constexpr double kMinMeasurementSd = 1e-6;
+
+bool finite_positive(double v) noexcept { return std::isfinite(v) && v > 0.0; }
+
+constexpr std::uint32_t kUsedChannels = core::channel_bit(core::kChPos) |
+                                        core::channel_bit(core::kChSpool) |
+                                        core::channel_bit(core::kChDp);
+
+Status check_filter_config(const prognosis::FilterConfig& f) noexcept {
+  if (f.particle_count == 0) return Status::kInvalidArgument;
+  if (f.particle_count > kMaxParticles) return Status::kCapacityExceeded;
+  if (!(f.ess_threshold >= 0.0 && f.ess_threshold <= 1.0)) return Status::kInvalidArgument;
+  return Status::kOk;
+}
+}  // namespace
+
+EngineConfig default_engine_config() noexcept {
+  EngineConfig c;
+  c.detector.direction = detect::Direction::kFalling;  // leakage lowers the pressure gain
+  return c;
+}
+
+Status PhmEngine::check(const EngineConfig& c) const noexcept {
+  if (!finite_positive(c.sample_hz)) return Status::kInvalidArgument;
+  Status s = signal::validate_cutoff(c.conditioning_cutoff_hz, c.sample_hz);
+  if (s != Status::kOk) return s;
+  s = signal::validate_cutoff(c.speed_bandwidth_hz, c.sample_hz);
+  if (s != Status::kOk) return s;
+  if (!(std::isfinite(c.bit_settle_s) && c.bit_settle_s >= 0.0)) return Status::kInvalidArgument;
+  if (!(std::isfinite(c.max_time_gap_factor) && c.max_time_gap_factor > 1.0))
+    return Status::kInvalidArgument;
+  features::PressureGainFeature probe_feature;
+  s = probe_feature.configure(c.feature);
+  if (s != Status::kOk) return s;
+
+  const FailureThreshold& t = c.failure;
+  if (!std::isfinite(t.mean) || !std::isfinite(t.sd) || !std::isfinite(t.lower) ||
+      !std::isfinite(t.upper) || t.sd < 0.0 || t.lower > t.upper ||
+      (t.lower == 0.0 && t.upper == 0.0))
+    return Status::kInvalidArgument;
+  if (t.sd > 0.0 && !(t.lower < t.upper)) return Status::kInvalidArgument;
+  if (t.units == ThresholdUnits::kFeature && !(t.lower > 0.0)) return Status::kInvalidArgument;
+
+  prognosis::GrowthModelConfig mc;
+  mc.form = c.growth_form;
+  mc.a0_mean = c.growth_rate_prior_mean;
+  mc.a0_sd = c.growth_rate_prior_sd;
+  mc.x_noise_sd_per_sqrt_time = c.indicator_noise_sd_per_sqrt_h;
+  mc.a_noise_sd_per_sqrt_time = c.growth_noise_sd_per_sqrt_h;
+  mc.measurement_sd = c.measurement_noise == MeasurementNoise::kFixed ? c.measurement_sd : 1.0;
+  prognosis::GrowthModel probe_model;
+  s = probe_model.configure(mc);
+  if (s != Status::kOk) return s;
+  s = check_filter_config(c.filter);
+  if (s != Status::kOk) return s;
+  if (!finite_positive(c.prediction_dt_h) || c.horizon_steps == 0 || c.prediction_budget == 0)
+    return Status::kInvalidArgument;
+  if (c.horizon_steps > kMaxHorizonSteps) return Status::kCapacityExceeded;
+  return prognosis::validate(c.rul_summary);
+}
+
+Status PhmEngine::init(const EngineConfig& config) noexcept {
+  Status s = check(config);
+  if (s != Status::kOk) return s;
+  // The detector is the last fallible step: it keeps its previous state when it refuses.
+  s = detector_.configure(config.detector);
+  if (s != Status::kOk) return s;
+  config_ = config;
+  // Pre-validated above: these cannot fail.
+  (void)lp_dp_.configure(config.conditioning_cutoff_hz, config.sample_hz);
+  (void)lp_spool_.configure(config.conditioning_cutoff_hz, config.sample_hz);
+  (void)speed_.configure(config.speed_bandwidth_hz, config.sample_hz);
+  (void)feature_.configure(config.feature);
+  settle_samples_ = static_cast<std::uint32_t>(std::ceil(config.bit_settle_s * config.sample_hz));
+  reset_state();
+  initialized_ = true;
+  return Status::kOk;
+}
+
+void PhmEngine::reset_state() noexcept {
+  report_ = HealthReport{};
+  report_.detector_state = detector_.state();
+  last_time_us_ = 0;
+  have_time_ = false;
+  in_bit_ = false;
+  bit_id_ = 0;
+  bit_samples_ = 0;
+  bit_usage_h_ = 0.0;
+  last_feature_usage_h_ = 0.0;
+  have_feature_time_ = false;
+  baseline_mean_ = 0.0;
+  baseline_sd_ = 0.0;
+  baseline_ready_ = false;
+  prognosis_active_ = false;
+  prediction_pending_ = false;
+}
+
+bool PhmEngine::frame_usable(const core::SensorFrame& f, std::uint32_t& bits) const noexcept {
+  if ((f.valid & kUsedChannels) != kUsedChannels) {
+    bits |= kHealthFrameInvalid;
+    return false;
+  }
+  if (!std::isfinite(f.pos_m) || !std::isfinite(f.spool_m) || !std::isfinite(f.dp_pa) ||
+      !std::isfinite(f.usage_h)) {
+    bits |= kHealthFrameNonFinite;
+    return false;
+  }
+  if (have_time_ && f.time_us <= last_time_us_) {
+    bits |= kHealthFrameTimeBackwards;
+    return false;
+  }
+  return true;
+}
+
+Status PhmEngine::step(const core::SensorFrame& frame, HealthReport& report) noexcept {
+  if (!initialized_) return Status::kNotInitialized;
+  report_.status = 0;
+  report_.feature_new = false;
+  std::uint32_t bits = 0;
+  if (!frame_usable(frame, bits)) {
+    ++report_.frames_rejected;
+    report_.status = bits;
+    report = report_;
+    return (bits & kHealthFrameTimeBackwards) ? Status::kOutOfRange
+           : (bits & kHealthFrameNonFinite)   ? Status::kNotFinite
+                                              : Status::kInvalidArgument;
+  }
+  if (have_time_) {
+    const double dt_s = static_cast<double>(frame.time_us - last_time_us_) * 1e-6;
+    if (dt_s * config_.sample_hz > config_.max_time_gap_factor) bits |= kHealthFrameTimeGap;
+  }
+  last_time_us_ = frame.time_us;
+  have_time_ = true;
+  report_.time_us = frame.time_us;
+  report_.usage_h = frame.usage_h;
+
+  const bool bit_frame = frame.phase == core::Phase::kBit;
+  if (in_bit_ && (!bit_frame || frame.bit_id != bit_id_)) end_bit();
+  if (bit_frame && !in_bit_) begin_bit(frame);
+
+  Status result = Status::kOk;
+  if (in_bit_) {
+    // Finite by frame_usable(): these updates cannot refuse.
+    (void)lp_dp_.update(frame.dp_pa);
+    (void)lp_spool_.update(frame.spool_m);
+    (void)speed_.update(frame.pos_m);
+    if (++bit_samples_ > settle_samples_) {
+      result = feature_.add(lp_spool_.value(), lp_dp_.value(), speed_.value());
+    }
+  }
+  advance_prediction();
+  report_.status |= bits;
+  report = report_;
+  return result;
+}
+
+void PhmEngine::begin_bit(const core::SensorFrame& f) noexcept {
+  in_bit_ = true;
+  bit_id_ = f.bit_id;
+  bit_samples_ = 0;
+  bit_usage_h_ = f.usage_h;
+  lp_dp_.reset(f.dp_pa);
+  lp_spool_.reset(f.spool_m);
+  speed_.reset(f.pos_m, 0.0);
+  feature_.begin(0.0);
+}
+
+void PhmEngine::end_bit() noexcept {
+  in_bit_ = false;
+  double gain = 0.0;
+  if (feature_.finish(gain) != Status::kOk) {
+    report_.status |= kHealthBitIncomplete;
+    return;
+  }
+  (void)process_feature(bit_usage_h_, gain);
+}
+
+Status PhmEngine::step_feature(double usage_h, double feature, HealthReport& report) noexcept {
+  if (!initialized_) return Status::kNotInitialized;
+  report_.status = 0;
+  report_.feature_new = false;
+  const Status s = process_feature(usage_h, feature);
+  advance_prediction();
+  report = report_;
+  return s;
+}
+
+Status PhmEngine::continue_prediction(HealthReport& report) noexcept {
+  if (!initialized_) return Status::kNotInitialized;
+  report_.status = 0;
+  report_.feature_new = false;
+  advance_prediction();
+  report = report_;
+  return Status::kOk;
+}
+
+double PhmEngine::to_indicator(double feature) const noexcept {
+  if (!baseline_ready_ || !(baseline_mean_ != 0.0)) return 0.0;
+  const double r = feature / baseline_mean_ - 1.0;
+  switch (config_.detector.direction) {
+    case detect::Direction::kRising: return r;
+    case detect::Direction::kFalling: return -r;
+    case detect::Direction::kTwoSided: return std::fabs(r);
+  }
+  return r;
+}
+
+Status PhmEngine::process_feature(double usage_h, double feature) noexcept {
+  if (!std::isfinite(feature) || !std::isfinite(usage_h)) {
+    report_.status |= kHealthFeatureRejected;
+    return Status::kNotFinite;
+  }
+  if (have_feature_time_ && !(usage_h > last_feature_usage_h_)) {
+    report_.status |= kHealthFeatureTimeInvalid;
+    return Status::kOutOfRange;
+  }
+  const detect::DetectionResult det = detector_.update(feature);
+  if (det.status != Status::kOk) {
+    report_.status |= kHealthFeatureRejected;
+    return det.status;
+  }
+  const double dt_h = usage_h - last_feature_usage_h_;
+  const bool first_feature = !have_feature_time_;
+  last_feature_usage_h_ = usage_h;
+  have_feature_time_ = true;
+
+  if (!baseline_ready_ && det.state != detect::DetectorState::kCollectingBaseline) {
+    baseline_ready_ = true;
+    baseline_mean_ = det.baseline_mean;
+    baseline_sd_ = det.baseline_sd;
+  }
+  const double indicator = baseline_ready_ ? to_indicator(feature) : 0.0;
+
+  report_.feature_new = true;
+  report_.feature = feature;
+  report_.indicator = indicator;
+  ++report_.feature_count;
+  report_.usage_h = usage_h;
+  report_.detector_state = det.state;
+  report_.confidence = det.confidence;
+  if (det.latched_now) {
+    report_.alarm = true;
+    report_.alarm_usage_h = usage_h;
+  }
+
+  Status s = Status::kOk;
+  if (report_.alarm && !prognosis_active_) {
+    s = start_prognosis(indicator);
+  } else if (prognosis_active_ && !first_feature) {
+    s = filter_.update(indicator, dt_h);
+    if (s == Status::kDegenerate) report_.status |= kHealthFilterDegenerate;
+    if (s == Status::kOk) {
+      prediction_pending_ = filter_.start_prediction(prediction_) == Status::kOk;
+      report_.rul_reference_usage_h = usage_h;
+    }
+  }
+  publish_filter();
+  return s;
+}
+
+Status PhmEngine::start_prognosis(double indicator) noexcept {
+  if (!(baseline_mean_ > 0.0)) return Status::kDegenerate;  // ratio indicator undefined
+  // Failure threshold into indicator units.
+  const FailureThreshold& t = config_.failure;
+  double lo = t.lower, hi = t.upper, mean = t.mean, sd = t.sd;
+  if (t.units == ThresholdUnits::kFeature) {
+    lo = to_indicator(t.lower);
+    hi = to_indicator(t.upper);
+    mean = to_indicator(t.mean);
+    sd = t.sd / baseline_mean_;
+    if (lo > hi) {
+      const double tmp = lo;
+      lo = hi;
+      hi = tmp;
+    }
+  }
+  Status s = sd > 0.0 ? prediction_.hazard.set_truncated_normal(mean, sd, lo, hi)
+                      : prediction_.hazard.set_uniform(lo, hi);
+  if (s != Status::kOk) return s;
+  prediction_.dt = config_.prediction_dt_h;
+  prediction_.horizon_steps = config_.horizon_steps;
+  prediction_.summary = config_.rul_summary;
+
+  double meas_sd = config_.measurement_sd;
+  if (config_.measurement_noise == MeasurementNoise::kFromBaseline) {
+    meas_sd = baseline_sd_ / baseline_mean_;
+    if (!(meas_sd >= kMinMeasurementSd)) meas_sd = kMinMeasurementSd;
+  }
+  prognosis::GrowthModelConfig mc;
+  mc.form = config_.growth_form;
+  mc.x0_mean = indicator;
+  mc.x0_sd = meas_sd;
+  mc.a0_mean = config_.growth_rate_prior_mean;
+  mc.a0_sd = config_.growth_rate_prior_sd;
+  mc.x_noise_sd_per_sqrt_time = config_.indicator_noise_sd_per_sqrt_h;
+  mc.a_noise_sd_per_sqrt_time = config_.growth_noise_sd_per_sqrt_h;
+  mc.measurement_sd = meas_sd;
+  s = model_.configure(mc);
+  if (s != Status::kOk) return s;
+  s = filter_.init(model_, config_.filter);
+  if (s != Status::kOk) return s;
+  prognosis_active_ = true;
+  prediction_pending_ = filter_.start_prediction(prediction_) == Status::kOk;
+  report_.rul_reference_usage_h = report_.usage_h;
+  return Status::kOk;
+}
+
+void PhmEngine::advance_prediction() noexcept {
+  if (!prediction_pending_) return;
+  const Status s = filter_.continue_prediction(config_.prediction_budget);
+  if (s == Status::kBudgetExhausted) {
+    report_.status |= kHealthPredictionPending;
+    return;
+  }
+  prediction_pending_ = false;
+  if (s != Status::kOk) return;
+  const prognosis::RulSummary& r = filter_.rul();
+  report_.rul_valid = true;
+  report_.rul_mean_h = r.mean_s;
+  report_.rul_median_h = r.median_s;
+  report_.rul_lower_h = r.interval_lower_s;
+  report_.rul_upper_h = r.interval_upper_s;
+  report_.rul_beyond_horizon = r.mass_beyond_horizon;
+}
+
+void PhmEngine::publish_filter() noexcept {
+  report_.prognosis_active = prognosis_active_;
+  if (!prognosis_active_) return;
+  const double m = filter_.mean(prognosis::GrowthModel::kX);
+  const double sd = std::sqrt(filter_.variance(prognosis::GrowthModel::kX));
+  report_.fault_mean = m;
+  report_.fault_lower = m - kZ90 * sd;
+  report_.fault_upper = m + kZ90 * sd;
+  report_.growth_rate_mean = filter_.mean(prognosis::GrowthModel::kA);
+}
+
+}  // namespace ehsa::engine

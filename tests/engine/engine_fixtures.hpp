@@ -1,0 +1,41 @@
+#pragma once
+// Shared set-up for the engine tests: a configuration for the synthetic pressure-gain history
+// of ehsa/eval/synthetic_history.hpp, and helpers to drive the engine.
+#include <cstring>
+#include <memory>
+
+#include "ehsa/engine/phm_engine.hpp"
+#include "ehsa/eval/synthetic_history.hpp"
+
+namespace ehsa::test {
+
+inline engine::EngineConfig synthetic_engine_config(std::uint64_t seed = 7) {
+  return eval::synthetic_engine_config(seed);
+}
+
+// Runs a pending prediction to completion (bounded: the budget guarantees progress).
+inline void finish_prediction(engine::PhmEngine& e, engine::HealthReport& r) {
+  for (int i = 0; i < 10000 && (r.status & engine::kHealthPredictionPending); ++i) {
+    (void)e.continue_prediction(r);
+  }
+}
+
+// Field-by-field bit comparison of two reports (memcmp of the struct would read padding).
+inline bool bit_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+inline bool reports_bit_identical(const engine::HealthReport& a, const engine::HealthReport& b) {
+  return a.time_us == b.time_us && bit_equal(a.usage_h, b.usage_h) && a.status == b.status &&
+         a.frames_rejected == b.frames_rejected && a.feature_new == b.feature_new &&
+         bit_equal(a.feature, b.feature) && bit_equal(a.indicator, b.indicator) &&
+         a.feature_count == b.feature_count && a.detector_state == b.detector_state &&
+         bit_equal(a.confidence, b.confidence) && a.alarm == b.alarm &&
+         bit_equal(a.alarm_usage_h, b.alarm_usage_h) &&
+         a.prognosis_active == b.prognosis_active && bit_equal(a.fault_mean, b.fault_mean) &&
+         bit_equal(a.fault_lower, b.fault_lower) && bit_equal(a.fault_upper, b.fault_upper) &&
+         bit_equal(a.growth_rate_mean, b.growth_rate_mean) && a.rul_valid == b.rul_valid &&
+         bit_equal(a.rul_mean_h, b.rul_mean_h) && bit_equal(a.rul_median_h, b.rul_median_h) &&
+         bit_equal(a.rul_lower_h, b.rul_lower_h) && bit_equal(a.rul_upper_h, b.rul_upper_h) &&
+         bit_equal(a.rul_beyond_horizon, b.rul_beyond_horizon) &&
+         bit_equal(a.rul_reference_usage_h, b.rul_reference_usage_h);
+}
+
+}  // namespace ehsa::test

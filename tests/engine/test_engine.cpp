@@ -1,0 +1,244 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "engine_fixtures.hpp"
+#include "ehsa/core/rng.hpp"
+#include "ehsa/eval/prognostic_metrics.hpp"
+
+using ehsa::core::Phase;
+using ehsa::core::SensorFrame;
+using ehsa::core::Status;
+using ehsa::engine::EngineConfig;
+using ehsa::engine::HealthReport;
+using ehsa::engine::PhmEngine;
+namespace eng = ehsa::engine;
+namespace ev = ehsa::eval;
+
+namespace {
+
+// One BIT run of `seconds` at 1 kHz: rod held, spool swept in a triangle through null,
+// dP = gain * spool + noise. Frames get consecutive timestamps from *time_us.
+void append_bit(std::vector<SensorFrame>& out, std::uint64_t& time_us, std::uint16_t bit_id,
+                double usage_h, double gain, double noise_pa, ehsa::core::Rng& rng,
+                double seconds = 2.0) {
+  const int n = static_cast<int>(seconds * 1000.0);
+  for (int i = 0; i < n; ++i) {
+    const double phase = static_cast<double>(i) / n;
+    const double tri = phase < 0.5 ? 4 * phase - 1 : 3 - 4 * phase;
+    SensorFrame f;
+    f.time_us = (time_us += 1000);
+    f.phase = Phase::kBit;
+    f.bit_id = bit_id;
+    f.usage_h = usage_h;
+    f.spool_m = 40e-6 * tri;
+    f.dp_pa = gain * f.spool_m + noise_pa * rng.normal();
+    f.pos_m = 0.01;
+    out.push_back(f);
+  }
+  SensorFrame idle;  // the BIT ends when the phase leaves kBit
+  idle.time_us = (time_us += 1000);
+  idle.usage_h = usage_h;
+  idle.pos_m = 0.01;
+  out.push_back(idle);
+}
+
+class PhmEngineTest : public ::testing::Test {
+ protected:
+  void SetUp() override { engine_ = std::make_unique<PhmEngine>(); }
+  std::unique_ptr<PhmEngine> engine_;  // large object: on the heap in tests
+  HealthReport report_{};
+};
+
+}  // namespace
+
+TEST_F(PhmEngineTest, StepBeforeInitIsRefused) {
+  SensorFrame f;
+  EXPECT_EQ(engine_->step(f, report_), Status::kNotInitialized);
+  EXPECT_EQ(engine_->step_feature(1.0, 1.0, report_), Status::kNotInitialized);
+}
+
+TEST_F(PhmEngineTest, InitRejectsParticleCountAboveCapacityAndKeepsPreviousConfig) {
+  EngineConfig good = ehsa::test::synthetic_engine_config();
+  ASSERT_EQ(engine_->init(good), Status::kOk);
+  EngineConfig bad = good;
+  bad.filter.particle_count = eng::kMaxParticles + 1;
+  EXPECT_EQ(engine_->init(bad), Status::kCapacityExceeded);
+  EXPECT_EQ(engine_->config().filter.particle_count, good.filter.particle_count);
+  EXPECT_TRUE(engine_->initialized());
+}
+
+TEST_F(PhmEngineTest, InitRejectsCutoffAtOrAboveNyquist) {
+  EngineConfig c = ehsa::test::synthetic_engine_config();
+  c.conditioning_cutoff_hz = 500.0;  // = fs / 2
+  EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);
+  c.conditioning_cutoff_hz = 0.5;
+  c.speed_bandwidth_hz = 700.0;
+  EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);
+  EXPECT_FALSE(engine_->initialized());
+}
+
+TEST_F(PhmEngineTest, InitRequiresAFailureThreshold) {
+  EngineConfig c = eng::default_engine_config();  // no threshold: it must come from physics
+  EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);
+  c = ehsa::test::synthetic_engine_config();
+  c.failure.lower = 2.0e11;  // lower > upper
+  EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);
+}
+
+TEST_F(PhmEngineTest, InitRejectsAnEmptyBaseline) {
+  EngineConfig c = ehsa::test::synthetic_engine_config();
+  c.detector.baseline_count = 0;
+  EXPECT_NE(engine_->init(c), Status::kOk);
+  EXPECT_FALSE(engine_->initialized());
+}
+
+TEST_F(PhmEngineTest, BitFramesYieldThePressureGainOfTheData) {
+  ASSERT_EQ(engine_->init(ehsa::test::synthetic_engine_config()), Status::kOk);
+  ehsa::core::Rng rng(11);
+  std::vector<SensorFrame> frames;
+  std::uint64_t t = 0;
+  append_bit(frames, t, 1, 2.0, 1.7e11, 0.0, rng);
+  for (const auto& f : frames) ASSERT_EQ(engine_->step(f, report_), Status::kOk);
+  ASSERT_EQ(report_.feature_count, 1u);
+  // dP and spool pass through identical linear filters, so the filtered pair stays exactly
+  // proportional: only rounding separates the fit from the true gain.
+  EXPECT_NEAR(report_.feature, 1.7e11, 1.7e11 * 1e-9);
+  EXPECT_NEAR(report_.usage_h, 2.0, 0.0);
+}
+
+TEST_F(PhmEngineTest, BadFramesAreDroppedFlaggedAndDoNotChangeTheOutcome) {
+  const EngineConfig c = ehsa::test::synthetic_engine_config();
+  ehsa::core::Rng rng(12);
+  std::vector<SensorFrame> clean;
+  std::uint64_t t = 0;
+  for (std::uint16_t b = 1; b <= 3; ++b) append_bit(clean, t, b, 2.0 * b, 1.9e11, 2e4, rng);
+
+  std::vector<SensorFrame> dirty;
+  for (std::size_t i = 0; i < clean.size(); ++i) {
+    dirty.push_back(clean[i]);
+    if (i % 97 == 5) {  // NaN in a used channel
+      SensorFrame bad = clean[i];
+      bad.time_us += 1;
+      bad.dp_pa = NAN;
+      dirty.push_back(bad);
+    }
+    if (i % 131 == 7) {  // time going backwards
+      SensorFrame bad = clean[i];
+      bad.time_us -= 500;
+      dirty.push_back(bad);
+    }
+    if (i % 151 == 9) {  // spool channel marked invalid by the source
+      SensorFrame bad = clean[i];
+      bad.time_us += 2;
+      bad.valid &= ~ehsa::core::channel_bit(ehsa::core::kChSpool);
+      dirty.push_back(bad);
+    }
+  }
+  PhmEngine& a = *engine_;
+  auto b_engine = std::make_unique<PhmEngine>();
+  PhmEngine& b = *b_engine;
+  ASSERT_EQ(a.init(c), Status::kOk);
+  ASSERT_EQ(b.init(c), Status::kOk);
+  HealthReport ra, rb;
+  for (const auto& f : clean) ASSERT_EQ(a.step(f, ra), Status::kOk);
+  std::uint32_t seen_bits = 0, rejected = 0;
+  for (const auto& f : dirty) {
+    const Status s = b.step(f, rb);
+    if (s != Status::kOk) {
+      ++rejected;
+      seen_bits |= rb.status;
+    }
+  }
+  EXPECT_EQ(rejected, dirty.size() - clean.size());
+  EXPECT_EQ(rb.frames_rejected, rejected);
+  EXPECT_TRUE(seen_bits & eng::kHealthFrameNonFinite);
+  EXPECT_TRUE(seen_bits & eng::kHealthFrameTimeBackwards);
+  EXPECT_TRUE(seen_bits & eng::kHealthFrameInvalid);
+  ASSERT_EQ(ra.feature_count, 3u);
+  EXPECT_EQ(rb.feature_count, 3u);
+  // Bit-identical features: a dropped frame touches nothing.
+  EXPECT_TRUE(ehsa::test::bit_equal(ra.feature, rb.feature));
+  EXPECT_TRUE(ehsa::test::bit_equal(ra.confidence, rb.confidence));
+}
+
+TEST_F(PhmEngineTest, FeatureWhoseUsageTimeDoesNotAdvanceIsRefused) {
+  ASSERT_EQ(engine_->init(ehsa::test::synthetic_engine_config()), Status::kOk);
+  ASSERT_EQ(engine_->step_feature(10.0, 2e11, report_), Status::kOk);
+  EXPECT_EQ(engine_->step_feature(10.0, 2e11, report_), Status::kOutOfRange);
+  EXPECT_TRUE(report_.status & eng::kHealthFeatureTimeInvalid);
+  EXPECT_EQ(engine_->step_feature(12.0, NAN, report_), Status::kNotFinite);
+  EXPECT_TRUE(report_.status & eng::kHealthFeatureRejected);
+  EXPECT_EQ(report_.feature_count, 1u);
+}
+
+TEST_F(PhmEngineTest, DetectsTheSyntheticFaultAndItsRulPassesAlphaLambda) {
+  ev::SyntheticHistoryConfig hc;
+  hc.seed = 3;
+  const auto history = ev::make_synthetic_history(hc);
+  const double eol_h = ev::synthetic_eol_h(hc);
+  ASSERT_EQ(engine_->init(ehsa::test::synthetic_engine_config()), Status::kOk);
+
+  std::vector<ev::RulPrediction> predictions;
+  double detection_h = -1.0, detection_truth = -1.0, last_infinite_h = -1.0;
+  for (const auto& p : history) {
+    const Status s = engine_->step_feature(p.usage_h, p.feature, report_);
+    ASSERT_TRUE(s == Status::kOk) << ehsa::core::to_string(s) << " at " << p.usage_h;
+    ehsa::test::finish_prediction(*engine_, report_);
+    if (report_.alarm && detection_h < 0) {
+      detection_h = report_.alarm_usage_h;
+      detection_truth = p.true_indicator;
+    }
+    if (report_.rul_valid && report_.rul_reference_usage_h == p.usage_h) {
+      // A median beyond the horizon (+inf) is no point estimate; count those instead.
+      if (std::isfinite(report_.rul_median_h)) {
+        predictions.push_back(ev::RulPrediction::point(p.usage_h, report_.rul_median_h));
+      } else {
+        last_infinite_h = p.usage_h;
+      }
+    }
+  }
+  ASSERT_GT(detection_h, 0.0) << "never detected";
+  // Detection after onset (no false alarm in this run) and well before end of life.
+  EXPECT_GT(detection_h, hc.healthy_flights * hc.hours_per_flight);
+  EXPECT_LT(detection_truth, 0.25) << "detected only at indicator " << detection_truth;
+  ASSERT_GT(predictions.size(), 20u);
+  const auto al = ev::alpha_lambda(predictions, eol_h, 0.2, 0.5, 0.5, detection_h);
+  ASSERT_TRUE(al.evaluated);
+  EXPECT_LT(last_infinite_h, al.t_lambda) << "median still beyond the horizon after t_lambda";
+  EXPECT_TRUE(al.passed) << "RUL at t_lambda " << predictions[al.index].rul << " true "
+                         << eol_h - predictions[al.index].time;
+  // Late in life the median RUL is within 20 % of the truth (convergence).
+  const auto& last = predictions.back();
+  EXPECT_NEAR(last.rul, eol_h - last.time, 0.2 * (eol_h - last.time) + hc.hours_per_flight * 3);
+}
+
+TEST_F(PhmEngineTest, SameSeedGivesBitIdenticalReportsAndADifferentSeedDiffers) {
+  ev::SyntheticHistoryConfig hc;
+  hc.seed = 4;
+  const auto history = ev::make_synthetic_history(hc);
+  auto run = [&](std::uint64_t seed) {
+    auto e = std::make_unique<PhmEngine>();
+    EXPECT_EQ(e->init(ehsa::test::synthetic_engine_config(seed)), Status::kOk);
+    std::vector<HealthReport> out;
+    HealthReport r;
+    for (const auto& p : history) {
+      (void)e->step_feature(p.usage_h, p.feature, r);
+      ehsa::test::finish_prediction(*e, r);
+      out.push_back(r);
+    }
+    return out;
+  };
+  const auto a = run(21), b = run(21), c = run(22);
+  ASSERT_EQ(a.size(), b.size());
+  bool any_rul = false, differs = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_TRUE(ehsa::test::reports_bit_identical(a[i], b[i])) << "report " << i;
+    any_rul = any_rul || a[i].rul_valid;
+    differs = differs || !ehsa::test::reports_bit_identical(a[i], c[i]);
+  }
+  EXPECT_TRUE(any_rul) << "the run never reached prognosis: the test would prove nothing";
+  EXPECT_TRUE(differs);
+}

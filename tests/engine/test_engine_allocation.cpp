@@ -1,0 +1,65 @@
+// Zero heap allocation after init: >= 10^4 engine steps including BIT feature extraction,
+// particle-filter updates and complete RUL predictions, under a global operator new / malloc
+// counter and Eigen's run-time malloc guard.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "alloc_counter.hpp"
+#include "engine_fixtures.hpp"
+
+using ehsa::core::SensorFrame;
+using ehsa::core::Status;
+namespace eng = ehsa::engine;
+
+TEST(PhmEngineAllocationTest, StepsUpdatesAndPredictionsAllocateNothing) {
+  ehsa::eval::SyntheticHistoryConfig hc;
+  hc.seed = 5;
+  const auto history = ehsa::eval::make_synthetic_history(hc);
+  // Frames for BIT runs, prepared before the counter is armed.
+  std::vector<SensorFrame> frames;
+  ehsa::core::Rng rng(6);
+  std::uint64_t t = 0;
+  for (std::uint16_t b = 1; b <= 6; ++b) {
+    for (int i = 0; i < 2000; ++i) {
+      SensorFrame f;
+      f.time_us = (t += 1000);
+      f.phase = ehsa::core::Phase::kBit;
+      f.bit_id = b;
+      f.usage_h = b;
+      f.spool_m = 40e-6 * std::sin(0.003 * i);
+      f.dp_pa = 2e11 * f.spool_m + 1e4 * rng.normal();
+      frames.push_back(f);
+    }
+  }
+  auto engine = std::make_unique<eng::PhmEngine>();
+  ASSERT_EQ(engine->init(ehsa::test::synthetic_engine_config()), Status::kOk);
+  eng::HealthReport r;
+
+  std::size_t steps = 0, pf_updates = 0, predictions = 0;
+  ehsa::test::AllocScope scope;
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (const auto& f : frames) {
+    (void)engine->step(f, r);
+    ++steps;
+  }
+  for (const auto& p : history) {
+    (void)engine->step_feature(p.usage_h + 10.0, p.feature, r);
+    ++steps;
+    while (r.status & eng::kHealthPredictionPending) {
+      (void)engine->continue_prediction(r);
+      ++steps;
+    }
+    if (r.prognosis_active) ++pf_updates;
+    if (r.rul_valid) ++predictions;
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  const auto stats = scope.stop();
+  EXPECT_EQ(stats.allocations, 0u) << stats.bytes << " bytes";
+  EXPECT_GE(steps, 10000u);
+  EXPECT_GE(engine->filter().update_count(), 20u);  // the PF really ran
+  EXPECT_GE(predictions, 20u);
+  (void)pf_updates;
+}
