@@ -18,7 +18,7 @@ target_include_directories(ehsa_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DI
 # SensorFrame (core, plain data) is how the plant's output reaches the CSV.
 target_link_libraries(ehsa_sim PUBLIC ehsa::core PRIVATE yaml-cpp spdlog::spdlog)
 if(TARGET ehsa_plant)
-  target_sources(ehsa_sim PRIVATE params_config.cpp)
+  target_sources(ehsa_sim PRIVATE params_config.cpp run.cpp)
   target_link_libraries(ehsa_sim PUBLIC ehsa::plant)
 endif()
 ehsa_target_defaults(ehsa_sim)

@@ -298,6 +298,12 @@ std::string suggest_key(std::string_view unknown, const std::vector<std::string>
   for (const std::string& k : known) {
     if (leaf_of(k) == leaf && k != unknown) return k;
   }
+  // A key cut short ("leakage.k1" for "leakage.k1_m3_s_pa"): the unit suffix was left off.
+  if (unknown.size() >= 3) {
+    for (const std::string& k : known) {
+      if (k.size() > unknown.size() && k.compare(0, unknown.size(), unknown) == 0) return k;
+    }
+  }
   std::size_t best = std::numeric_limits<std::size_t>::max();
   std::string best_key;
   for (const std::string& k : known) {

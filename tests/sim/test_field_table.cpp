@@ -304,6 +304,7 @@ TEST(SuggestKeyTest, ProposesOnlyPlausibleTypos) {
   const std::vector<std::string> known = {"fluid.type", "servovalve.rated_current_a"};
   EXPECT_EQ(suggest_key("servovalve.rated_curent_a", known), "servovalve.rated_current_a");
   EXPECT_EQ(suggest_key("rated_current_a", known), "servovalve.rated_current_a");
+  EXPECT_EQ(suggest_key("servovalve.rated", known), "servovalve.rated_current_a");  // cut short
   EXPECT_EQ(suggest_key("completely.different", known), "");
 }
 

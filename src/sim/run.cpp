@@ -1,0 +1,131 @@
+#include "ehsa/sim/run.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+#include "ehsa/sim/config_error.hpp"
+#include "ehsa/sim/field_table.hpp"
+
+namespace ehsa::sim {
+
+namespace {
+
+// Sensor, run and truth columns, in this order (csv_row writes the same order).
+constexpr const char* kColumns[] = {
+    // sensor frame (seed 000 section 2.1)
+    "time_s", "pos_cmd_m", "pos_m", "spool_m", "current_a", "dp_pa", "p1_pa", "p2_pa",
+    "oil_temp_k", "supply_pa", "valid", "phase", "bit_id",
+    // what the scenario applied
+    "ext_force_n", "segment",
+    // truth (noise-free plant states and flows)
+    "true_pos_m", "true_vel_m_s", "true_spool_m", "true_current_a", "current_cmd_a",
+    "true_p1_pa", "true_p2_pa", "q1_m3_s", "q2_m3_s", "leak_flow_m3_s", "supply_flow_m3_s",
+    "friction_force_n", "aero_force_n", "gust_m_s"};
+
+// Bounded run length: a day of 1 kHz samples is 8.6e7 rows, far beyond any test but cheap to
+// check; beyond it a typo (duration in ms) is likelier than intent.
+constexpr double kMaxSamples = 1.0e9;
+
+void append(std::string& s, double v) {
+  char buf[32];
+  const int n = std::snprintf(buf, sizeof buf, "%.9g", v);
+  s += ',';
+  s.append(buf, static_cast<std::size_t>(n));
+}
+
+}  // namespace
+
+long sample_count(double duration_s, double dt_s) {
+  if (!std::isfinite(duration_s) || duration_s <= 0.0) {
+    throw ConfigError("run", 0, 0, "duration_s",
+                      "value " + format_real(duration_s) + " is not a positive finite duration");
+  }
+  const double n = std::round(duration_s / dt_s);
+  if (n > kMaxSamples) {
+    throw ConfigError("run", 0, 0, "duration_s",
+                      "value " + format_real(duration_s) + " gives more than 1e9 samples");
+  }
+  return n < 1.0 ? 1L : static_cast<long>(n);
+}
+
+std::string csv_header() {
+  std::string s;
+  for (const char* c : kColumns) {
+    if (!s.empty()) s += ',';
+    s += c;
+  }
+  return s + '\n';
+}
+
+std::string csv_row(const SampleRecord& r) {
+  const core::SensorFrame& f = r.frame;
+  const plant::PlantTruth& t = r.truth;
+  std::string s;
+  s.reserve(512);
+  // time from the frame's integer microseconds: exact, no accumulated rounding.
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f.time_us) * 1e-6);
+  s += buf;
+  for (double v : {f.pos_cmd_m, f.pos_m, f.spool_m, f.current_a, f.dp_pa, f.p1_pa, f.p2_pa,
+                   f.oil_temp_k, f.supply_pa}) {
+    append(s, v);
+  }
+  s += ',' + std::to_string(f.valid) + ',' + std::to_string(static_cast<int>(f.phase)) + ',' +
+       std::to_string(f.bit_id);
+  append(s, r.command.ext_force_n);
+  s += ',' + std::to_string(r.command.segment);
+  for (double v : {t.pos_rel_m, t.vel_rel_m_s, t.spool_m, t.coil_current_a, t.current_cmd_a,
+                   t.p1_pa, t.p2_pa, t.q1_m3_s, t.q2_m3_s, t.leak_m3_s, t.supply_flow_m3_s,
+                   t.friction_force_n, t.aero_force_n, t.gust_m_s}) {
+    append(s, v);
+  }
+  s += '\n';
+  return s;
+}
+
+RunSummary run_scenario(const plant::EhsaParams& params, const ScenarioSpec& scenario,
+                        const RunOptions& options,
+                        const std::function<void(const SampleRecord&)>& on_sample) {
+  plant::EhsaPlant plant(params, options.seed);
+  if (!options.profiles.empty()) plant.set_profiles(options.profiles);
+  const CommandProfile profile(scenario);
+  const double duration_s = options.duration_s > 0.0 ? options.duration_s : scenario.duration_s;
+  const long n = sample_count(duration_s, plant.sample_period_s());
+  const Environment& env = scenario.environment;
+  const std::uint16_t bit_id = scenario.type == ScenarioType::kBit ? 1 : 0;
+
+  plant::PlantInputs in;
+  in.oil_temp_k = env.oil_temp_k;
+  in.supply_pa = env.supply_pa;
+  in.return_pa = env.return_pa;
+  in.airspeed_m_s = env.airspeed_m_s;
+  in.altitude_m = env.altitude_m;
+  in.on_ground = env.on_ground;
+  for (long k = 0; k < n; ++k) {
+    // Time of the period's start from the index, not by accumulation (no drift).
+    const double t_s = static_cast<double>(k) * plant.sample_period_s();
+    const CommandSample cmd = profile.at(t_s);
+    in.pos_cmd_m = cmd.pos_cmd_m;
+    in.ext_force_n = cmd.ext_force_n;
+    core::SensorFrame frame = plant.step(in);
+    // The plant knows nothing of BIT: the run marks the stimulus phase for the features.
+    frame.phase = cmd.phase;
+    frame.bit_id = cmd.phase == core::Phase::kBit ? bit_id : std::uint16_t{0};
+    if (on_sample) on_sample(SampleRecord{frame, plant.truth(), cmd});
+  }
+  RunSummary summary;
+  summary.samples = n;
+  summary.sim_time_s = plant.time_s();
+  summary.stats = plant.stats();
+  return summary;
+}
+
+RunSummary run_scenario(const plant::EhsaParams& params, const ScenarioSpec& scenario,
+                        const RunOptions& options, std::ostream& csv) {
+  csv << csv_header();
+  return run_scenario(params, scenario, options,
+                      [&csv](const SampleRecord& r) { csv << csv_row(r); });
+}
+
+}  // namespace ehsa::sim
