@@ -1,1 +1,1 @@
-target_sources(ehsa_core PRIVATE phm_engine.cpp)
+target_sources(ehsa_core PRIVATE phm_engine.cpp ehsa_engine_c.cpp)

@@ -2,3 +2,13 @@ ehsa_add_gtest(test_engine SOURCES test_engine.cpp LIBS ehsa::core ehsa::eval LA
 ehsa_add_gtest(test_engine_allocation SOURCES test_engine_allocation.cpp
   LIBS ehsa::core ehsa::eval ehsa_test_alloc_counter LABELS core)
 target_compile_definitions(test_engine_allocation PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+
+# The C interface from a C translation unit (linked by the C++ driver for the core's runtime).
+add_executable(test_engine_c_api test_c_api.c)
+set_target_properties(test_engine_c_api PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON
+                                                   LINKER_LANGUAGE CXX)
+target_link_libraries(test_engine_c_api PRIVATE ehsa::core m)
+ehsa_target_defaults(test_engine_c_api)
+add_test(NAME engine.CApiDrivesTheEngineFromC COMMAND test_engine_c_api)
+set_tests_properties(engine.CApiDrivesTheEngineFromC PROPERTIES LABELS core
+                     PASS_REGULAR_EXPRESSION "c api: ok")

@@ -1,0 +1,201 @@
+// extern "C" adapter over PhmEngine. The engine is constructed by placement new in storage the
+// caller owns: no heap (placement new allocates nothing).
+#include "ehsa/engine/ehsa_engine.h"
+
+#include <cstdint>
+#include <new>
+
+#include "ehsa/engine/phm_engine.hpp"
+
+using ehsa::core::Status;
+using ehsa::engine::PhmEngine;
+
+struct ehsa_engine {
+  PhmEngine engine;
+};
+
+// The C codes are the Status values: keep them in step.
+static_assert(EHSA_OK == static_cast<int>(Status::kOk), "C status codes");
+static_assert(EHSA_INVALID_ARGUMENT == static_cast<int>(Status::kInvalidArgument), "");
+static_assert(EHSA_NOT_FINITE == static_cast<int>(Status::kNotFinite), "");
+static_assert(EHSA_OUT_OF_RANGE == static_cast<int>(Status::kOutOfRange), "");
+static_assert(EHSA_CAPACITY_EXCEEDED == static_cast<int>(Status::kCapacityExceeded), "");
+static_assert(EHSA_NOT_INITIALIZED == static_cast<int>(Status::kNotInitialized), "");
+static_assert(EHSA_NOT_READY == static_cast<int>(Status::kNotReady), "");
+static_assert(EHSA_DEGENERATE == static_cast<int>(Status::kDegenerate), "");
+static_assert(EHSA_BUDGET_EXHAUSTED == static_cast<int>(Status::kBudgetExhausted), "");
+static_assert(EHSA_EMPTY == static_cast<int>(Status::kEmpty), "");
+static_assert(EHSA_PHASE_BIT == static_cast<int>(ehsa::core::Phase::kBit), "");
+static_assert(EHSA_DIRECTION_FALLING == static_cast<int>(ehsa::detect::Direction::kFalling), "");
+
+namespace {
+
+int code(Status s) noexcept { return static_cast<int>(s); }
+
+bool to_cpp(const ehsa_engine_config& c, ehsa::engine::EngineConfig& out) noexcept {
+  if (c.direction < EHSA_DIRECTION_RISING || c.direction > EHSA_DIRECTION_TWO_SIDED) return false;
+  out = ehsa::engine::default_engine_config();
+  out.sample_hz = c.sample_hz;
+  out.conditioning_cutoff_hz = c.conditioning_cutoff_hz;
+  out.speed_bandwidth_hz = c.speed_bandwidth_hz;
+  out.detector.baseline_count = c.baseline_count;
+  out.detector.threshold_quantile = c.threshold_quantile;
+  out.detector.window = c.window;
+  out.detector.confidence_level = c.confidence_level;
+  out.detector.direction = static_cast<ehsa::detect::Direction>(c.direction);
+  out.failure.units = c.failure_in_feature_units ? ehsa::engine::ThresholdUnits::kFeature
+                                                 : ehsa::engine::ThresholdUnits::kIndicator;
+  out.failure.mean = c.failure_mean;
+  out.failure.sd = c.failure_sd;
+  out.failure.lower = c.failure_lower;
+  out.failure.upper = c.failure_upper;
+  out.growth_rate_prior_mean = c.growth_rate_prior_mean;
+  out.growth_rate_prior_sd = c.growth_rate_prior_sd;
+  out.indicator_noise_sd_per_sqrt_h = c.indicator_noise_sd_per_sqrt_h;
+  out.growth_noise_sd_per_sqrt_h = c.growth_noise_sd_per_sqrt_h;
+  out.filter.particle_count = c.particle_count;
+  out.filter.seed = c.seed;
+  out.prediction_dt_h = c.prediction_dt_h;
+  out.horizon_steps = c.horizon_steps;
+  out.prediction_budget = c.prediction_budget;
+  return true;
+}
+
+void to_c(const ehsa::engine::HealthReport& r, ehsa_health_report& o) noexcept {
+  o.time_us = r.time_us;
+  o.usage_h = r.usage_h;
+  o.status = r.status;
+  o.frames_rejected = r.frames_rejected;
+  o.feature_new = r.feature_new ? 1 : 0;
+  o.feature = r.feature;
+  o.indicator = r.indicator;
+  o.feature_count = r.feature_count;
+  o.detector_state = static_cast<int>(r.detector_state);
+  o.confidence = r.confidence;
+  o.alarm = r.alarm ? 1 : 0;
+  o.alarm_usage_h = r.alarm_usage_h;
+  o.prognosis_active = r.prognosis_active ? 1 : 0;
+  o.fault_mean = r.fault_mean;
+  o.fault_lower = r.fault_lower;
+  o.fault_upper = r.fault_upper;
+  o.growth_rate_mean = r.growth_rate_mean;
+  o.rul_valid = r.rul_valid ? 1 : 0;
+  o.rul_mean_h = r.rul_mean_h;
+  o.rul_median_h = r.rul_median_h;
+  o.rul_lower_h = r.rul_lower_h;
+  o.rul_upper_h = r.rul_upper_h;
+  o.rul_beyond_horizon = r.rul_beyond_horizon;
+  o.rul_reference_usage_h = r.rul_reference_usage_h;
+}
+
+ehsa::core::SensorFrame to_cpp(const ehsa_sensor_frame& f) noexcept {
+  ehsa::core::SensorFrame o;
+  o.time_us = f.time_us;
+  o.pos_cmd_m = f.pos_cmd_m;
+  o.pos_m = f.pos_m;
+  o.spool_m = f.spool_m;
+  o.current_a = f.current_a;
+  o.dp_pa = f.dp_pa;
+  o.p1_pa = f.p1_pa;
+  o.p2_pa = f.p2_pa;
+  o.oil_temp_k = f.oil_temp_k;
+  o.supply_pa = f.supply_pa;
+  o.usage_h = f.usage_h;
+  o.valid = f.valid;
+  o.phase = f.phase <= EHSA_PHASE_FLIGHT ? static_cast<ehsa::core::Phase>(f.phase)
+                                         : ehsa::core::Phase::kIdle;
+  o.bit_id = f.bit_id;
+  return o;
+}
+
+}  // namespace
+
+extern "C" {
+
+size_t ehsa_engine_storage_size(void) { return sizeof(ehsa_engine); }
+size_t ehsa_engine_storage_align(void) { return alignof(ehsa_engine); }
+
+int ehsa_engine_default_config(ehsa_engine_config* config) {
+  if (config == nullptr) return EHSA_INVALID_ARGUMENT;
+  const ehsa::engine::EngineConfig d = ehsa::engine::default_engine_config();
+  ehsa_engine_config c{};
+  c.sample_hz = d.sample_hz;
+  c.conditioning_cutoff_hz = d.conditioning_cutoff_hz;
+  c.speed_bandwidth_hz = d.speed_bandwidth_hz;
+  c.baseline_count = static_cast<std::uint32_t>(d.detector.baseline_count);
+  c.threshold_quantile = d.detector.threshold_quantile;
+  c.window = static_cast<std::uint32_t>(d.detector.window);
+  c.confidence_level = d.detector.confidence_level;
+  c.direction = static_cast<int>(d.detector.direction);
+  c.failure_in_feature_units = d.failure.units == ehsa::engine::ThresholdUnits::kFeature;
+  c.failure_mean = d.failure.mean;
+  c.failure_sd = d.failure.sd;
+  c.failure_lower = d.failure.lower;
+  c.failure_upper = d.failure.upper;
+  c.growth_rate_prior_mean = d.growth_rate_prior_mean;
+  c.growth_rate_prior_sd = d.growth_rate_prior_sd;
+  c.indicator_noise_sd_per_sqrt_h = d.indicator_noise_sd_per_sqrt_h;
+  c.growth_noise_sd_per_sqrt_h = d.growth_noise_sd_per_sqrt_h;
+  c.particle_count = static_cast<std::uint32_t>(d.filter.particle_count);
+  c.seed = d.filter.seed;
+  c.prediction_dt_h = d.prediction_dt_h;
+  c.horizon_steps = d.horizon_steps;
+  c.prediction_budget = d.prediction_budget;
+  *config = c;
+  return EHSA_OK;
+}
+
+int ehsa_engine_create(void* storage, size_t storage_size, const ehsa_engine_config* config,
+                       ehsa_engine** out) {
+  if (storage == nullptr || config == nullptr || out == nullptr) return EHSA_INVALID_ARGUMENT;
+  if (storage_size < sizeof(ehsa_engine)) return EHSA_CAPACITY_EXCEEDED;
+  if (reinterpret_cast<std::uintptr_t>(storage) % alignof(ehsa_engine) != 0)
+    return EHSA_INVALID_ARGUMENT;
+  ehsa::engine::EngineConfig cpp;
+  if (!to_cpp(*config, cpp)) return EHSA_INVALID_ARGUMENT;
+  auto* e = ::new (storage) ehsa_engine{};  // placement: constructs in the caller's storage
+  const Status s = e->engine.init(cpp);
+  if (s != Status::kOk) {
+    e->~ehsa_engine();
+    return code(s);
+  }
+  *out = e;
+  return EHSA_OK;
+}
+
+int ehsa_engine_step(ehsa_engine* engine, const ehsa_sensor_frame* frame,
+                     ehsa_health_report* report) {
+  if (engine == nullptr || frame == nullptr || report == nullptr) return EHSA_INVALID_ARGUMENT;
+  ehsa::engine::HealthReport r;
+  const Status s = engine->engine.step(to_cpp(*frame), r);
+  to_c(r, *report);
+  return code(s);
+}
+
+int ehsa_engine_step_feature(ehsa_engine* engine, double usage_h, double feature,
+                             ehsa_health_report* report) {
+  if (engine == nullptr || report == nullptr) return EHSA_INVALID_ARGUMENT;
+  ehsa::engine::HealthReport r;
+  const Status s = engine->engine.step_feature(usage_h, feature, r);
+  to_c(r, *report);
+  return code(s);
+}
+
+int ehsa_engine_continue_prediction(ehsa_engine* engine, ehsa_health_report* report) {
+  if (engine == nullptr || report == nullptr) return EHSA_INVALID_ARGUMENT;
+  ehsa::engine::HealthReport r;
+  const Status s = engine->engine.continue_prediction(r);
+  to_c(r, *report);
+  return code(s);
+}
+
+void ehsa_engine_destroy(ehsa_engine* engine) {
+  if (engine != nullptr) engine->~ehsa_engine();
+}
+
+const char* ehsa_status_string(int status) {
+  if (status < 0 || status > EHSA_EMPTY) return "unknown status";
+  return ehsa::core::to_string(static_cast<Status>(status));
+}
+
+}  // extern "C"

@@ -1,0 +1,65 @@
+/* The engine through its C interface, from a C translation unit: static storage, a synthetic
+ * falling feature, then checks that the alarm latches and a RUL comes out. Prints
+ * "c api: ok" on success (ctest matches it). */
+#include <math.h>
+#include <stdio.h>
+
+#include "ehsa/engine/ehsa_engine.h"
+
+#define CHECK(cond, msg)                                  \
+  do {                                                    \
+    if (!(cond)) {                                        \
+      fprintf(stderr, "c api: FAILED: %s\n", msg);        \
+      return 1;                                           \
+    }                                                     \
+  } while (0)
+
+static _Alignas(64) unsigned char storage[1 << 20];
+
+/* Deterministic noise in [-1, 1] (a 64-bit LCG): no libc rand(). */
+static double noise(unsigned long long* s) {
+  *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
+  return (double)(*s >> 11) / 4503599627370496.0 - 1.0;
+}
+
+int main(void) {
+  ehsa_engine_config cfg;
+  ehsa_engine* engine = NULL;
+  ehsa_health_report r;
+  unsigned long long s = 1;
+  int k, rc;
+  CHECK(ehsa_engine_storage_size() <= sizeof storage, "storage too small");
+  CHECK(ehsa_engine_storage_align() <= 64, "alignment");
+  CHECK(ehsa_engine_default_config(&cfg) == EHSA_OK, "default config");
+  rc = ehsa_engine_create(storage, sizeof storage, &cfg, &engine);
+  CHECK(rc == EHSA_INVALID_ARGUMENT && engine == NULL, "init must refuse an unset threshold");
+  CHECK(ehsa_status_string(rc)[0] != '\0', "status string");
+
+  cfg.failure_mean = cfg.failure_lower = cfg.failure_upper = 1.0e11; /* 50 % of 2e11 */
+  cfg.growth_rate_prior_sd = 0.02;
+  cfg.indicator_noise_sd_per_sqrt_h = 5e-4;
+  cfg.growth_noise_sd_per_sqrt_h = 1e-4;
+  cfg.particle_count = 500;
+  cfg.horizon_steps = 400;
+  cfg.prediction_dt_h = 5.0;
+  CHECK(ehsa_engine_create(storage, sizeof storage, &cfg, &engine) == EHSA_OK, "create");
+  CHECK(ehsa_engine_step_feature(engine, 1.0, NAN, &r) == EHSA_NOT_FINITE, "NaN refused");
+
+  for (k = 1; k <= 320; ++k) {
+    const double t = 2.0 * k;
+    const double d = t <= 240.0 ? 0.0 : 0.005 * exp(0.01 * (t - 240.0));
+    const double f = 2.0e11 * (1.0 - d) * (1.0 + 0.01 * 1.7 * noise(&s));
+    rc = ehsa_engine_step_feature(engine, t, f, &r);
+    CHECK(rc == EHSA_OK, "step_feature");
+    while (r.status & (1u << 7)) CHECK(ehsa_engine_continue_prediction(engine, &r) == EHSA_OK,
+                                       "continue");
+  }
+  CHECK(r.alarm == 1, "alarm latched");
+  CHECK(r.alarm_usage_h > 240.0, "no alarm before the fault starts");
+  CHECK(r.rul_valid == 1, "rul valid");
+  CHECK(r.rul_lower_h <= r.rul_median_h, "interval ordered");
+  printf("c api: ok (alarm at %.0f h, RUL median %.0f h at %.0f h)\n", r.alarm_usage_h,
+         r.rul_median_h, r.usage_h);
+  ehsa_engine_destroy(engine);
+  return 0;
+}
