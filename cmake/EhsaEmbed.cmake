@@ -49,9 +49,12 @@ function(ehsa_embed_files target)
     message(FATAL_ERROR "ehsa_embed_files: NAMESPACE, OUTPUT, HEADER and FILES are required")
   endif()
   set(_abs_files "")
+  set(_names "")
   foreach(_f IN LISTS ARG_FILES)
     get_filename_component(_a "${_f}" ABSOLUTE)
+    get_filename_component(_n "${_f}" NAME)
     list(APPEND _abs_files "${_a}")
+    string(APPEND _names " ${_n}")
   endforeach()
   # A list passed through -D needs its semicolons kept: pass it with a different separator.
   string(REPLACE ";" "|" _files_arg "${_abs_files}")
@@ -64,7 +67,7 @@ function(ehsa_embed_files target)
             "-DEHSA_EMBED_HEADER=${ARG_HEADER}"
             -P "${_ehsa_embed_script}"
     DEPENDS ${_abs_files} "${_ehsa_embed_script}"
-    COMMENT "Embedding ${ARG_FILES}"
+    COMMENT "Embedding ${_names}"
     VERBATIM)
   target_sources(${target} PRIVATE "${ARG_OUTPUT}")
 endfunction()

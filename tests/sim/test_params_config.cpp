@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "ehsa/core/rng.hpp"
 #include "ehsa/plant/params.hpp"
 #include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/embedded.hpp"
@@ -161,6 +162,47 @@ TEST_F(ParamsConfigTest, BadOverrideNamesTheKeyAndLeavesParamsUnchanged) {
     EXPECT_EQ(e.key_path(), "servovalve.magnetic_spring_n_m_rad");
   }
   EXPECT_EQ(p.servovalve.magnetic_spring_n_m_rad, plant::EhsaParams{}.servovalve.magnetic_spring_n_m_rad);
+}
+
+// "Never a crash": whatever the bytes, the loader either succeeds or throws ConfigError (no
+// other exception type, no signal). Mutations of the real file exercise the structure-aware
+// paths (YAML punctuation, anchors, tags, flow style); random bytes the text check.
+TEST_F(ParamsConfigTest, MutatedOrRandomInputGivesOnlyConfigErrors) {
+  core::Rng rng(20261213);
+  const std::string specials = ":-[]{}&*!|>'\"%@`#,?\n\t ~.0e+";
+  int config_errors = 0;
+  for (int i = 0; i < 400; ++i) {
+    std::string text = reference_;
+    if (i % 4 == 3) {
+      text.assign(static_cast<std::size_t>(rng.below(300)), '\0');
+      for (char& c : text) c = static_cast<char>(rng.below(256));
+    } else {
+      for (int m = 0; m < 1 + static_cast<int>(rng.below(4)); ++m) {
+        const auto pos = static_cast<std::size_t>(rng.below(text.size()));
+        switch (rng.below(3)) {
+          case 0:
+            text.erase(pos, static_cast<std::size_t>(rng.below(40)));
+            break;
+          case 1:
+            text.insert(pos, 1, specials[static_cast<std::size_t>(rng.below(specials.size()))]);
+            break;
+          default:
+            text[pos] = specials[static_cast<std::size_t>(rng.below(specials.size()))];
+            break;
+        }
+      }
+    }
+    try {
+      (void)load_params_text(text, "fuzz.yaml");
+    } catch (const ConfigError& e) {
+      ++config_errors;
+      EXPECT_EQ(e.file(), "fuzz.yaml");
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "non-ConfigError exception: " << e.what() << "\ninput:\n" << text;
+    }
+  }
+  // Most mutations must be caught (a comment-only change is the usual survivor).
+  EXPECT_GT(config_errors, 200);
 }
 
 }  // namespace
