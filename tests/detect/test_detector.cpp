@@ -282,6 +282,35 @@ TEST_F(DetectorTest, ConfidenceIsTheBinomialTailOfTheExceedancesInTheWindow) {
   }
 }
 
+TEST_F(DetectorTest, WindowLongerThanBaselineReportsPartialConfidenceButAlarmsOnlyWhenFull) {
+  // N = 20 < M = 60: the window starts with the 20 baseline values and fills during monitoring.
+  // The confidence is the binomial tail over the values present; the alarm condition waits
+  // for a full window, so even all-exceeding values cannot latch before update 40.
+  Detector d;
+  DetectorConfig c;
+  c.baseline_count = 20;
+  c.window = 60;
+  c.threshold_quantile = 0.9;  // (20 + 1) 0.9 = 18.9 lies inside the 20 order statistics
+  ASSERT_EQ(d.configure(c), Status::kOk);
+  Rng rng(55);
+  const std::vector<double> base = feed_baseline(d, rng);
+  double lo = 0.0;
+  double hi = 0.0;
+  ASSERT_EQ(d.threshold(lo, hi), Status::kOk);
+  long k = 0;
+  for (double x : base) k += x > hi ? 1 : 0;
+  ASSERT_EQ(k, 2);  // type 6: the values above x_(18.9) are x_(19), x_(20)
+  for (std::size_t i = 1; i <= 40; ++i) {
+    const DetectionResult r = d.update(hi + 5.0);
+    ++k;
+    ASSERT_EQ(r.window_fill, 20 + i);
+    ASSERT_EQ(r.exceedances, static_cast<std::size_t>(k));
+    ASSERT_NEAR(r.confidence, reference_cdf(k - 1, static_cast<long>(20 + i), 0.1), 1e-12);
+    ASSERT_EQ(r.alarm_condition, i == 40) << "i " << i;
+    ASSERT_EQ(r.latched_now, i == 40) << "i " << i;
+  }
+}
+
 TEST_F(DetectorTest, FalseAlarmRateOnHealthyDataStaysWithinTheConfidenceLevel) {
   // 200 healthy histories, each with its own baseline, 3000 monitoring updates of the same
   // N(0, 1). Per history the threshold t_h is random, so the per-sample exceedance probability
