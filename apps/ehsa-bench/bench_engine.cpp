@@ -1,0 +1,67 @@
+// PhmEngine benchmarks. BM_EngineStep: one 1 kHz sensor frame during a BIT run (conditioning +
+// feature accumulation; the per-sample cost). BM_EngineFeatureStep: one feature arriving after
+// detection: detector update, particle-filter update (N = 1000) and the first prediction slice
+// of the default budget; the worst single call of the engine in normal operation.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+
+#include "ehsa/engine/phm_engine.hpp"
+#include "ehsa/eval/synthetic_history.hpp"
+
+namespace {
+
+void BM_EngineStep(benchmark::State& state) {
+  auto engine = std::make_unique<ehsa::engine::PhmEngine>();
+  if (engine->init(ehsa::eval::synthetic_engine_config(1)) != ehsa::core::Status::kOk) {
+    state.SkipWithError("engine init failed");
+    return;
+  }
+  ehsa::core::SensorFrame f;
+  f.phase = ehsa::core::Phase::kBit;
+  f.bit_id = 1;
+  ehsa::engine::HealthReport r;
+  std::uint64_t i = 0;
+  for (auto _ : state) {
+    ++i;
+    f.time_us = i * 1000;
+    f.spool_m = 40e-6 * std::sin(1e-3 * static_cast<double>(i & 4095));
+    f.dp_pa = 2e11 * f.spool_m;
+    benchmark::DoNotOptimize(engine->step(f, r));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_EngineStep);
+
+void BM_EngineFeatureStep(benchmark::State& state) {
+  ehsa::eval::SyntheticHistoryConfig hc;
+  const auto history = ehsa::eval::make_synthetic_history(hc);
+  auto engine = std::make_unique<ehsa::engine::PhmEngine>();
+  const auto config = ehsa::eval::synthetic_engine_config(1);
+  ehsa::engine::HealthReport r;
+  // Bring the engine to prognosis (alarm latched), then time further features.
+  auto reach_prognosis = [&]() -> std::size_t {
+    (void)engine->init(config);
+    std::size_t k = 0;
+    for (; k < history.size() && !r.prognosis_active; ++k) {
+      (void)engine->step_feature(history[k].usage_h, history[k].feature, r);
+    }
+    return k;
+  };
+  std::size_t k = reach_prognosis();
+  for (auto _ : state) {
+    if (k >= history.size()) {
+      state.PauseTiming();
+      k = reach_prognosis();
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(engine->step_feature(history[k].usage_h, history[k].feature, r));
+    ++k;
+  }
+  state.counters["particles"] = static_cast<double>(config.filter.particle_count);
+  state.counters["budget"] = static_cast<double>(config.prediction_budget);
+}
+BENCHMARK(BM_EngineFeatureStep)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
