@@ -16,7 +16,14 @@ endif()
 add_library(ehsa_plant STATIC
   errors.cpp
   params.cpp
-  degradation.cpp)
+  degradation.cpp
+  fluid.cpp
+  servovalve.cpp
+  loads.cpp
+  sensors.cpp
+  integrator.cpp
+  ehsa_model.cpp
+  ehsa_plant.cpp)
 add_library(ehsa::plant ALIAS ehsa_plant)
 set_target_properties(ehsa_plant PROPERTIES OUTPUT_NAME ehsa_plant POSITION_INDEPENDENT_CODE ON)
 target_compile_features(ehsa_plant PUBLIC cxx_std_17)

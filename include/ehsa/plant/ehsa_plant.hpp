@@ -68,8 +68,6 @@ struct IntegratorStats {
   long samples = 0;              ///< plant steps (sample periods) taken
 };
 
-class EhsaModel;  // the assembled ODE (src/plant)
-
 class EhsaPlant {
  public:
   EhsaPlant(const EhsaParams& p, std::uint64_t seed);  // validates, throws ParameterError
@@ -92,7 +90,8 @@ class EhsaPlant {
   IntegratorStats stats() const;
 
  private:
-  std::unique_ptr<EhsaModel> impl_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace ehsa::plant
