@@ -3,4 +3,5 @@ target_sources(ehsa_core PRIVATE
   resampling.cpp
   hazard_zone.cpp
   growth_model.cpp
-  rul_summary.cpp)
+  rul_summary.cpp
+  ziggurat.cpp)

@@ -28,10 +28,50 @@ class CumulativeWalk {
   double c_;
 };
 
+// Four partial sums: breaks the serial add chain (4 cycles per element) into four.
 double sum(const double* w, std::size_t n) noexcept {
-  double s = 0.0;
-  for (std::size_t i = 0; i < n; ++i) s += w[i];
-  return s;
+  double s[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    s[0] += w[i];
+    s[1] += w[i + 1];
+    s[2] += w[i + 2];
+    s[3] += w[i + 3];
+  }
+  for (; i < n; ++i) s[0] += w[i];
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
+
+// Systematic resampling without a data-dependent inner loop: particle i owns the points
+// k with C_{i-1} <= (k + u0) step < C_i, i.e. k in [m(C_{i-1}), m(C_i)) with
+// m(c) = clamp(ceil(c / step - u0), 0, n). Each particle with at least one point writes its
+// index at its first point; a running maximum fills the rest (indices are non-decreasing in
+// k). A zero-weight particle has m(C_i) = m(C_{i-1}) exactly and writes nothing; points left
+// over by rounding at the end take the last particle that owns a point.
+void systematic(const double* w, std::size_t n, double total, double u0,
+                std::size_t* out) noexcept {
+  const double inv_step = static_cast<double>(n) / total;
+  for (std::size_t k = 0; k < n; ++k) out[k] = 0;
+  double c = 0.0;
+  std::size_t prev = 0;  // m(C_{-1}) = m(0) = 0 since u0 >= 0
+  for (std::size_t i = 0; i < n; ++i) {
+    c += w[i];
+    const double t = c * inv_step - u0;
+    const double tc = t > 0.0 ? t : 0.0;
+    std::size_t m = static_cast<std::size_t>(tc);
+    m += static_cast<double>(m) < tc ? 1 : 0;
+    m = m < n ? m : n;
+    const std::size_t slot = prev < n ? prev : n - 1;
+    // Written as a mask so the compiler cannot turn it into a (badly predicted) branch.
+    const std::size_t keep_new = static_cast<std::size_t>(0) - static_cast<std::size_t>(m > prev);
+    out[slot] = (i & keep_new) | (out[slot] & ~keep_new);
+    prev = m;
+  }
+  std::size_t run = out[0];
+  for (std::size_t k = 1; k < n; ++k) {
+    run = out[k] > run ? out[k] : run;
+    out[k] = run;
+  }
 }
 
 // m sorted uniforms on [0, total) from exponential spacings: u_(k) = (E_1 + ... + E_k) / S with
@@ -62,10 +102,8 @@ core::Status resample(ResamplingScheme scheme, const double* weights, std::size_
   const double step = total / static_cast<double>(n);
   switch (scheme) {
     case ResamplingScheme::kSystematic: {
-      const double u0 = rng.uniform();  // [0, 1): u can be 0, so particle 0 is reachable
-      CumulativeWalk walk(weights, n);
-      for (std::size_t k = 0; k < n; ++k)
-        out[k] = walk.select((static_cast<double>(k) + u0) * step);
+      // u0 in [0, 1): the first point can be 0, so particle 0 is reachable.
+      systematic(weights, n, total, rng.uniform(), out);
       return core::Status::kOk;
     }
     case ResamplingScheme::kStratified: {

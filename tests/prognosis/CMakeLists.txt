@@ -8,3 +8,4 @@ ehsa_add_gtest(test_prognosis_particle_filter SOURCES test_particle_filter.cpp
   LIBS ehsa::core ehsa::eval LABELS prognosis)
 ehsa_add_gtest(test_prognosis_particle_filter_alloc SOURCES test_particle_filter_alloc.cpp
   LIBS ehsa::core ehsa_test_alloc_counter LABELS prognosis)
+ehsa_add_gtest(test_prognosis_ziggurat SOURCES test_ziggurat.cpp LIBS ehsa::core LABELS prognosis)

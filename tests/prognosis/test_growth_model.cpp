@@ -24,8 +24,19 @@ TEST(GrowthModelTest, ExponentialStepIsExact) {
   ASSERT_EQ(m.configure(noiseless(GrowthForm::kExponential)), Status::kOk);
   Rng rng(1);
   const State s = m.transition(State{0.2, 0.05}, 0.5, rng);
+  // exp_small is within a few ulp of std::exp: 4 ulp (DOUBLE_EQ).
   EXPECT_DOUBLE_EQ(s[0], 0.2 * std::exp(0.025));
   EXPECT_EQ(s[1], 0.05);
+}
+
+TEST(GrowthModelTest, SmallArgumentExpAgreesWithLibmToFewUlp) {
+  // Over the polynomial's range and beyond (fallback): within 4 ulp of std::exp (glibc's is
+  // correctly rounded), i.e. 4 * 2^-52 relative.
+  for (int i = -2000; i <= 2000; ++i) {
+    const double z = i * 1e-4;  // [-0.2, 0.2]
+    const double ref = std::exp(z);
+    EXPECT_LE(std::fabs(exp_small(z) - ref), 4.0 * 0x1.0p-52 * ref) << z;
+  }
 }
 
 TEST(GrowthModelTest, PowerLawStepMatchesClosedFormSolution) {

@@ -156,12 +156,8 @@ class ParticleFilter {
     State* dst = particles_[nxt].data();
     const double neg_inf = -std::numeric_limits<double>::infinity();
     double m = neg_inf;
-    double mean_y = 0.0, mean_y2 = 0.0;  // prior predictive moments for the innovation
     for (std::size_t i = 0; i < n_; ++i) {
       dst[i] = model_.transition(src[i], dt, rng_);
-      const double yi = model_.predicted_measurement(dst[i]);
-      mean_y += w_[i] * yi;
-      mean_y2 += w_[i] * yi * yi;
       double lw = log_w_[i] + model_.log_likelihood(dst[i], measurement);
       if (!(lw > neg_inf)) lw = neg_inf;  // NaN likelihoods count as impossible
       tmp_[i] = lw;
@@ -170,6 +166,15 @@ class ParticleFilter {
     if (m == neg_inf) {
       ++degenerate_count_;
       return core::Status::kDegenerate;  // particles_[cur_] and the weights are untouched
+    }
+    // Prior predictive moments (propagated particles, previous weights) for the innovation.
+    double mean_y = 0.0, mean_y2 = 0.0;
+    if (config_.adaptation.enabled) {
+      for (std::size_t i = 0; i < n_; ++i) {
+        const double yi = model_.predicted_measurement(dst[i]);
+        mean_y += w_[i] * yi;
+        mean_y2 += w_[i] * yi * yi;
+      }
     }
     cur_ = nxt;
     normalise_from_tmp(m);

@@ -1,0 +1,87 @@
+// Particle-filter benchmarks on the synthetic exponential degradation (truth a = 0.05,
+// x0 = 0.01, dt = 0.5, sigma = 0.005, threshold x >= 1; tests/prognosis/synthetic.hpp has the
+// same numbers). Names are fixed: BM_ParticleFilterUpdate/<N>, BM_RulPrediction/<N>.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdlib>
+
+#include "ehsa/core/rng.hpp"
+#include "ehsa/prognosis/growth_model.hpp"
+#include "ehsa/prognosis/particle_filter.hpp"
+
+namespace {
+
+using ehsa::core::Status;
+using namespace ehsa::prognosis;
+
+using BenchFilter = ParticleFilter<GrowthModel, 10000, 512>;
+BenchFilter g_filter;  // static storage: the object holds every buffer inline
+
+constexpr double kX0 = 0.01, kRate = 0.05, kDt = 0.5, kSigma = 0.005;
+
+double truth(std::size_t k) { return kX0 * std::exp(kRate * kDt * static_cast<double>(k)); }
+
+GrowthModel synthetic_model() {
+  GrowthModelConfig c;
+  c.form = GrowthForm::kExponential;
+  c.x0_mean = kX0;
+  c.x0_sd = 0.01;
+  c.a0_mean = 0.02;
+  c.a0_sd = 0.02;
+  c.x_noise_sd_per_sqrt_time = 0.002;
+  c.a_noise_sd_per_sqrt_time = 0.0005;
+  c.measurement_sd = kSigma;
+  GrowthModel m;
+  if (m.configure(c) != Status::kOk) std::abort();
+  return m;
+}
+
+// Filter initialised with N particles and run to mid-life (t = 46, step 92 of 185).
+void run_to_mid_life(std::size_t n, ehsa::core::Rng& noise) {
+  FilterConfig fc;
+  fc.particle_count = n;
+  fc.seed = 42;
+  if (g_filter.init(synthetic_model(), fc) != Status::kOk) std::abort();
+  for (std::size_t k = 1; k <= 92; ++k)
+    if (g_filter.update(truth(k) + noise.normal(0.0, kSigma), kDt) != Status::kOk) std::abort();
+}
+
+void BM_ParticleFilterUpdate(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  ehsa::core::Rng noise(7);
+  run_to_mid_life(n, noise);
+  // Alternate measurements around mid-life so the filter keeps doing real work.
+  std::size_t k = 92;
+  for (auto _ : state) {
+    const Status s = g_filter.update(truth(k) + noise.normal(0.0, kSigma), kDt);
+    benchmark::DoNotOptimize(s);
+    k = k < 100 ? k + 1 : 92;
+  }
+  state.counters["particles"] = static_cast<double>(n);
+  state.counters["sizeof_filter_1000_B"] =
+      static_cast<double>(sizeof(ParticleFilter<GrowthModel, 1000, 512>));
+}
+BENCHMARK(BM_ParticleFilterUpdate)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+void BM_RulPrediction(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  ehsa::core::Rng noise(7);
+  run_to_mid_life(n, noise);
+  PredictionConfig pc;
+  if (pc.hazard.set_uniform(1.0, 1.0) != Status::kOk) std::abort();
+  pc.dt = kDt;
+  pc.horizon_steps = 512;
+  pc.summary.histogram_bin_width_s = 5.0;
+  pc.summary.histogram_bins = 64;
+  for (auto _ : state) {
+    const Status s = g_filter.predict(pc);
+    benchmark::DoNotOptimize(s);
+  }
+  state.counters["median_rul"] = g_filter.rul().median_s;
+  state.counters["beyond"] = g_filter.rul().mass_beyond_horizon;
+}
+BENCHMARK(BM_RulPrediction)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
