@@ -98,6 +98,13 @@ struct Walker {
         if (!value.IsScalar()) {
           fail(at, path, std::string("expected a single value, got ") + node_kind_name(value));
         }
+        // A dotted key ("a.b: 1") reaches the same path as the nested form: one of each is
+        // still a duplicate.
+        const auto before = assigned.find(path);
+        if (before != assigned.end()) {
+          fail(key_at, path,
+               "duplicate key (first given at line " + std::to_string(before->second.line) + ")");
+        }
         assign_field(*f, value.Scalar(), value.Tag() == "!", at, display_prefix + path);
         assigned[path] = at;
       } else if (table.is_section(path)) {

@@ -219,6 +219,18 @@ TEST_F(FieldTableTest, DuplicateKeyIsAnErrorAtTheSecondOccurrence) {
   EXPECT_NE(std::string(e.what()).find("duplicate key (first given at line 2)"), std::string::npos);
 }
 
+TEST_F(FieldTableTest, DottedKeysReachTheSamePathsAndCountAsDuplicates) {
+  std::string text = doc();
+  const std::string nested = "leakage:\n  k1_m3_s_pa: 2.0e-13\n";
+  text.replace(text.find(nested), nested.size(), "leakage.k1_m3_s_pa: 3.0e-13\n");
+  load_yaml_text(text, "t.yaml", table_);
+  EXPECT_EQ(d_.k1_m3_s_pa, 3.0e-13);
+  const ConfigError e = load_error(doc() + "leakage.k1_m3_s_pa: 3.0e-13\n");  // line 11
+  EXPECT_EQ(e.line(), 11);
+  EXPECT_NE(std::string(e.what()).find("duplicate key (first given at line 4)"), std::string::npos)
+      << e.what();
+}
+
 TEST_F(FieldTableTest, MissingValueIsAnError) {
   const ConfigError e = load_error(doc(""));
   EXPECT_EQ(e.line(), 2);
