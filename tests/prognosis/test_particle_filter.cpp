@@ -436,8 +436,13 @@ TEST_F(ParticleFilterTest, RulConvergesAndPassesAlphaLambdaOnSyntheticExponentia
   EXPECT_NEAR(pf_->mean(GrowthModel::kA), syn.rate, 0.1 * syn.rate);
 }
 
-// Mean |a_hat - a_true| over the 20 time units after a mid-life rate change 0.02 -> 0.06.
-double rate_tracking_error(bool adapt, std::uint64_t seed) {
+struct TrackingError {
+  double first = 0.0;   // mean |a_hat - a| over t in (40, 60]: the 20 time units after the change
+  double second = 0.0;  // over t in (60, 80]
+};
+
+// Rate change at mid-life: a = 0.02 for t <= 40, then 0.06.
+TrackingError rate_tracking_error(bool adapt, std::uint64_t seed) {
   auto pf = std::make_unique<GrowthFilter>();
   GrowthModelConfig mc;
   mc.form = GrowthForm::kExponential;
@@ -455,32 +460,45 @@ double rate_tracking_error(bool adapt, std::uint64_t seed) {
   EXPECT_EQ(pf->init(make_model(mc), fc), Status::kOk);
   core::Rng noise(seed + 1000);
   const double dt = 0.5;
-  double x = 0.1, err = 0.0;
-  int counted = 0;
+  double x = 0.1;
+  TrackingError e;
+  int n1 = 0, n2 = 0;
   for (int k = 1; k <= 160; ++k) {
     const double t = k * dt;
     const double a = t <= 40.0 ? 0.02 : 0.06;
     x *= std::exp(a * dt);
     EXPECT_EQ(pf->update(x + noise.normal(0.0, 0.01), dt), Status::kOk);
+    const double err = std::fabs(pf->mean(GrowthModel::kA) - a);
     if (t > 40.0 && t <= 60.0) {
-      err += std::fabs(pf->mean(GrowthModel::kA) - a);
-      ++counted;
+      e.first += err;
+      ++n1;
+    } else if (t > 60.0) {
+      e.second += err;
+      ++n2;
     }
   }
-  return err / counted;
+  e.first /= n1;
+  e.second /= n2;
+  return e;
 }
 
 TEST(ParticleFilterAdaptationTest, AdaptedFilterTracksRateChangeFasterThanFixed) {
-  // Five seeds; the claim must hold for each and on average by a clear margin.
-  double fixed_sum = 0.0, adapted_sum = 0.0;
+  // Five seeds; the claim must hold for each and on average by a clear margin. Seen when
+  // written: the fixed filter's error is about 0.034 then 0.030 (it has not caught up 40
+  // time units later); the adapted one about 0.023 then 0.003.
+  double fixed1 = 0.0, adapted1 = 0.0, fixed2 = 0.0, adapted2 = 0.0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const double fixed = rate_tracking_error(false, seed);
-    const double adapted = rate_tracking_error(true, seed);
-    EXPECT_LT(adapted, fixed) << seed;
-    fixed_sum += fixed;
-    adapted_sum += adapted;
+    const TrackingError fixed = rate_tracking_error(false, seed);
+    const TrackingError adapted = rate_tracking_error(true, seed);
+    EXPECT_LT(adapted.first, fixed.first) << seed;
+    EXPECT_LT(adapted.second, fixed.second) << seed;
+    fixed1 += fixed.first;
+    adapted1 += adapted.first;
+    fixed2 += fixed.second;
+    adapted2 += adapted.second;
   }
-  EXPECT_LT(adapted_sum, 0.7 * fixed_sum);
+  EXPECT_LT(adapted1, 0.8 * fixed1);
+  EXPECT_LT(adapted2, 0.3 * fixed2);
 }
 
 TEST(ParticleFilterAdaptationTest, NoiseScaleStaysWithinBounds) {
