@@ -32,6 +32,18 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
+// `text` with the value of the (first) line starting with `key_prefix` ("  name:") set to
+// `value`, whatever it was; the comment is kept.
+std::string with_value(std::string text, const std::string& key_prefix, const std::string& value) {
+  const auto pos = text.find("\n" + key_prefix);
+  EXPECT_NE(pos, std::string::npos) << key_prefix;
+  if (pos == std::string::npos) return text;
+  const auto begin = pos + 1 + key_prefix.size();
+  const auto end = text.find_first_of("#\n", begin);
+  text.replace(begin, end - begin, " " + value + "   ");
+  return text;
+}
+
 class ParamsConfigTest : public ::testing::Test {
  protected:
   ConfigError load_error(const std::string& text) {
@@ -85,8 +97,7 @@ TEST_F(ParamsConfigTest, TableCoversEveryFieldOnceWithAUnitlessDash) {
 }
 
 TEST_F(ParamsConfigTest, OutOfRangeValueNamesFileLineKeyValueAndLimit) {
-  const std::string text =
-      replaced(reference_, "  rated_current_a: 0.01 ", "  rated_current_a: -3   ");
+  const std::string text = with_value(reference_, "  rated_current_a:", "-3");
   const ConfigError e = load_error(text);
   const int line = line_of(text, "rated_current_a: -3");
   EXPECT_EQ(std::string(e.what()), "ref.yaml:" + std::to_string(line) +
@@ -104,9 +115,9 @@ TEST_F(ParamsConfigTest, MisspelledKeyGetsADidYouMeanAndItsLine) {
 }
 
 TEST_F(ParamsConfigTest, MissingKeyIsNamedWithItsSectionsLine) {
-  const std::string from = "  viscous_n_s_m: 3000";
-  const auto start = reference_.find(from);
-  ASSERT_NE(start, std::string::npos);
+  const auto found = reference_.find("\n  viscous_n_s_m:");
+  ASSERT_NE(found, std::string::npos);
+  const auto start = found + 1;
   std::string text = reference_;
   text.erase(start, text.find('\n', start) - start + 1);
   const ConfigError e = load_error(text);
@@ -119,9 +130,9 @@ TEST_F(ParamsConfigTest, MissingKeyIsNamedWithItsSectionsLine) {
 }
 
 TEST_F(ParamsConfigTest, CrossFieldRuleOfThePlantIsReportedAtTheKeysLine) {
-  // K_m = 50 beats K_a + K_w (r + b)^2 = 3.6 N m/rad: in range, but a latching torque motor.
-  const std::string text =
-      replaced(reference_, "magnetic_spring_n_m_rad: 1.6 ", "magnetic_spring_n_m_rad: 50  ");
+  // K_m = 50 N m/rad is inside its range but far above K_a + K_w (r + b)^2 of the reference
+  // valve (a few N m/rad): a latching torque motor, which validate() rejects.
+  const std::string text = with_value(reference_, "  magnetic_spring_n_m_rad:", "50");
   const ConfigError e = load_error(text);
   EXPECT_EQ(e.key_path(), "servovalve.magnetic_spring_n_m_rad");
   EXPECT_EQ(e.line(), line_of(text, "magnetic_spring_n_m_rad: 50"));
