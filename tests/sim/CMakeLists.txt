@@ -11,6 +11,7 @@ target_compile_definitions(test_sim_params_config PRIVATE EHSA_SOURCE_DIR="${PRO
 if(NOT TARGET ehsa-sim)
   return()
 endif()
+ehsa_add_gtest(test_sim_run SOURCES test_run.cpp LIBS ehsa::sim LABELS sim)
 ehsa_add_gtest(test_sim_golden_run SOURCES test_golden_run.cpp LIBS ehsa::sim LABELS sim golden)
 target_compile_definitions(test_sim_golden_run PRIVATE EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,0 +1,127 @@
+// run_scenario(): the scenario's command, load and environment reach the plant, the run marks
+// BIT phases, and the plant answers as the physics says (closed forms noted per test).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "ehsa/sim/config_error.hpp"
+#include "ehsa/sim/params_config.hpp"
+#include "ehsa/sim/run.hpp"
+#include "ehsa/sim/scenario_config.hpp"
+
+namespace ehsa::sim {
+namespace {
+
+struct Row {
+  double time_s, pos_cmd_m, oil_temp_k, supply_pa, dp_true_pa, pos_true_m, leak_m3_s, force_n;
+  core::Phase phase;
+  int bit_id, segment;
+};
+
+std::vector<Row> run(const ScenarioSpec& s, double duration_s, RunOptions options = {}) {
+  options.duration_s = duration_s;
+  std::vector<Row> rows;
+  (void)run_scenario(load_builtin_params(), s, options, [&rows](const SampleRecord& r) {
+    rows.push_back(Row{static_cast<double>(r.frame.time_us) * 1e-6, r.frame.pos_cmd_m,
+                       r.frame.oil_temp_k, r.frame.supply_pa, r.truth.p1_pa - r.truth.p2_pa,
+                       r.truth.pos_rel_m, r.truth.leak_m3_s, r.command.ext_force_n, r.frame.phase,
+                       r.frame.bit_id, r.command.segment});
+  });
+  return rows;
+}
+
+template <class F>
+double mean_of(const std::vector<Row>& rows, std::size_t from, F f) {
+  double sum = 0.0;
+  for (std::size_t i = from; i < rows.size(); ++i) sum += f(rows[i]);
+  return sum / static_cast<double>(rows.size() - from);
+}
+
+class RunTest : public ::testing::Test {
+ protected:
+  const ScenarioSet set_ = load_builtin_scenarios();
+  const plant::EhsaParams params_ = load_builtin_params();
+};
+
+TEST_F(RunTest, SampleCountRoundsTheDurationAndRejectsNonsense) {
+  EXPECT_EQ(sample_count(1.0, 1e-3), 1000);
+  EXPECT_EQ(sample_count(0.0104, 1e-3), 10);
+  EXPECT_EQ(sample_count(1e-4, 1e-3), 1);  // a positive duration runs at least one sample
+  for (double bad : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity(), 1e12}) {
+    EXPECT_THROW((void)sample_count(bad, 1e-3), ConfigError) << bad;
+  }
+}
+
+TEST_F(RunTest, HoldAgainstLoadBalancesTheForceWithChamberPressures) {
+  const ScenarioSpec& s = set_.find("hold_10kN");
+  const auto rows = run(s, 1.5);
+  ASSERT_EQ(rows.size(), 1500u);
+  // Static balance of the rod: (p1 - p2) A + F_ext = 0 (equal areas, v = 0). Residual: seal
+  // friction through its smooth sign at creep speed (tens of N against 10 kN): 1 %.
+  const double area_m2 = params_.actuator.area_1_m2;
+  const double dp = mean_of(rows, 1000, [](const Row& r) { return r.dp_true_pa; });
+  EXPECT_NEAR(dp, -s.load.force_n / area_m2, 0.01 * s.load.force_n / area_m2);
+  // The loop holds the commanded position (null) against the load: within 0.1 mm.
+  EXPECT_NEAR(rows.back().pos_true_m, s.offset_m, 1e-4);
+}
+
+TEST_F(RunTest, EnvironmentOfTheScenarioReachesTheSensors) {
+  const ScenarioSpec& s = set_.find("hold_10kN_cold");
+  const auto rows = run(s, 0.2);
+  // Mean of 100 samples of the oil-temperature channel: noise 0.2 K rms / sqrt(100) and an ADC
+  // step of 350 K / 4096 = 0.085 K: within 0.15 K of the scenario's 253.15 K.
+  EXPECT_NEAR(mean_of(rows, 100, [](const Row& r) { return r.oil_temp_k; }), 253.15, 0.15);
+  // Supply channel: 50 kPa noise / 10 and a 35 MPa / 4096 = 8.5 kPa step: within 30 kPa.
+  EXPECT_NEAR(mean_of(rows, 100, [](const Row& r) { return r.supply_pa; }), 20.7e6, 3e4);
+}
+
+TEST_F(RunTest, BitProfileMarksItsSamplesAndSegments) {
+  ScenarioSpec s;
+  s.name = "bit";
+  s.type = ScenarioType::kBit;
+  s.segments = {{SegmentKind::kHold, 0.02, 0.0005, 0.0, 1.0, 0.0},
+                {SegmentKind::kHold, 0.02, -0.0005, 0.0, 1.0, 0.0}};
+  const auto rows = run(s, 0.06);
+  ASSERT_EQ(rows.size(), 60u);
+  // Row k is produced with the command of t = k ms (zero-order hold over [k, k+1] ms).
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const bool in_bit = k < 40;
+    EXPECT_EQ(rows[k].phase, in_bit ? core::Phase::kBit : core::Phase::kIdle) << k;
+    EXPECT_EQ(rows[k].bit_id, in_bit ? 1 : 0) << k;
+    EXPECT_EQ(rows[k].segment, k < 20 ? 0 : (k < 40 ? 1 : -1)) << k;
+    EXPECT_EQ(rows[k].pos_cmd_m, k < 20 ? 0.0005 : -0.0005) << k;
+  }
+}
+
+TEST_F(RunTest, AirborneScenarioRunsInFlightPhase) {
+  const auto rows = run(set_.find("flight_sine"), 0.01);
+  for (const Row& r : rows) EXPECT_EQ(r.phase, core::Phase::kFlight);
+}
+
+TEST_F(RunTest, RodFollowsARampAtItsSlope) {
+  const ScenarioSpec& s = set_.find("ramp_slow");
+  const auto rows = run(s, 3.0);
+  // After 22 loop time constants (1 / Kv = 40 ms) a type-1 loop follows a ramp with constant
+  // lag, so the rod's speed equals the ramp rate; 1 % covers friction ripple and noise-driven
+  // current jitter.
+  const double slope = (rows[2999].pos_true_m - rows[999].pos_true_m) /
+                       (rows[2999].time_s - rows[999].time_s);
+  EXPECT_NEAR(slope, s.rate_m_s, 0.01 * s.rate_m_s);
+}
+
+TEST_F(RunTest, DegradationProfileChangesTheLeakageFlow) {
+  const ScenarioSpec& s = set_.find("hold_10kN");
+  RunOptions options;
+  // Leakage coefficient jumps from the healthy to the failed reference value at 0.7 s.
+  options.profiles.push_back(
+      plant::ParameterProfile{"leakage.k1_m3_s_pa", 4e-15, 4e-13, 0.7, 0.7, plant::kShapeLinear});
+  const auto rows = run(s, 1.0, options);
+  // Seed 000 eq. (1) with k2 = 0: Q = k1 dp, at the sample's own dp (truth), before and after.
+  EXPECT_NEAR(rows[600].leak_m3_s, 4e-15 * rows[600].dp_true_pa, 1e-3 * 4e-15 * 3.4e6);
+  EXPECT_NEAR(rows[999].leak_m3_s, 4e-13 * rows[999].dp_true_pa, 1e-3 * 4e-13 * 3.4e6);
+}
+
+}  // namespace
+}  // namespace ehsa::sim
