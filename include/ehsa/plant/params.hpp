@@ -63,7 +63,7 @@ struct ServoValveParams {
   double null_shift_a_per_k = 1.0e-6;        ///< null shift with oil temperature from 40 C (A/K) [E]
   double null_shift_a_per_pa = 1.0e-12;      ///< null shift with supply pressure from 20.7 MPa (A/Pa) [E]
   // Torque motor (Merritt 1967 ch. 8): K_t and K_m scale with magnet strength s as s and s^2.
-  double torque_constant_n_m_a = 3.45;       ///< K_t at magnet strength 1 (N m/A) [D: Q_R = 15 l/min at 7 MPa, 10 mA]
+  double torque_constant_n_m_a = 3.432;      ///< K_t at magnet strength 1 (N m/A) [D: Q_R = 15 l/min at 7 MPa, 10 mA]
   double magnet_strength = 1.0;              ///< relative permanent-magnet strength (-) [E]
   double armature_stiffness_n_m_rad = 6.0;   ///< K_a, armature pivot (flexure tube) stiffness (N m/rad) [E]
   double magnetic_spring_n_m_rad = 2.4;      ///< K_m at magnet strength 1, negative spring (N m/rad) [E]
@@ -74,10 +74,10 @@ struct ServoValveParams {
   double wire_stiffness_n_m = 4500.0;        ///< K_w, feedback-wire stiffness at the ball (N/m) [E]
   double flapper_contact_stiffness_n_m = 1.0e6; ///< flapper on nozzle stop (N/m) [E]
   // Flapper-nozzle pilot stage.
-  double nozzle_diameter_m = 2.5e-4;         ///< D_n (m) [E]
+  double nozzle_diameter_m = 2.0e-4;         ///< D_n (m) [E]
   double flapper_null_gap_m = 4.0e-5;        ///< x_f0 (m) [E]
   double nozzle_cd = 0.6;                    ///< C_df (-) [R]
-  double inlet_orifice_diameter_m = 1.73e-4; ///< D_o (m) [D: C_do A_o = C_df pi D_n x_f0, bridge at p_s/2]
+  double inlet_orifice_diameter_m = 1.549e-4;///< D_o (m) [D: C_do A_o = C_df pi D_n x_f0, bridge at p_s/2]
   double inlet_orifice_cd = 0.8;             ///< C_do (-) [R]
   double pilot_volume_m3 = 1.0e-7;           ///< each spool-end volume (m^3) [E]
   // Spool / main stage.
@@ -145,7 +145,7 @@ struct LoadParams {
 struct ControllerParams {
   double sample_period_s = 1.0e-3;           ///< position loop, sensors and plant step (s) [E]
   double kv_1_s = 25.0;                      ///< loop velocity gain Kv (1/s) [E]
-  double design_velocity_gain_m_s_a = 12.9;  ///< no-load rod speed per amp of the reference valve (m/(s A)) [D: model, 129 mm/s at 10 mA]
+  double design_velocity_gain_m_s_a = 12.96; ///< no-load rod speed per amp of the reference valve (m/(s A)) [D: model, 129.6 mm/s at 10 mA]
   double current_limit_a = 0.010;            ///< current command limit (A) [E]
   double feedforward = 0.0;                  ///< velocity feed-forward fraction of cmd rate (-) [E]
 };
