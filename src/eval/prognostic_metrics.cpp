@@ -82,6 +82,16 @@ RulDistribution RulDistribution::pmf(std::vector<double> edges, std::vector<doub
   return d;
 }
 
+RulDistribution RulDistribution::from_step_pmf(const std::vector<double>& step_pmf, double dt,
+                                               double mass_beyond) {
+  require(!step_pmf.empty(), "step pmf must not be empty");
+  require(std::isfinite(dt) && dt > 0.0, "step pmf needs dt > 0");
+  std::vector<double> edges(step_pmf.size() + 1);
+  for (std::size_t k = 0; k <= step_pmf.size(); ++k)
+    edges[k] = (static_cast<double>(k) - 0.5) * dt;
+  return pmf(std::move(edges), step_pmf, mass_beyond);
+}
+
 RulDistribution RulDistribution::interval_function(std::function<double(double, double)> fn) {
   require(static_cast<bool>(fn), "interval function must be callable");
   RulDistribution d;

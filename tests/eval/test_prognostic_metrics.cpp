@@ -174,6 +174,14 @@ TEST(RulDistributionTest, PmfSplitsPartialBinsUniformlyAndKeepsMassBeyond) {
   EXPECT_NEAR(d.probability_in(0, INFINITY), 1.0, 1e-15);
 }
 
+TEST(RulDistributionTest, StepPmfCentresBinsOnTheGrid) {
+  // P(RUL = 0) = 0.1, P(1) = 0.3, P(2) = 0.4 with dt = 2; 0.2 beyond. Bins [-1, 1), [1, 3),
+  // [3, 5): [1, 4] holds 0.3 + half of 0.4.
+  const RulDistribution d = RulDistribution::from_step_pmf({0.1, 0.3, 0.4}, 2.0, 0.2);
+  EXPECT_NEAR(d.probability_in(1.0, 4.0), 0.5, 1e-15);
+  EXPECT_NEAR(d.probability_in(-1.0, INFINITY), 1.0, 1e-15);
+}
+
 TEST(RulDistributionTest, IntervalFunctionIsCalledWithTheBounds) {
   // Exponential RUL with mean 10: P[a, b] = exp(-a/10) - exp(-b/10).
   const RulDistribution d = RulDistribution::interval_function(

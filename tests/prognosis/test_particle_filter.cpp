@@ -406,17 +406,12 @@ TEST_F(ParticleFilterTest, RulConvergesAndPassesAlphaLambdaOnSyntheticExponentia
       ++skipped;
       continue;
     }
-    std::vector<double> edges, masses;
-    for (std::size_t j = 0; j < pf_->pmf_size(); ++j) {
-      // pmf at RUL j dt, spread over the step centred on it.
-      edges.push_back((static_cast<double>(j) - 0.5) * syn.dt);
-      masses.push_back(pf_->pmf(j));
-    }
-    edges.push_back((static_cast<double>(pf_->pmf_size()) - 0.5) * syn.dt);
     eval::RulPrediction p;
     p.time = static_cast<double>(k) * syn.dt;
     p.rul = pf_->rul().median_s;
-    p.distribution = eval::RulDistribution::pmf(edges, masses, pf_->rul().mass_beyond_horizon);
+    p.distribution = eval::RulDistribution::from_step_pmf(
+        std::vector<double>(pf_->pmf_data(), pf_->pmf_data() + pf_->pmf_size()), syn.dt,
+        pf_->rul().mass_beyond_horizon);
     predictions.push_back(p);
   }
   EXPECT_LE(skipped, 2u);

@@ -37,6 +37,11 @@ class RulDistribution {
   // prognoser's mass beyond its horizon); it counts for intervals reaching +inf only.
   static RulDistribution pmf(std::vector<double> edges, std::vector<double> masses,
                              double mass_beyond = 0.0);
+  // A failure-time pmf on a step grid, as ehsa::prognosis emits it: step_pmf[k] = P(RUL = k dt),
+  // k = 0..K, spread uniformly over the bin [(k - 1/2) dt, (k + 1/2) dt), plus the mass
+  // beyond the horizon.
+  static RulDistribution from_step_pmf(const std::vector<double>& step_pmf, double dt,
+                                       double mass_beyond = 0.0);
   // Any function giving P[a, b] (e.g. a closed-form cdf difference).
   static RulDistribution interval_function(std::function<double(double, double)> fn);
 
