@@ -2,3 +2,4 @@ ehsa_add_gtest(test_plant_fluid SOURCES test_fluid.cpp LIBS ehsa::plant LABELS p
 ehsa_add_gtest(test_plant_loads SOURCES test_loads.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_plant_params SOURCES test_params.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_plant_servovalve SOURCES test_servovalve.cpp LIBS ehsa::plant LABELS plant)
+ehsa_add_gtest(test_plant_ehsa SOURCES test_ehsa_plant.cpp LIBS ehsa::plant Eigen3::Eigen LABELS plant)
