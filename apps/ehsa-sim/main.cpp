@@ -21,6 +21,7 @@
 
 #include "ehsa/plant/errors.hpp"
 #include "ehsa/sim/config_error.hpp"
+#include "ehsa/sim/embedded.hpp"
 #include "ehsa/sim/params_config.hpp"
 #include "ehsa/sim/run.hpp"
 #include "ehsa/sim/scenario_config.hpp"
@@ -74,6 +75,8 @@ int run(int argc, char** argv) {
   std::uint64_t seed = 1;
   bool list = false;
   bool print_params = false;
+  bool defaults = false;
+  std::string write_params_path;
   app.add_option("--scenario", scenario_name, "scenario name (see --list)");
   app.add_option("--duration", duration_s, "simulated time (s); default: the scenario's duration_s");
   app.add_option("--out", out_path, "output CSV file, '-' for stdout");
@@ -86,6 +89,10 @@ int run(int argc, char** argv) {
   app.add_option("--seed", seed, "noise and gust seed (default 1)");
   app.add_flag("--list", list, "list the scenarios and exit");
   app.add_flag("--print-params", print_params, "print the resolved parameters (path=value) and exit");
+  app.add_flag("--defaults", defaults,
+               "start from the plant's built-in struct defaults instead of a parameter file");
+  app.add_option("--write-params", write_params_path,
+                 "write the resolved parameters as YAML to FILE (keeping FILE's comments) and exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -103,9 +110,28 @@ int run(int argc, char** argv) {
       list_scenarios(scenarios);
       return kExitOk;
     }
-    ehsa::plant::EhsaParams p = config_path.empty() ? ehsa::sim::load_builtin_params()
-                                                    : ehsa::sim::load_params_file(config_path);
+    if (defaults && !config_path.empty()) {
+      return fail(kExitUsage, "--defaults and --config exclude each other");
+    }
+    ehsa::plant::EhsaParams p = defaults               ? ehsa::plant::EhsaParams{}
+                                : config_path.empty() ? ehsa::sim::load_builtin_params()
+                                                      : ehsa::sim::load_params_file(config_path);
     ehsa::sim::apply_param_overrides(p, params);
+    if (!write_params_path.empty()) {
+      // Comments come from the file being replaced, else from the built-in reference file.
+      std::string previous;
+      if (std::ifstream probe(write_params_path); probe) {
+        previous = ehsa::sim::read_text_file(write_params_path);
+      } else {
+        previous = std::string(ehsa::sim::embedded_file("ehsa_reference.yaml"));
+      }
+      const std::string text = ehsa::sim::params_to_yaml(p, previous);
+      std::ofstream w(write_params_path, std::ios::binary | std::ios::trunc);
+      if (!(w << text) || !(w.close(), w)) {
+        return fail(kExitOutput, "cannot write '" + write_params_path + "'");
+      }
+      return kExitOk;
+    }
     if (print_params) {
       for (const auto& [path, value] : ehsa::sim::param_values(p)) {
         std::printf("%s=%s\n", path.c_str(), value.c_str());

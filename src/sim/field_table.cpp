@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <utility>
 
@@ -325,8 +326,12 @@ std::string suggest_key(std::string_view unknown, const std::vector<std::string>
 std::string field_value_text(const Field& field) {
   switch (field.kind) {
     case FieldKind::kReal: {
+      // Shortest %g text that reads back to the same double (at most 17 digits, IEEE-754).
       char buf[64];
-      std::snprintf(buf, sizeof buf, "%.17g", *field.real);
+      for (int prec = 1; prec <= 17; ++prec) {
+        std::snprintf(buf, sizeof buf, "%.*g", prec, *field.real);
+        if (std::strtod(buf, nullptr) == *field.real) break;
+      }
       return buf;
     }
     case FieldKind::kInteger:

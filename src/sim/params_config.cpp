@@ -1,5 +1,8 @@
 #include "ehsa/sim/params_config.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <type_traits>
 
@@ -30,7 +33,136 @@ void validate_at(const plant::EhsaParams& p, const std::string& file,
   }
 }
 
+// Shortest text that strtod reads back as v: exponent form (mantissa e exp, no '+' or leading
+// zeros) for |v| >= 1e5 or < 1e-3, fixed otherwise; integers without a decimal point.
+std::string shortest_text(double v) {
+  char buf[64];
+  if (v != 0.0 && (std::fabs(v) >= 1e5 || std::fabs(v) < 1e-3)) {
+    for (int prec = 0; prec <= 17; ++prec) {
+      std::snprintf(buf, sizeof buf, "%.*e", prec, v);
+      if (std::strtod(buf, nullptr) == v) break;
+    }
+    std::string s(buf);
+    const auto e = s.find('e');
+    const int exponent = std::atoi(s.c_str() + e + 1);
+    return s.substr(0, e) + "e" + std::to_string(exponent);
+  }
+  for (int decimals = 0; decimals <= 20; ++decimals) {
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+// Comments of an existing file in our layout (two-space indentation, "key: value  # comment"),
+// by dotted path. Line-based on purpose: it must work on a file the loader would reject (one
+// missing the key just added to the table).
+std::map<std::string, std::string> comments_by_path(std::string_view text) {
+  std::map<std::string, std::string> out;
+  std::vector<std::string> stack;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    auto end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    const auto first = line.find_first_not_of(' ');
+    if (first == std::string_view::npos || line[first] == '#') continue;
+    const auto colon = line.find(':', first);
+    if (colon == std::string_view::npos) continue;
+    const std::size_t depth = first / 2;
+    stack.resize(std::min(stack.size(), depth));
+    const std::string key(line.substr(first, colon - first));
+    const auto hash = line.find(" # ", colon);
+    const std::string_view value =
+        line.substr(colon + 1, (hash == std::string_view::npos ? line.size() : hash) - colon - 1);
+    if (value.find_first_not_of(' ') == std::string_view::npos) {
+      stack.push_back(key);  // a section
+      continue;
+    }
+    std::string path;
+    for (const auto& k : stack) path += k + ".";
+    path += key;
+    if (hash != std::string_view::npos) out[path] = std::string(line.substr(hash + 3));
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string params_to_yaml(const plant::EhsaParams& p, std::string_view previous_text) {
+  std::string out;
+  // Leading comment block of the previous file, up to its first key.
+  std::size_t pos = 0;
+  while (pos < previous_text.size()) {
+    auto end = previous_text.find('\n', pos);
+    if (end == std::string_view::npos) end = previous_text.size();
+    const std::string_view line = previous_text.substr(pos, end - pos);
+    const auto first = line.find_first_not_of(' ');
+    if (first != std::string_view::npos && line[first] != '#') break;
+    out.append(line.data(), line.size());
+    out += '\n';
+    pos = end + 1;
+  }
+  if (out.empty()) {
+    out = "# EHSA plant parameters (ehsa::plant::EhsaParams), written by ehsa-sim --write-params.\n\n";
+  }
+  const auto comments = comments_by_path(previous_text);
+
+  plant::EhsaParams copy = p;
+  const FieldTable table = param_table(copy);
+  std::vector<std::string> prev;
+  for (const Field& f : table.fields()) {
+    std::vector<std::string> parts;
+    for (std::size_t b = 0, e; b <= f.path.size(); b = e + 1) {
+      e = f.path.find('.', b);
+      if (e == std::string::npos) e = f.path.size();
+      parts.push_back(f.path.substr(b, e - b));
+    }
+    std::size_t common = 0;
+    while (common + 1 < prev.size() && common + 1 < parts.size() && prev[common] == parts[common]) {
+      ++common;
+    }
+    for (std::size_t d = common; d + 1 < parts.size(); ++d) {
+      if (d == 0 && !prev.empty()) out += '\n';
+      out += std::string(2 * d, ' ') + parts[d] + ":\n";
+    }
+    prev = parts;
+
+    std::string value;
+    switch (f.kind) {
+      case FieldKind::kReal:
+        value = shortest_text(*f.real);
+        break;
+      case FieldKind::kInteger:
+        value = std::to_string(*f.integer);
+        break;
+      default:
+        value = field_value_text(f);
+        break;
+    }
+    std::string comment;
+    const auto it = comments.find(f.path);
+    if (it != comments.end()) {
+      comment = it->second;
+      const auto valid = comment.rfind("; valid [");
+      if (valid != std::string::npos) comment.erase(valid);
+    } else if (f.kind == FieldKind::kChoice) {
+      std::string names;
+      for (const auto& n : f.choices) names += (names.empty() ? "" : ", ") + n;
+      comment = "one of " + names + " [" + f.tag + "]";
+    } else {
+      comment = "[" + f.tag + "]" + (f.unit.empty() ? "" : " (" + f.unit + ")");
+    }
+    if (f.kind == FieldKind::kReal || f.kind == FieldKind::kInteger) {
+      comment += "; valid [" + shortest_text(f.min) + ", " + shortest_text(f.max) + "]";
+    }
+    std::string line = std::string(2 * (parts.size() - 1), ' ') + parts.back() + ": " + value;
+    if (line.size() < 42) line.resize(42, ' ');
+    out += line + " # " + comment + "\n";
+  }
+  return out;
+}
 
 FieldTable param_table(plant::EhsaParams& p) {
   FieldTable t;

@@ -24,6 +24,16 @@ add_custom_target(regen-golden
   COMMENT "Regenerating tests/golden/ehsa_sim_step_1mm_seed42.csv"
   VERBATIM)
 
+# After the plant adds or retunes a parameter: rewrite config/ehsa_reference.yaml from the
+# struct defaults, keeping every existing comment (new keys get "[tag] (unit); valid [...]",
+# to be completed by hand with their source). Review the diff, then commit it.
+#   cmake --build build/<dir> --target regen-reference-config
+add_custom_target(regen-reference-config
+  COMMAND ehsa-sim --defaults --write-params ${PROJECT_SOURCE_DIR}/config/ehsa_reference.yaml
+  DEPENDS ehsa-sim
+  COMMENT "Rewriting config/ehsa_reference.yaml from the EhsaParams defaults"
+  VERBATIM)
+
 # End-to-end: the executable's exit codes and messages (apps/ehsa-sim/README.md).
 set(_e2e_dir ${CMAKE_CURRENT_BINARY_DIR}/e2e)
 file(MAKE_DIRECTORY ${_e2e_dir})
@@ -76,6 +86,14 @@ ehsa_sim_e2e(SolverFailureExitsWith3 3
        --param integrator.max_steps_per_sample=1
   STDERR "ehsa-sim: error: .*CV_TOO_MUCH_WORK"
   NO_FILE ${_e2e_dir}/solver.csv)
+ehsa_sim_e2e(WriteParamsRoundTripsAnOverride 0
+  ARGS --param leakage.k1_m3_s_pa=2e-13 --write-params ${_e2e_dir}/written.yaml
+  FILE ${_e2e_dir}/written.yaml)
+ehsa_sim_e2e(WrittenParamsLoadBack 0
+  ARGS --config ${_e2e_dir}/written.yaml --print-params
+  STDOUT "leakage\\.k1_m3_s_pa=2e-13\n")
+set_tests_properties(ehsa_sim_e2e.WrittenParamsLoadBack PROPERTIES
+  DEPENDS ehsa_sim_e2e.WriteParamsRoundTripsAnOverride)
 ehsa_sim_e2e(ListShowsTheBuiltinScenarios 0 ARGS --list STDOUT "step_1mm +step")
 ehsa_sim_e2e(ShortRunWritesCsvAndPrintsTheRealTimeFactor 0
   ARGS --scenario bit_preflight --duration 0.05 --out ${_e2e_dir}/ok.csv

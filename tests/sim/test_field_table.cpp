@@ -309,7 +309,7 @@ TEST_F(FieldTableTest, RealValuesRoundTripThroughTheirText) {
   ASSERT_NE(f, nullptr);
   const double before = d_.k1_m3_s_pa;
   apply_override(table_, "leakage.k1_m3_s_pa=" + field_value_text(*f));
-  EXPECT_EQ(d_.k1_m3_s_pa, before);  // %.17g is exact for IEEE doubles
+  EXPECT_EQ(d_.k1_m3_s_pa, before);  // the shortest round-trip text is exact by construction
 }
 
 TEST(SuggestKeyTest, ProposesOnlyPlausibleTypos) {

@@ -60,7 +60,7 @@ class ParamsConfigTest : public ::testing::Test {
 
 TEST_F(ParamsConfigTest, ReferenceFileLoadsToExactlyTheStructDefaults) {
   const plant::EhsaParams loaded = load_params_file(kReferencePath);
-  // %.17g texts are equal exactly when the doubles are (IEEE-754 round trip).
+  // Round-trip texts are equal exactly when the doubles are.
   EXPECT_EQ(param_values(loaded), param_values(plant::EhsaParams{}));
 }
 
@@ -173,6 +173,35 @@ TEST_F(ParamsConfigTest, BadOverrideNamesTheKeyAndLeavesParamsUnchanged) {
     EXPECT_EQ(e.key_path(), "servovalve.magnetic_spring_n_m_rad");
   }
   EXPECT_EQ(p.servovalve.magnetic_spring_n_m_rad, plant::EhsaParams{}.servovalve.magnetic_spring_n_m_rad);
+}
+
+TEST_F(ParamsConfigTest, ReferenceFileIsAFixedPointOfTheWriter) {
+  // The committed file is exactly what --write-params makes of the defaults with its own
+  // comments: so regenerating it after a plant change only adds or changes what changed.
+  EXPECT_EQ(params_to_yaml(plant::EhsaParams{}, reference_), reference_);
+}
+
+TEST_F(ParamsConfigTest, WrittenParametersReadBackExactly) {
+  plant::EhsaParams p;
+  p.leakage.k1_m3_s_pa = 1.0 / 3.0 * 1e-13;   // needs all 17 digits
+  p.fluid.type = plant::kFluidMil83282;
+  p.sensors.rod_lvdt.ch.adc_bits = 16;
+  p.load.gusts_enabled = !p.load.gusts_enabled;
+  p.mechanics.initial_position_m = -0.0123456789;
+  const std::string text = params_to_yaml(p);  // no previous file: generated comments
+  EXPECT_EQ(param_values(load_params_text(text, "written.yaml")), param_values(p));
+}
+
+TEST_F(ParamsConfigTest, WriterKeepsOldCommentsAndAddsNewKeys) {
+  // A previous file lacking a key (as after the plant adds a field) still lends its comments.
+  const auto found = reference_.find("\n  viscous_n_s_m:");
+  ASSERT_NE(found, std::string::npos);
+  std::string old = reference_;
+  old.erase(found + 1, old.find('\n', found + 1) - found);
+  const std::string text = params_to_yaml(plant::EhsaParams{}, old);
+  EXPECT_NE(text.find("\n  viscous_n_s_m: 3000 "), std::string::npos);
+  EXPECT_NE(text.find("# [E] (N s/m); valid [0, 1e6]"), std::string::npos) << text;
+  EXPECT_NE(text.find("PHYSICS.md: F0 100-300 N"), std::string::npos);  // an old comment kept
 }
 
 // "Never a crash": whatever the bytes, the loader either succeeds or throws ConfigError (no

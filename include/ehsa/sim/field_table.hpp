@@ -82,7 +82,8 @@ void apply_override(const FieldTable& table, std::string_view assignment,
 // The closest known key to `unknown` by edit distance, or "" if none is plausibly meant.
 std::string suggest_key(std::string_view unknown, const std::vector<std::string>& known);
 
-// Current value of a field as text: reals with %.17g (round-trips exactly), ints, true/false,
+// Current value of a field as text: reals in the shortest %g form that reads back to the same
+// double (exact round trip), ints, true/false,
 // choice names, strings as they are.
 std::string field_value_text(const Field& field);
 

@@ -28,8 +28,17 @@ plant::EhsaParams load_builtin_params();
 void apply_param_override(plant::EhsaParams& p, std::string_view assignment);
 void apply_param_overrides(plant::EhsaParams& p, const std::vector<std::string>& assignments);
 
-// Every (path, value text) of `p` in table order; reals in %.17g, so two parameter sets are
-// equal exactly when these lists are.
+// Every (path, value text) of `p` in table order; reals in their shortest exact round-trip
+// text, so two parameter sets are equal exactly when these lists are.
 std::vector<std::pair<std::string, std::string>> param_values(const plant::EhsaParams& p);
+
+// `p` as a complete parameter YAML in the layout of config/ehsa_reference.yaml: nested
+// sections in table order, each value in the shortest text that reads back to the same double,
+// and a comment per key. Comments (and the leading comment block) are taken from
+// `previous_text` where it has the key, so hand-written sources survive; the "valid [min, max]"
+// part is always regenerated from the table, and a key new to the table gets "[tag] (unit)".
+// load_params_text(params_to_yaml(p)) == p exactly.
+// Used by `ehsa-sim --write-params` (regen-reference-config keeps config/ in step with the plant).
+std::string params_to_yaml(const plant::EhsaParams& p, std::string_view previous_text = {});
 
 }  // namespace ehsa::sim
