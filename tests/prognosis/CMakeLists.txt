@@ -9,3 +9,4 @@ ehsa_add_gtest(test_prognosis_particle_filter SOURCES test_particle_filter.cpp
 ehsa_add_gtest(test_prognosis_particle_filter_alloc SOURCES test_particle_filter_alloc.cpp
   LIBS ehsa::core ehsa_test_alloc_counter LABELS prognosis)
 ehsa_add_gtest(test_prognosis_ziggurat SOURCES test_ziggurat.cpp LIBS ehsa::core LABELS prognosis)
+ehsa_add_gtest(test_prognosis_det_math SOURCES test_det_math.cpp LIBS ehsa::core LABELS prognosis)

@@ -29,16 +29,6 @@ TEST(GrowthModelTest, ExponentialStepIsExact) {
   EXPECT_EQ(s[1], 0.05);
 }
 
-TEST(GrowthModelTest, SmallArgumentExpAgreesWithLibmToFewUlp) {
-  // Over the polynomial's range and beyond (fallback): within 4 ulp of std::exp (glibc's is
-  // correctly rounded), i.e. 4 * 2^-52 relative.
-  for (int i = -2000; i <= 2000; ++i) {
-    const double z = i * 1e-4;  // [-0.2, 0.2]
-    const double ref = std::exp(z);
-    EXPECT_LE(std::fabs(exp_small(z) - ref), 4.0 * 0x1.0p-52 * ref) << z;
-  }
-}
-
 TEST(GrowthModelTest, PowerLawStepMatchesClosedFormSolution) {
   // dx/dt = a x^2 -> x(t) = x0 / (1 - a x0 t).
   GrowthModelConfig c = noiseless(GrowthForm::kPowerLaw);

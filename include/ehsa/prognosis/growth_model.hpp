@@ -21,33 +21,13 @@
 
 #include "ehsa/core/rng.hpp"
 #include "ehsa/core/status.hpp"
+#include "ehsa/prognosis/det_math.hpp"
 #include "ehsa/prognosis/ziggurat.hpp"
 
 namespace ehsa::prognosis {
 
 enum class GrowthForm : std::uint8_t { kExponential, kPowerLaw, kLinear };
 
-// exp(z) for the per-step growth factor: |z| <= 1/8 (the usual case, a dt small) by the
-// degree-10 Taylor polynomial (truncation z^11 / 11! < 2e-18 relative, so the result is within
-// a few ulp of the exact value, using only + and *: also bit-identical on every IEEE-754
-// platform); larger |z| falls back to std::exp. Evaluated in Estrin's scheme (independent
-// pairs combined with z^2, z^4, z^8) for a short dependency chain: it runs once per particle
-// per step and keeps a libm call out of the particle loops.
-inline double exp_small(double z) noexcept {
-  if (!(std::fabs(z) <= 0.125)) return std::exp(z);
-  const double z2 = z * z;
-  const double z4 = z2 * z2;
-  const double z8 = z4 * z4;
-  const double p01 = 1.0 + z;
-  const double p23 = 0.5 + z * (1.0 / 6.0);
-  const double p45 = 1.0 / 24.0 + z * (1.0 / 120.0);
-  const double p67 = 1.0 / 720.0 + z * (1.0 / 5040.0);
-  const double p89 = 1.0 / 40320.0 + z * (1.0 / 362880.0);
-  const double q0 = p01 + z2 * p23;
-  const double q1 = p45 + z2 * p67;
-  const double q2 = p89 + z2 * (1.0 / 3628800.0);
-  return (q0 + z4 * q1) + z8 * q2;
-}
 
 struct GrowthModelConfig {
   GrowthForm form = GrowthForm::kExponential;

@@ -44,6 +44,7 @@
 
 #include "ehsa/core/rng.hpp"
 #include "ehsa/core/status.hpp"
+#include "ehsa/prognosis/det_math.hpp"
 #include "ehsa/prognosis/hazard_zone.hpp"
 #include "ehsa/prognosis/resampling.hpp"
 #include "ehsa/prognosis/rul_summary.hpp"
@@ -333,11 +334,12 @@ class ParticleFilter {
   }
 
   // tmp_ holds unnormalised log-weights with maximum m (finite): log-sum-exp normalisation.
-  // One exp per particle; the log of the sum once.
+  // One exp per particle (exp_det: no libm call, platform-independent bits); the log of the
+  // sum once.
   void normalise_from_tmp(double m) noexcept {
     double s = 0.0;
     for (std::size_t i = 0; i < n_; ++i) {
-      const double e = std::exp(tmp_[i] - m);
+      const double e = exp_det(tmp_[i] - m);
       w_[i] = e;
       s += e;
     }
