@@ -35,7 +35,16 @@
 // sum_i m_i(K + 1) is the mass beyond the horizon. Particles with m_i = 0 are no longer
 // propagated. The work can be split: continue_prediction(budget) visits at most `budget`
 // (particle, step) pairs and returns kBudgetExhausted until done; the order of operations and
-// random draws does not depend on the split, so the result is bit-identical.
+// random draws does not depend on the split, so the result is bit-identical. update() may run
+// between the calls of a split prediction: the prediction has its own particle copy, model
+// copy (with the noise scale of its start) and random stream.
+//
+// Randomness: the filter draws from Rng(seed, stream 0); a prediction started after u updates
+// draws from Rng(seed, kPredictionStreamBase + u), so running predictions or not never changes
+// the filter's own sequence. Same seed and inputs -> bit-identical outputs.
+//
+// Memory: ParticleFilter<GrowthModel, 1000, 512> is 95,344 bytes (two particle buffers, the
+// prediction copy, log-weights, weights, scratch, indices, pmf).
 #include <array>
 #include <cmath>
 #include <cstddef>
