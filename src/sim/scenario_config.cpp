@@ -17,12 +17,12 @@ namespace {
 
 // Bounds wide enough for any test bench or flight condition, narrow enough to catch unit
 // slips (mm written as m, C written as K, bar written as Pa).
-constexpr double kMaxPositionM = 0.1;      // twice the +/-25 mm reference stroke x 2
+constexpr double kMaxPositionM = 0.1;      // 4x the 25 mm reference half-stroke; 1 (mm as m) fails
 constexpr double kMaxDurationS = 86400.0;  // one day of simulated time
 constexpr double kMaxFrequencyHz = 500.0;  // half the 1 kHz sample rate
 constexpr double kMaxForceN = 1.0e6;       // 10x the stall force of 30 cm^2 at 20.7 MPa
 
-template <class E, std::size_t N>
+template <std::size_t N>
 std::vector<std::string> names_of(const char* const (&names)[N]) {
   return std::vector<std::string>(names, names + N);
 }
@@ -39,7 +39,7 @@ FieldTable scenario_table(ScenarioSpec& s, ScenarioType type) {
   FieldTable t;
   t.add_text("name", s.name);
   t.add_text("description", s.description).required = false;
-  add_enum(t, "type", s.type, names_of<ScenarioType>(kScenarioTypeNames));
+  add_enum(t, "type", s.type, names_of(kScenarioTypeNames));
   t.add_real("duration_s", s.duration_s, 1e-3, kMaxDurationS, "s");
   t.add_real("offset_m", s.offset_m, -kMaxPositionM, kMaxPositionM, "m").required = false;
 
@@ -78,7 +78,7 @@ FieldTable scenario_table(ScenarioSpec& s, ScenarioType type) {
       t.add_real("f0_hz", s.f0_hz, 1e-3, kMaxFrequencyHz, "Hz");
       t.add_real("f1_hz", s.f1_hz, 1e-3, kMaxFrequencyHz, "Hz");
       t.add_real("sweep_s", s.sweep_s, 1e-3, kMaxDurationS, "s");
-      add_enum(t, "sweep", s.sweep, names_of<SweepKind>(kSweepKindNames)).required = false;
+      add_enum(t, "sweep", s.sweep, names_of(kSweepKindNames)).required = false;
       break;
     case ScenarioType::kRamp:
       start();
@@ -94,7 +94,7 @@ FieldTable scenario_table(ScenarioSpec& s, ScenarioType type) {
 
 FieldTable segment_table(BitSegment& g, SegmentKind kind) {
   FieldTable t;
-  add_enum(t, "kind", g.kind, names_of<SegmentKind>(kSegmentKindNames));
+  add_enum(t, "kind", g.kind, names_of(kSegmentKindNames));
   t.add_real("duration_s", g.duration_s, 1e-3, kMaxDurationS, "s");
   t.add_real("level_m", g.level_m, -kMaxPositionM, kMaxPositionM, "m");
   t.add_real("force_n", g.force_n, -kMaxForceN, kMaxForceN, "N").required = false;
@@ -112,9 +112,11 @@ E read_kind(const YAML::Node& map, const char* key, const std::vector<std::strin
   const YAML::Node n = map[key];
   if (!n.IsDefined()) {
     const SourceLocation at = detail::location_of(map, file);
+    std::string choices;
+    for (const auto& name : names) choices += (choices.empty() ? "" : ", ") + name;
     throw ConfigError(file, at.line, at.column, prefix + key,
                       "missing key (required in the mapping at line " + std::to_string(at.line) +
-                          "; one of the names below)");
+                          "; one of: " + choices + ")");
   }
   E value{};
   FieldTable t;
@@ -169,7 +171,7 @@ ScenarioSpec load_one(const YAML::Node& node, const std::string& file,
             std::string("expected a mapping (one scenario), got ") + detail::node_kind_name(node));
   }
   ScenarioSpec s;
-  const auto type = read_kind<ScenarioType>(node, "type", names_of<ScenarioType>(kScenarioTypeNames),
+  const auto type = read_kind<ScenarioType>(node, "type", names_of(kScenarioTypeNames),
                                            file, prefix);
   const std::vector<std::string> skip =
       type == ScenarioType::kBit ? std::vector<std::string>{"segments"} : std::vector<std::string>{};
@@ -213,7 +215,7 @@ ScenarioSpec load_one(const YAML::Node& node, const std::string& file,
                 std::string("expected a mapping (one segment), got ") + detail::node_kind_name(g));
       }
       BitSegment seg;
-      const auto kind = read_kind<SegmentKind>(g, "kind", names_of<SegmentKind>(kSegmentKindNames),
+      const auto kind = read_kind<SegmentKind>(g, "kind", names_of(kSegmentKindNames),
                                                file, gp);
       detail::load_mapping(g, segment_table(seg, kind), file, gp);
       s.segments.push_back(seg);

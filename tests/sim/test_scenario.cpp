@@ -292,8 +292,11 @@ TEST(ScenarioConfigTest, HoldLoadRequiresItsForce) {
 }
 
 TEST(ScenarioConfigTest, MissingTypeAndUnknownTypeAreErrors) {
-  EXPECT_EQ(scenario_error("scenarios:\n  - {name: a, duration_s: 2}\n").key_path(),
-            "scenarios[0].type");
+  const ConfigError missing = scenario_error("scenarios:\n  - {name: a, duration_s: 2}\n");
+  EXPECT_EQ(missing.key_path(), "scenarios[0].type");
+  EXPECT_NE(std::string(missing.what()).find("one of: step, sine, chirp, ramp, hold_load, bit"),
+            std::string::npos)
+      << missing.what();
   const ConfigError e = scenario_error("scenarios:\n  - {name: a, type: stpe, duration_s: 2}\n");
   EXPECT_NE(std::string(e.what()).find("did you mean 'step'"), std::string::npos) << e.what();
 }
