@@ -3,13 +3,6 @@
 if(NOT TARGET ehsa_sim OR NOT TARGET ehsa_plant)
   return()
 endif()
-# Until the plant's EhsaPlant implementation is in its library the executable cannot link.
-get_target_property(_ehsa_plant_sources ehsa_plant SOURCES)
-list(FILTER _ehsa_plant_sources INCLUDE REGEX "(ehsa_plant|ehsa_model)\\.cpp$")
-if(NOT _ehsa_plant_sources)
-  message(STATUS "ehsa-sim: skipped, ehsa_plant has no EhsaPlant implementation yet")
-  return()
-endif()
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 add_executable(ehsa-sim main.cpp)

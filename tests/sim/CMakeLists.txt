@@ -7,13 +7,14 @@ ehsa_add_gtest(test_sim_params_config SOURCES test_params_config.cpp LIBS ehsa::
 # The tests compare the embedded copies with the files in the source tree.
 target_compile_definitions(test_sim_params_config PRIVATE EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Everything below runs the plant: only when ehsa-sim (and so the plant model) is built.
-if(NOT TARGET ehsa-sim)
-  return()
-endif()
 ehsa_add_gtest(test_sim_run SOURCES test_run.cpp LIBS ehsa::sim LABELS sim)
 ehsa_add_gtest(test_sim_golden_run SOURCES test_golden_run.cpp LIBS ehsa::sim LABELS sim golden)
 target_compile_definitions(test_sim_golden_run PRIVATE EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Everything below needs the executable (EHSA_BUILD_APPS).
+if(NOT TARGET ehsa-sim)
+  return()
+endif()
 
 # Deliberate regeneration of the golden CSV (review the diff, then commit it):
 #   cmake --build build/<dir> --target regen-golden
