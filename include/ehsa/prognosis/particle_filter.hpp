@@ -166,13 +166,18 @@ class ParticleFilter {
     State* dst = particles_[nxt].data();
     const double neg_inf = -std::numeric_limits<double>::infinity();
     double m = neg_inf;
+    // Local copies: the stores into the particle arrays could alias the members, which
+    // would force the generator state and model parameters through memory every particle.
+    core::Rng rng = rng_;
+    const Model model = model_;
     for (std::size_t i = 0; i < n_; ++i) {
-      dst[i] = model_.transition(src[i], dt, rng_);
-      double lw = log_w_[i] + model_.log_likelihood(dst[i], measurement);
+      dst[i] = model.transition(src[i], dt, rng);
+      double lw = log_w_[i] + model.log_likelihood(dst[i], measurement);
       if (!(lw > neg_inf)) lw = neg_inf;  // NaN likelihoods count as impossible
       tmp_[i] = lw;
       if (lw > m) m = lw;
     }
+    rng_ = rng;
     if (m == neg_inf) {
       ++degenerate_count_;
       return core::Status::kDegenerate;  // particles_[cur_] and the weights are untouched
@@ -233,6 +238,9 @@ class ParticleFilter {
     const HazardZone& hz = pred_config_.hazard;
     const double dt = pred_config_.dt;
     const std::size_t horizon = pred_config_.horizon_steps;
+    // Local copies for the inner loop (see update()); written back on every exit.
+    core::Rng rng = pred_rng_;
+    const Model model = pred_model_;
     while (pred_step_ <= horizon) {
       double p_k = pmf_[pred_step_];
       std::size_t alive = pred_alive_;
@@ -240,8 +248,8 @@ class ParticleFilter {
       for (; i < pred_n_ && budget > 0; ++i, --budget) {
         const double mass = alive_mass_[i];
         if (!(mass > 0.0)) continue;
-        if (pred_step_ > 0) pred_[i] = pred_model_.transition(pred_[i], dt, pred_rng_);
-        const double h = hz.probability(pred_model_.indicator(pred_[i]));
+        if (pred_step_ > 0) pred_[i] = model.transition(pred_[i], dt, rng);
+        const double h = hz.probability(model.indicator(pred_[i]));
         p_k += mass * h;
         const double left = mass * (1.0 - h);
         alive_mass_[i] = left;
@@ -251,14 +259,19 @@ class ParticleFilter {
       if (i < pred_n_) {  // budget ran out inside this step
         pred_index_ = i;
         pred_alive_ = alive;
+        pred_rng_ = rng;
         return core::Status::kBudgetExhausted;
       }
       pred_index_ = 0;
       pred_alive_ = 0;
       ++pred_step_;
       if (alive == 0) break;  // every particle has failed: later pmf entries stay 0
-      if (budget == 0 && pred_step_ <= horizon) return core::Status::kBudgetExhausted;
+      if (budget == 0 && pred_step_ <= horizon) {
+        pred_rng_ = rng;
+        return core::Status::kBudgetExhausted;
+      }
     }
+    pred_rng_ = rng;
     double beyond = 0.0;
     for (std::size_t i = 0; i < pred_n_; ++i) beyond += alive_mass_[i];
     pred_active_ = false;
