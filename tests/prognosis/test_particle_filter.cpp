@@ -420,6 +420,13 @@ TEST_F(ParticleFilterTest, RulConvergesAndPassesAlphaLambdaOnSyntheticExponentia
   const eval::AlphaLambdaResult al = eval::alpha_lambda(predictions, t_eol, 0.2, 0.5, 0.5, 5.0);
   ASSERT_TRUE(al.evaluated);
   EXPECT_TRUE(al.passed) << "P = " << al.probability << " at t = " << predictions[al.index].time;
+  // Prognostic horizon (constant band +/- 0.1 t_EoL, beta 0.5, stays inside): at least
+  // 0.4 t_EoL, i.e. inside for good from before t = 55 (47.5 seen when written; with four
+  // other noise seeds 42.5 to 52.5).
+  const eval::HorizonResult ph = eval::prognostic_horizon(
+      predictions, t_eol, 0.1, 0.5, eval::HorizonBand::kConstant, eval::HorizonRule::kStaysInside);
+  ASSERT_TRUE(ph.found);
+  EXPECT_GE(ph.horizon, 0.4 * t_eol);
   // Convergence: the last third of the predictions is within 10 % of the true RUL (RA > 0.9),
   // and the error metric converges (late error < early error).
   const std::size_t n = predictions.size();
