@@ -28,7 +28,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/eval/CMakeLists.txt)
 endif()
 
 if(NOT EHSA_CORE_ONLY)
-  foreach(module plant sim hil)
+  foreach(module plant sim campaign hil)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
       add_subdirectory(${module})
     endif()

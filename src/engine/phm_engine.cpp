@@ -85,6 +85,7 @@ Status PhmEngine::init(const EngineConfig& config) noexcept {
   (void)lp_dp_.configure(config.conditioning_cutoff_hz, config.sample_hz);
   (void)lp_spool_.configure(config.conditioning_cutoff_hz, config.sample_hz);
   (void)speed_.configure(config.speed_bandwidth_hz, config.sample_hz);
+  (void)dp_rate_.configure(config.speed_bandwidth_hz, config.sample_hz);
   (void)feature_.configure(config.feature);
   settle_samples_ = static_cast<std::uint32_t>(std::ceil(config.bit_settle_s * config.sample_hz));
   reset_state();
@@ -159,8 +160,9 @@ Status PhmEngine::step(const core::SensorFrame& frame, HealthReport& report) noe
     (void)lp_dp_.update(frame.dp_pa);
     (void)lp_spool_.update(frame.spool_m);
     (void)speed_.update(frame.pos_m);
+    (void)dp_rate_.update(lp_dp_.value());
     if (++bit_samples_ > settle_samples_) {
-      result = feature_.add(lp_spool_.value(), lp_dp_.value(), speed_.value());
+      result = feature_.add(lp_spool_.value(), lp_dp_.value(), speed_.value(), dp_rate_.value());
     }
   }
   advance_prediction();
@@ -177,6 +179,7 @@ void PhmEngine::begin_bit(const core::SensorFrame& f) noexcept {
   lp_dp_.reset(f.dp_pa);
   lp_spool_.reset(f.spool_m);
   speed_.reset(f.pos_m, 0.0);
+  dp_rate_.reset(f.dp_pa, 0.0);
   feature_.begin(0.0);
 }
 

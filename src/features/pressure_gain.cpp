@@ -12,7 +12,9 @@ bool positive_finite(double v) noexcept { return std::isfinite(v) && v > 0.0; }
 
 Status PressureGainFeature::configure(const PressureGainConfig& config) noexcept {
   if (!positive_finite(config.spool_band_m) || !positive_finite(config.max_rod_speed_m_s) ||
-      !positive_finite(config.min_spool_spread_m) || config.min_samples < 3) {
+      !positive_finite(config.min_spool_spread_m) || config.min_samples < 3 ||
+      !positive_finite(config.max_dp_rate_pa_s) || !std::isfinite(config.dp_min_pa) ||
+      !std::isfinite(config.dp_max_pa) || !(config.dp_min_pa < config.dp_max_pa)) {
     return Status::kInvalidArgument;
   }
   config_ = config;
@@ -29,13 +31,16 @@ void PressureGainFeature::begin(double spool_centre_m) noexcept {
   skipped_ = 0;
 }
 
-Status PressureGainFeature::add(double spool_m, double dp_pa, double rod_speed_m_s) noexcept {
+Status PressureGainFeature::add(double spool_m, double dp_pa, double rod_speed_m_s,
+                                double dp_rate_pa_s) noexcept {
   if (!configured_) return Status::kNotInitialized;
-  if (!std::isfinite(spool_m) || !std::isfinite(dp_pa) || !std::isfinite(rod_speed_m_s)) {
+  if (!std::isfinite(spool_m) || !std::isfinite(dp_pa) || !std::isfinite(rod_speed_m_s) ||
+      !std::isfinite(dp_rate_pa_s)) {
     return Status::kNotFinite;
   }
   if (std::fabs(spool_m - centre_m_) > config_.spool_band_m ||
-      std::fabs(rod_speed_m_s) > config_.max_rod_speed_m_s) {
+      std::fabs(rod_speed_m_s) > config_.max_rod_speed_m_s || dp_pa < config_.dp_min_pa ||
+      dp_pa > config_.dp_max_pa || std::fabs(dp_rate_pa_s) > config_.max_dp_rate_pa_s) {
     ++skipped_;
     return Status::kOk;
   }

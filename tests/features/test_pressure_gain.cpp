@@ -103,3 +103,31 @@ TEST_F(PressureGainTest, AccumulatingDoesNotAllocate) {
   EXPECT_EQ(s, Status::kOk);
   EXPECT_EQ(stats.allocations, 0u);
 }
+
+TEST_F(PressureGainTest, SkipsSamplesOutsideThePressureWindowAndWhileDpMoves) {
+  PressureGainConfig c;
+  c.dp_min_pa = 2e6;
+  c.dp_max_pa = 14e6;
+  c.max_dp_rate_pa_s = 1e6;
+  ASSERT_EQ(f_.configure(c), Status::kOk);
+  f_.begin(0.0);
+  EXPECT_EQ(f_.add(1e-6, 1e6, 0.0, 0.0), Status::kOk);    // below the window
+  EXPECT_EQ(f_.add(1e-6, 15e6, 0.0, 0.0), Status::kOk);   // above
+  EXPECT_EQ(f_.add(1e-6, 8e6, 0.0, 5e6), Status::kOk);    // dP still moving (transient)
+  EXPECT_EQ(f_.add(1e-6, 8e6, 0.0, -5e6), Status::kOk);
+  EXPECT_EQ(f_.accepted(), 0u);
+  EXPECT_EQ(f_.skipped(), 4u);
+  EXPECT_EQ(f_.add(1e-6, 8e6, 0.0, 1e5), Status::kOk);    // settled, inside: accepted
+  EXPECT_EQ(f_.accepted(), 1u);
+  EXPECT_EQ(f_.add(1e-6, 8e6, 0.0, NAN), Status::kNotFinite);
+}
+
+TEST_F(PressureGainTest, RejectsAnEmptyPressureWindow) {
+  PressureGainConfig c;
+  c.dp_min_pa = 5e6;
+  c.dp_max_pa = 5e6;
+  EXPECT_EQ(f_.configure(c), Status::kInvalidArgument);
+  c.dp_max_pa = 6e6;
+  c.max_dp_rate_pa_s = 0.0;
+  EXPECT_EQ(f_.configure(c), Status::kInvalidArgument);
+}

@@ -53,7 +53,7 @@ struct EngineConfig {
   // Conditioning (per sample).
   double sample_hz = 1000.0;          ///< frame rate (Hz)
   double conditioning_cutoff_hz = 5.0;  ///< 2nd-order low-pass on dP and spool (Hz)
-  double speed_bandwidth_hz = 5.0;    ///< rod-speed derivative bandwidth (Hz)
+  double speed_bandwidth_hz = 5.0;    ///< rod-speed and dP-rate derivative bandwidth (Hz)
   double bit_settle_s = 0.2;          ///< samples ignored at the start of a BIT run (s)
   double max_time_gap_factor = 3.0;   ///< dt above this many sample periods flags a gap
   features::PressureGainConfig feature{};
@@ -125,6 +125,7 @@ class PhmEngine {
   signal::LowPass2 lp_dp_{};
   signal::LowPass2 lp_spool_{};
   signal::Derivative speed_{};
+  signal::Derivative dp_rate_{};
   features::PressureGainFeature feature_{};
   detect::Detector detector_{};
   prognosis::GrowthModel model_{};

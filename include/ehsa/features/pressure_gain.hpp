@@ -5,9 +5,10 @@
 // |dP_a / x_s|; PHM.md: internal leakage lowers it, because a leak path across the piston
 // drains the pressure the valve builds (blocked-load K_p = K_q / (K_c + k_leak)).
 //
-// The BIT holds the rod still (against a stop or a known load) and sweeps the spool slowly
-// through null; only samples with |x_s - x_centre| <= band and |rod speed| <= speed limit are
-// used, so flow to move the piston does not enter the fit. Accumulation is O(1) per sample in
+// The BIT holds the rod still (against a stop or a known load) and steps the pressure through a
+// few levels (ehsa/campaign/bit.hpp); only samples with |x_s - x_centre| <= band, |rod speed|
+// <= speed limit, dP inside [dp_min, dp_max] and |dP rate| <= rate limit are used, so flow to
+// move the piston and the transients between levels do not enter the fit. Accumulation is O(1) per sample in
 // compensated sums (centred on the first accepted sample, so the sums do not cancel).
 #include <cstdint>
 
@@ -20,17 +21,22 @@ struct PressureGainConfig {
   double max_rod_speed_m_s = 2e-3;   ///< samples with faster rod motion are skipped (m/s)
   std::uint32_t min_samples = 200;   ///< fewer accepted samples -> no feature (kNotReady)
   double min_spool_spread_m = 5e-6;  ///< required sd of x_s in the fit, else the slope is noise
+  double dp_min_pa = -1e12;          ///< samples with dP below this are skipped (Pa)
+  double dp_max_pa = 1e12;           ///< samples with dP above this are skipped (Pa)
+  double max_dp_rate_pa_s = 1e15;    ///< samples with a faster-moving dP are skipped (Pa/s)
 };
 
 class PressureGainFeature {
  public:
-  // kInvalidArgument for non-finite, negative or zero band/speed/spread, or min_samples < 3.
+  // kInvalidArgument for non-finite, negative or zero band/speed/spread/rate, min_samples < 3,
+  // or dp_min >= dp_max.
   core::Status configure(const PressureGainConfig& config) noexcept;
   // Starts a BIT run: forgets the previous run's sums.
   void begin(double spool_centre_m = 0.0) noexcept;
   // One conditioned sample. Non-finite values are refused (kNotFinite) and not counted;
   // samples outside the window return kOk and are only counted as skipped.
-  core::Status add(double spool_m, double dp_pa, double rod_speed_m_s) noexcept;
+  core::Status add(double spool_m, double dp_pa, double rod_speed_m_s,
+                   double dp_rate_pa_s = 0.0) noexcept;
   // Ends the run: gain_pa_per_m = |slope| of dP versus x_s (Pa/m). kNotReady with too few
   // samples or too little spool spread; gain left unchanged then.
   core::Status finish(double& gain_pa_per_m) const noexcept;

@@ -1,0 +1,7 @@
+if(NOT TARGET ehsa_campaign)
+  return()
+endif()
+find_package(CLI11 REQUIRED)
+add_executable(ehsa-campaign main.cpp)
+target_link_libraries(ehsa-campaign PRIVATE ehsa::campaign CLI11::CLI11)
+ehsa_target_defaults(ehsa-campaign)

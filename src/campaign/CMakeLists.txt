@@ -1,0 +1,13 @@
+# ehsa::campaign: the seed 000 system end to end on the plant: the leakage BIT, feature
+# candidates and selection, life histories and the campaign runner. Host only.
+if(NOT TARGET ehsa_plant OR NOT TARGET ehsa_sim)
+  return()
+endif()
+add_library(ehsa_campaign STATIC bit.cpp engine_setup.cpp features.cpp selection.cpp)
+add_library(ehsa::campaign ALIAS ehsa_campaign)
+target_compile_features(ehsa_campaign PUBLIC cxx_std_17)
+target_include_directories(ehsa_campaign PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_link_libraries(ehsa_campaign PUBLIC ehsa_core ehsa_eval ehsa_plant ehsa_sim)
+ehsa_target_defaults(ehsa_campaign)
+find_package(Threads REQUIRED)
+target_link_libraries(ehsa_campaign PUBLIC Threads::Threads)

@@ -1,0 +1,107 @@
+#include "ehsa/campaign/selection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <limits>
+#include <thread>
+
+#include "ehsa/campaign/engine_setup.hpp"
+#include "ehsa/core/rng.hpp"
+#include <memory>
+
+namespace ehsa::campaign {
+
+namespace {
+// Stream ids so that every point's draws are independent of the thread that runs it.
+constexpr std::uint64_t kEnvStream = 0x5e1ec7;
+}  // namespace
+
+SelectionResult run_selection(const plant::EhsaParams& base, const BitConfig& bit,
+                              const SelectionConfig& c) {
+  if (c.levels < 3) throw std::invalid_argument("SelectionConfig.levels: must be >= 3");
+  if (c.repeats < 2) throw std::invalid_argument("SelectionConfig.repeats: must be >= 2");
+  if (!(c.k1_healthy_m3_s_pa > 0.0 && c.k1_failure_m3_s_pa > c.k1_healthy_m3_s_pa))
+    throw std::invalid_argument("SelectionConfig.k1: need 0 < healthy < failure");
+  if (c.jobs < 1) throw std::invalid_argument("SelectionConfig.jobs: must be >= 1");
+  SelectionResult out;
+  const int n = c.levels * c.repeats;
+  out.points.resize(static_cast<std::size_t>(n));
+  // Environment draws first, sequentially from one seeded stream: identical for any --jobs.
+  core::Rng rng(c.seed, kEnvStream);
+  for (int i = 0; i < n; ++i) {
+    SelectionPoint& p = out.points[static_cast<std::size_t>(i)];
+    const int level = i / c.repeats;
+    const double u = static_cast<double>(level) / static_cast<double>(c.levels - 1);
+    p.k1_m3_s_pa = c.k1_healthy_m3_s_pa * std::pow(c.k1_failure_m3_s_pa / c.k1_healthy_m3_s_pa, u);
+    p.oil_temp_k = rng.uniform(c.oil_temp_min_k, c.oil_temp_max_k);
+    p.supply_pa = base.actuator.area_1_m2 > 0.0 ? 20.7e6 * (1.0 + c.supply_rel_sd * rng.normal())
+                                                : 20.7e6;
+  }
+  auto work = [&](int first, int step) {
+    for (int i = first; i < n; i += step) {
+      SelectionPoint& p = out.points[static_cast<std::size_t>(i)];
+      plant::EhsaParams params = base;
+      params.leakage.k1_m3_s_pa = p.k1_m3_s_pa;
+      plant::EhsaPlant plant(params, c.seed * 1000003ULL + static_cast<std::uint64_t>(i));
+      sim::Environment env;
+      env.oil_temp_k = p.oil_temp_k;
+      env.supply_pa = p.supply_pa;
+      // The onboard engine on the same frames: its feature is a candidate too. The failure
+      // threshold is irrelevant here (only the feature is read) but init() requires one.
+      auto engine = std::make_unique<engine::PhmEngine>();
+      engine::EngineConfig ec = bit_engine_config(bit);
+      ec.failure.units = engine::ThresholdUnits::kIndicator;
+      ec.failure.mean = ec.failure.lower = ec.failure.upper = 0.5;
+      if (engine->init(ec) != core::Status::kOk)
+        throw std::logic_error("bit_engine_config does not initialise the engine");
+      engine::HealthReport report;
+      core::SensorFrame last;
+      const BitResult r = run_bit(plant, env, bit, 1, 1.0,
+                                  [&](const core::SensorFrame& f, const plant::PlantTruth&) {
+                                    (void)engine->step(f, report);
+                                    last = f;
+                                  });
+      last.time_us += 1000;
+      last.phase = core::Phase::kIdle;  // closes the BIT run: the engine finishes the feature
+      (void)engine->step(last, report);
+      p.features = compute_candidates(r);
+      p.features.values.back() = report.feature_new ? report.feature
+                                                    : std::numeric_limits<double>::quiet_NaN();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < c.jobs; ++j) threads.emplace_back(work, j, c.jobs);
+  work(0, c.jobs);
+  for (auto& t : threads) t.join();
+
+  std::vector<double> fault;
+  for (const auto& p : out.points) fault.push_back(p.k1_m3_s_pa);
+  for (std::size_t f = 0; f < candidate_names().size(); ++f) {
+    std::vector<double> v;
+    for (const auto& p : out.points) v.push_back(p.features.values[f]);
+    out.ranking.push_back(score_candidate(candidate_names()[f], fault, v));
+  }
+  std::stable_sort(out.ranking.begin(), out.ranking.end(),
+                   [](const CandidateScore& a, const CandidateScore& b) { return a.score > b.score; });
+  return out;
+}
+
+std::string format_ranking(const std::vector<CandidateScore>& ranking) {
+  std::string s;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-4s %-18s %9s %9s %9s %9s %7s\n", "rank", "feature",
+                "spearman", "monotone", "snr_db", "prognos", "score");
+  s += line;
+  int k = 1;
+  for (const auto& r : ranking) {
+    std::snprintf(line, sizeof line, "%-4d %-18s %9.3f %9.3f %9.1f %9.3f %7.3f\n", k++,
+                  r.name.c_str(), r.spearman, r.monotonicity, r.snr_db, r.prognosability,
+                  r.score);
+    s += line;
+  }
+  return s;
+}
+
+}  // namespace ehsa::campaign
