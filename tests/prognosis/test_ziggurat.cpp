@@ -14,6 +14,26 @@ namespace {
 
 double phi_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
+TEST(ZigguratTest, LiteralTableMatchesTheRecursion) {
+  // Recomputed with this platform's libm: within 4 ulp of the literals (a libm differing in
+  // the last bit of exp or log moves an entry by an ulp or two, amplified mildly by the
+  // recursion).
+  const ZigguratTable& t = kZigguratTable;
+  constexpr int c = ZigguratTable::kLayers;
+  double x[c + 1];
+  double f = std::exp(-0.5 * ZigguratTable::kR * ZigguratTable::kR);
+  x[0] = ZigguratTable::kV / f;
+  x[1] = ZigguratTable::kR;
+  x[c] = 0.0;
+  for (int i = 2; i < c; ++i) {
+    x[i] = std::sqrt(-2.0 * std::log(ZigguratTable::kV / x[i - 1] + f));
+    f = std::exp(-0.5 * x[i] * x[i]);
+  }
+  for (int i = 0; i <= c; ++i) EXPECT_NEAR(t.x[i], x[i], 4.0 * 0x1.0p-52 * x[i]) << i;
+  for (int i = 0; i < c; ++i)
+    EXPECT_NEAR(t.ratio[i], x[i + 1] / x[i], 8.0 * 0x1.0p-52 * (x[i + 1] / x[i])) << i;
+}
+
 TEST(ZigguratTest, TableClosesAtZeroAndLayersHaveEqualArea) {
   const ZigguratTable& t = kZigguratTable;
   // Layer i (1..127) has area x_i (f(x_{i+1}) - f(x_i)) = V; the recursion makes it so up to

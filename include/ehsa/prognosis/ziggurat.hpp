@@ -20,7 +20,7 @@ struct ZigguratTable {
   double ratio[kLayers];  // x[i + 1] / x[i]: below it a point is inside the curve for sure
 };
 
-// Filled once at static initialisation (exp/log/sqrt only; no allocation).
+// Literal table (src/prognosis/ziggurat.cpp), constant-initialised.
 extern const ZigguratTable kZigguratTable;
 
 namespace detail {
