@@ -47,10 +47,10 @@ EhsaModel::State EhsaModel::rest_state(double supply_pa, double return_pa) const
 }
 
 EhsaModel::State EhsaModel::state_scale() const {
-  // Magnitudes that make abs_tol_fraction (default 1e-4) a resolution well below what any
-  // sensor sees: 1e-6 A, 2 kPa, 4e-8 m at the spool, 1e-6 m at the rod. The armature and
-  // spool speeds are internal fast states whose error reaches the outputs only integrated,
-  // so their scale is larger (their accuracy there dominated the step count otherwise).
+  // Per-state magnitudes; CVODE's absolute tolerance is abs_tol_fraction times these (at the
+  // default 1e-3: 1e-5 A, 20 kPa, 0.4 um at the spool, 10 um at the rod and load, 1 um at the
+  // case). The armature and spool speeds are internal fast states whose error reaches the
+  // outputs only integrated, so their scale is larger (their accuracy otherwise set the steps).
   const auto& s = p_.servovalve;
   const double ps = 2.0e7;
   const double theta = s.flapper_null_gap_m / s.flapper_length_m;  // flapper on the nozzle

@@ -46,6 +46,8 @@ CvodeOptions make_options(const EhsaModel& model, const IntegratorParams& g) {
   o.max_step_s = g.max_step_s;
   o.stab_lim_det = g.stability_limit_detection;
   o.dgmax_lsetup = g.lsetup_gamma_tolerance;
+  o.linear_solver = g.linear_solver == kLinSolSundialsDense ? LinearSolverKind::kSundialsDense
+                                                          : LinearSolverKind::kEigenDense;
   return o;
 }
 
@@ -64,6 +66,7 @@ struct EhsaPlant::Impl {
   double measured_pos_m = 0.0;
   double last_cmd_m = 0.0;
   double i_cmd_a = 0.0;
+  double last_aero_force_n = 0.0;
   long k = 0;  // samples taken
   PlantTruth truth;
   CvodeStats base_stats;  // counters carried over reinitialisations
@@ -203,6 +206,8 @@ struct EhsaPlant::Impl {
     mi.dt_s = dt;
     mi.ext_force_n = in.ext_force_n;
     if (airborne) mi.aero = hinge_load(params.load, in.airspeed_m_s, in.altitude_m, gust.value());
+    mi.aero_force_prev_n = last_aero_force_n;
+    last_aero_force_n = mi.aero.force_n;
     model.set_inputs(mi);
 
     integrator->advance_to(t0 + dt);

@@ -6,7 +6,10 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <type_traits>
 #include <string>
@@ -42,6 +45,71 @@ struct MatrixDeleter {
 struct LinSolDeleter {
   void operator()(SUNLinearSolver ls) const { SUNLinSolFree(ls); }
 };
+
+// Dense direct SUNLinearSolver on Eigen's partial-pivoting LU. It factors the same dense
+// SUNMatrix (column-major) CVODE's linear-solver interface builds, M = I - gamma J; for the
+// plant's 15 states a fixed-size instantiation lets the compiler unroll and vectorise the
+// factorisation and the per-Newton-iteration solves, which SUNDIALS' generic dense routines
+// (column-pointer loops) spend most of the step time on.
+template <int Rows>
+struct EigenDenseLs {
+  using Mat = Eigen::Matrix<double, Rows, Rows>;
+  using Vec = Eigen::Matrix<double, Rows, 1>;
+  explicit EigenDenseLs(int size) : n(size), lu(size) {}
+  int n;
+  Eigen::PartialPivLU<Mat> lu;
+  long last_flag = 0;
+
+  static EigenDenseLs& self(SUNLinearSolver s) { return *static_cast<EigenDenseLs*>(s->content); }
+  static SUNLinearSolver_Type gettype(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+  static SUNLinearSolver_ID getid(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+  static int initialize(SUNLinearSolver) { return SUNLS_SUCCESS; }
+  static int setup(SUNLinearSolver s, SUNMatrix a) {
+    auto& me = self(s);
+    const Eigen::Map<const Mat> m(SUNDenseMatrix_Data(a), me.n, me.n);
+    me.lu.compute(m);
+    // A zero pivot is a singular iteration matrix: recoverable, CVODE retries smaller steps.
+    const auto d = me.lu.matrixLU().diagonal();
+    for (int i = 0; i < me.n; ++i)
+      if (d[i] == 0.0 || !std::isfinite(d[i])) return me.last_flag = SUNLS_LUFACT_FAIL, SUNLS_LUFACT_FAIL;
+    return static_cast<int>(me.last_flag = SUNLS_SUCCESS);
+  }
+  static int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+    auto& me = self(s);
+    Eigen::Map<Vec> xv(N_VGetArrayPointer(x), me.n);
+    const Eigen::Map<const Vec> bv(N_VGetArrayPointer(b), me.n);
+    xv = me.lu.solve(bv);
+    return static_cast<int>(me.last_flag = SUNLS_SUCCESS);
+  }
+  static sunindextype lastflag(SUNLinearSolver s) { return self(s).last_flag; }
+  static int free(SUNLinearSolver s) {
+    if (!s) return 0;
+    delete static_cast<EigenDenseLs*>(s->content);
+    s->content = nullptr;
+    SUNLinSolFreeEmpty(s);
+    return 0;
+  }
+  static SUNLinearSolver create(SUNContext ctx, int n) {
+    SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
+    if (!s) return nullptr;
+    s->ops->gettype = &gettype;
+    s->ops->getid = &getid;
+    s->ops->initialize = &initialize;
+    s->ops->setup = &setup;
+    s->ops->solve = &solve;
+    s->ops->lastflag = &lastflag;
+    s->ops->free = &free;
+    s->content = new EigenDenseLs(n);
+    return s;
+  }
+};
+
+SUNLinearSolver make_linear_solver(LinearSolverKind kind, N_Vector y, SUNMatrix a, SUNContext ctx,
+                                   int n) {
+  if (kind == LinearSolverKind::kSundialsDense) return SUNLinSol_Dense(y, a, ctx);
+  if (n == 15) return EigenDenseLs<15>::create(ctx, n);
+  return EigenDenseLs<Eigen::Dynamic>::create(ctx, n);
+}
 
 }  // namespace
 
@@ -103,7 +171,8 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, const std::vector<double>& x0, 
   check(CVodeSetUserData(mem, &sys_), "CVodeSetUserData");
   impl_->mat.reset(SUNDenseMatrix(n, n, ctx));
   if (!impl_->mat) throw SolverError("SUNDenseMatrix", -20, "CV_MEM_FAIL", t0, x0);
-  impl_->ls.reset(SUNLinSol_Dense(impl_->y.get(), impl_->mat.get(), ctx));
+  impl_->ls.reset(make_linear_solver(opt.linear_solver, impl_->y.get(), impl_->mat.get(), ctx,
+                                     static_cast<int>(n)));
   if (!impl_->ls) throw SolverError("SUNLinSol_Dense", -20, "CV_MEM_FAIL", t0, x0);
   check_ls(CVodeSetLinearSolver(mem, impl_->ls.get(), impl_->mat.get()), "CVodeSetLinearSolver");
   if (sys_.has_jacobian()) check_ls(CVodeSetJacFn(mem, &Impl::jac), "CVodeSetJacFn");

@@ -477,3 +477,35 @@ TEST(EhsaPlantTest, AerodynamicLoadOnlyWhenAirborne) {
   // gusts keep the surface moving, so inertia and seal friction take part of the load.
   EXPECT_NEAR(air.truth().hydraulic_force_n / -air.truth().aero_force_n, 1.0, 0.2);
 }
+
+// The integrator options change cost, not physics: Eigen's LU and SUNLinSol_Dense factor the
+// same matrix (round-off differences only), and difference-quotient Jacobians change Newton's
+// convergence but not the converged solution. Open loop (a closed loop would amplify round-off
+// through flipped ADC codes), 3 mA at 2 Hz, tolerances 1e-8 so that the integration error
+// (about 1e-8 of the 0.1 m/s motion over 1 ms steps) is far below the 1e-8 m bound.
+TEST(EhsaPlantTest, LinearSolverAndJacobianChoicesAgreeWithinTolerance) {
+  EhsaParams a;
+  a.integrator.rel_tol = 1e-8;
+  a.integrator.abs_tol_fraction = 1e-8;
+  a.integrator.max_steps_per_sample = 100000;
+  EhsaParams b = a;
+  b.integrator.linear_solver = kLinSolSundialsDense;
+  EhsaParams c = a;
+  c.integrator.analytic_jacobian = false;
+  EhsaPlant pa(a, 5), pb(b, 5), pc(c, 5);
+  PlantInputs in = open_loop(0.0);
+  double worst_b = 0.0, worst_c = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    in.current_cmd_a = 0.003 * std::sin(2.0 * kPi * 2.0 * k * 1e-3);
+    pa.step(in);
+    pb.step(in);
+    pc.step(in);
+    worst_b = std::fmax(worst_b, std::fabs(pa.truth().pos_rel_m - pb.truth().pos_rel_m));
+    worst_c = std::fmax(worst_c, std::fabs(pa.truth().pos_rel_m - pc.truth().pos_rel_m));
+  }
+  EXPECT_GT(std::fabs(pa.truth().pos_rel_m), 1e-3);  // it did move
+  EXPECT_LT(worst_b, 1e-8);
+  EXPECT_LT(worst_c, 1e-8);
+  // Difference quotients cost N = 15 extra right-hand sides per Jacobian.
+  EXPECT_GT(pc.stats().rhs_evals, pa.stats().rhs_evals);
+}

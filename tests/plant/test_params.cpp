@@ -91,9 +91,14 @@ TEST(ParamsTest, EnumFieldExposesItsNames) {
   visit_params(p, [&](std::string_view path, auto& field, const ParamInfo&) {
     using T = std::decay_t<decltype(field)>;
     if constexpr (std::is_same_v<T, ParamEnum>) {
-      EXPECT_EQ(path, "fluid.type");
-      EXPECT_STREQ(field.name(), "MIL-PRF-5606");
-      field.value = field.find("MIL-PRF-83282");
+      if (path == "fluid.type") {
+        EXPECT_STREQ(field.name(), "MIL-PRF-5606");
+        field.value = field.find("MIL-PRF-83282");
+      } else {
+        EXPECT_EQ(path, "integrator.linear_solver");
+        EXPECT_STREQ(field.name(), "eigen-dense");
+        EXPECT_EQ(field.find("no-such-solver"), -1);
+      }
     }
   });
   EXPECT_EQ(p.fluid.type, kFluidMil83282);

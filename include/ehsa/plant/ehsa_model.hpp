@@ -29,6 +29,7 @@ struct ModelInputs {
   double dt_s = 1.0e-3;        ///< sample period (s)
   double ext_force_n = 0.0;    ///< on the surface
   AeroLoad aero{};             ///< hinge load at the rod: force + stiffness * x_load
+  double aero_force_prev_n = 0.0;  ///< previous sample's aero force: ramped like the current
 };
 
 template <class T>
@@ -72,6 +73,13 @@ class EhsaModel final : public OdeSystem {
     s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
     return in_.i_cmd_prev_a + (in_.i_cmd_a - in_.i_cmd_prev_a) * s;
   }
+  // Aerodynamic force at time t: the gust is drawn once per sample, and ramping between the
+  // draws keeps the surface acceleration continuous at the sample instants.
+  double aero_force(double t) const {
+    double s = (t - in_.t0_s) / in_.dt_s;
+    s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+    return in_.aero_force_prev_n + (in_.aero.force_n - in_.aero_force_prev_n) * s;
+  }
 
   template <class T>
   void eval(double t, const T* x, T* dx, ModelAux<T>& aux) const;
@@ -112,7 +120,7 @@ void EhsaModel::eval(double t, const T* x, T* dx, ModelAux<T>& aux) const {
   const T f_act = aux.hydraulic - aux.friction + end_stop_force(m, half_stroke_, x_rel, v_rel);
   const T f_rod_end = m.rod_end_stiffness_n_m * (x[kRodPos] - x[kLoadPos]) +
                       m.rod_end_damping_n_s_m * (x[kRodVel] - x[kLoadVel]);
-  aux.aero = in_.aero.force_n + in_.aero.stiffness_n_m * x[kLoadPos];
+  aux.aero = aero_force(t) + in_.aero.stiffness_n_m * x[kLoadPos];
   const T f_load = aux.aero + in_.ext_force_n - m.load_stiffness_n_m * x[kLoadPos] -
                    m.load_damping_n_s_m * x[kLoadVel];
   dx[kCasePos] = x[kCaseVel];

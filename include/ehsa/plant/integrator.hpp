@@ -22,6 +22,8 @@ class OdeSystem {
   virtual bool has_jacobian() const = 0;
 };
 
+enum class LinearSolverKind { kEigenDense, kSundialsDense };
+
 struct CvodeOptions {
   double rel_tol = 1.0e-5;
   std::vector<double> abs_tol;   ///< per state; size() entries
@@ -30,6 +32,7 @@ struct CvodeOptions {
   double max_step_s = 0.0;       ///< 0 = no limit
   bool stab_lim_det = false;     ///< BDF stability limit detection
   double dgmax_lsetup = 0.3;     ///< relative gamma change that triggers a linear-solver setup
+  LinearSolverKind linear_solver = LinearSolverKind::kEigenDense;  ///< both dense direct LU
 };
 
 struct CvodeStats {

@@ -42,6 +42,9 @@ inline constexpr const char* kFluidTypeNames[] = {"MIL-PRF-5606", "MIL-PRF-83282
 
 enum ProfileShape : int { kShapeLinear = 0, kShapeExp = 1 };
 
+enum LinearSolverType : int { kLinSolEigenDense = 0, kLinSolSundialsDense = 1 };
+inline constexpr const char* kLinearSolverNames[] = {"eigen-dense", "sundials-dense"};
+
 struct FluidParams {
   int type = kFluidMil5606;                  ///< FluidType index [S]
   double air_content = 0.001;                ///< entrained air volume fraction R at air_ref_pressure (-) [E]
@@ -175,14 +178,19 @@ struct SensorParams {
 };
 
 struct IntegratorParams {
-  double rel_tol = 1.0e-5;                   ///< CVODE relative tolerance (-)
-  double abs_tol_fraction = 1.0e-6;          ///< absolute tolerance as a fraction of each state's scale (-)
-  int max_order = 5;                         ///< BDF order limit (1-5)
+  // Defaults chosen for real-time speed (see bench_plant.cpp): against a 1e-9 reference over
+  // 3 s airborne the truth differs by about 3 um rms at the rod, 0.3 bar rms in p1 and 0.25 um
+  // at the spool. rel_tol = abs_tol_fraction = 1e-4 with max_order 5 gives about 0.4 um /
+  // 0.1 bar at 3-4x the cost.
+  double rel_tol = 1.0e-3;                   ///< CVODE relative tolerance (-)
+  double abs_tol_fraction = 1.0e-3;          ///< absolute tolerance as a fraction of each state's scale (-)
+  int max_order = 2;                         ///< BDF order limit (1-5); 2 is A-stable for the lightly damped kHz modes
   int max_steps_per_sample = 500;            ///< CVodeSetMaxNumSteps per sample (bounded cost)
   double max_step_s = 0.0;                   ///< CVodeSetMaxStep, 0 = no limit (s)
   bool analytic_jacobian = true;             ///< false: CVODE difference quotients
-  bool stability_limit_detection = true;     ///< CVodeSetStabLimDet: BDF order >= 3 vs lightly damped modes
+  bool stability_limit_detection = false;     ///< CVodeSetStabLimDet: BDF order >= 3 vs lightly damped modes
   double lsetup_gamma_tolerance = 0.3;       ///< CVodeSetDeltaGammaMaxLSetup: relative gamma change before a new LU (-)
+  int linear_solver = kLinSolEigenDense;     ///< LinearSolverType: dense LU by Eigen (fixed size) or SUNLinSol_Dense
 };
 
 struct EhsaParams {
@@ -348,6 +356,8 @@ void visit_params_impl(P& p, V& v) {
   v("integrator.analytic_jacobian", g.analytic_jacobian, ParamInfo{0, 1, "-", "E"});
   v("integrator.stability_limit_detection", g.stability_limit_detection, ParamInfo{0, 1, "-", "E"});
   v("integrator.lsetup_gamma_tolerance", g.lsetup_gamma_tolerance, ParamInfo{0.01, 0.9, "-", "E"});
+  E lin_sol{g.linear_solver, kLinearSolverNames, 2};
+  v("integrator.linear_solver", lin_sol, ParamInfo{0, 1, "-", "E"});
 }
 
 }  // namespace detail
