@@ -149,11 +149,12 @@ sensors:
     adc_bits: 12                           # ADC resolution (bits) [E] (bit); valid [8, 24]
 
 integrator:
-  rel_tol: 1e-5                            # CVODE relative tolerance (-) [E]; valid [1e-10, 0.01]
-  abs_tol_fraction: 1e-6                   # absolute tolerance as a fraction of each state's scale (-) [E]; valid [1e-12, 0.01]
-  max_order: 5                             # BDF order limit (1-5) [E]; valid [1, 5]
+  rel_tol: 0.001                           # CVODE relative tolerance (-) [E]; valid [1e-10, 0.01]
+  abs_tol_fraction: 0.001                  # absolute tolerance as a fraction of each state's scale (-) [E]; valid [1e-12, 0.01]
+  max_order: 2                             # BDF order limit (1-5) [E]; valid [1, 5]
   max_steps_per_sample: 500                # CVodeSetMaxNumSteps per sample (bounded cost) [E]; valid [1, 1e6]
   max_step_s: 0                            # CVodeSetMaxStep, 0 = no limit (s) [E]; valid [0, 1e300]
   analytic_jacobian: true                  # false: CVODE difference quotients [E]
-  stability_limit_detection: true          # CVodeSetStabLimDet: BDF order >= 3 vs lightly damped modes [E]
+  stability_limit_detection: false         # CVodeSetStabLimDet: BDF order >= 3 vs lightly damped modes [E]
   lsetup_gamma_tolerance: 0.3              # CVodeSetDeltaGammaMaxLSetup: relative gamma change before a new LU (-) [E]; valid [0.01, 0.9]
+  linear_solver: eigen-dense               # one of eigen-dense, sundials-dense [E]

@@ -6,8 +6,9 @@
 #   chirp:      amplitude_m, f0_hz, f1_hz, sweep_s (s), sweep: linear | log, start_s
 #   ramp:       rate_m_s (m/s), end_m (m), start_s       from offset_m to end_m, then held
 #   hold_load:  load.force_n required                    hold offset_m against the load
-#   bit:        segments: [{kind: hold | ramp | sine, duration_s, level_m, force_n,
-#                           amplitude_m, frequency_hz (sine only)}]
+#   bit:        segments: [{kind: hold | ramp | sine | current, duration_s, level_m, force_n,
+#                           amplitude_m, frequency_hz (sine only)}]; kind current drives the
+#               valve open loop with current_a (A) instead of level_m (position loop bypassed)
 # environment (all optional): oil_temp_k (K, default 313.15 = 40 C), supply_pa (Pa, default
 #   20.7e6 [S]), return_pa (Pa, default 0.4e6 [E]), on_ground (default true), airspeed_m_s,
 #   altitude_m.
@@ -113,3 +114,14 @@ scenarios:
       - {kind: hold, duration_s: 0.5, level_m: 0.010}
       - {kind: ramp, duration_s: 1.0, level_m: 0.0}
       - {kind: hold, duration_s: 0.5, level_m: 0.0}
+
+  - name: bit_valve_open_loop
+    type: bit
+    description: open-loop valve current steps of +/-0.5 mA (5 % of rated) around a held null
+    duration_s: 1.2
+    segments:
+      - {kind: hold, duration_s: 0.3, level_m: 0.0}
+      - {kind: current, duration_s: 0.1, current_a: 0.0005}
+      - {kind: hold, duration_s: 0.3, level_m: 0.0}
+      - {kind: current, duration_s: 0.1, current_a: -0.0005}
+      - {kind: hold, duration_s: 0.4, level_m: 0.0}

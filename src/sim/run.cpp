@@ -108,6 +108,8 @@ RunSummary run_scenario(const plant::EhsaParams& params, const ScenarioSpec& sce
     const CommandSample cmd = profile.at(t_s);
     in.pos_cmd_m = cmd.pos_cmd_m;
     in.ext_force_n = cmd.ext_force_n;
+    in.open_loop = cmd.open_loop;
+    in.current_cmd_a = cmd.current_cmd_a;
     core::SensorFrame frame = plant.step(in);
     // The plant knows nothing of BIT: the run marks the stimulus phase for the features.
     frame.phase = cmd.phase;

@@ -32,9 +32,11 @@ CommandProfile::CommandProfile(ScenarioSpec spec) : spec_(std::move(spec)) {
     starts_s_.push_back(t);
     from_m_.push_back(level);
     t += s.duration_s;
-    level = s.level_m;
+    // An open-loop segment has no position level: the level before it carries on.
+    if (s.kind != SegmentKind::kCurrent) level = s.level_m;
   }
   bit_length_s_ = t;
+  end_level_m_ = level;
 }
 
 double CommandProfile::load_force_n(double t_s) const {
@@ -54,7 +56,7 @@ CommandSample CommandProfile::bit_at(double t_s) const {
   }
   if (t_s >= bit_length_s_) {
     // After the profile: hold the last level, phase back to idle.
-    c.pos_cmd_m = spec_.segments.back().level_m;
+    c.pos_cmd_m = end_level_m_;
     return c;
   }
   std::size_t i = 0;
@@ -73,6 +75,11 @@ CommandSample CommandProfile::bit_at(double t_s) const {
       break;
     case SegmentKind::kSine:
       c.pos_cmd_m = s.level_m + s.amplitude_m * std::sin(kTwoPi * s.frequency_hz * tau);
+      break;
+    case SegmentKind::kCurrent:
+      c.pos_cmd_m = from_m_[i];  // ignored by the plant while open loop
+      c.open_loop = true;
+      c.current_cmd_a = s.current_a;
       break;
   }
   return c;

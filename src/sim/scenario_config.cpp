@@ -96,7 +96,12 @@ FieldTable segment_table(BitSegment& g, SegmentKind kind) {
   FieldTable t;
   add_enum(t, "kind", g.kind, names_of(kSegmentKindNames));
   t.add_real("duration_s", g.duration_s, 1e-3, kMaxDurationS, "s");
-  t.add_real("level_m", g.level_m, -kMaxPositionM, kMaxPositionM, "m");
+  if (kind == SegmentKind::kCurrent) {
+    // Bounded like the plant's current input; the controller's current limit still applies.
+    t.add_real("current_a", g.current_a, -0.2, 0.2, "A");
+  } else {
+    t.add_real("level_m", g.level_m, -kMaxPositionM, kMaxPositionM, "m");
+  }
   t.add_real("force_n", g.force_n, -kMaxForceN, kMaxForceN, "N").required = false;
   if (kind == SegmentKind::kSine) {
     t.add_real("amplitude_m", g.amplitude_m, 0.0, kMaxPositionM, "m");

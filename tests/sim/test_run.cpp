@@ -15,7 +15,8 @@ namespace ehsa::sim {
 namespace {
 
 struct Row {
-  double time_s, pos_cmd_m, oil_temp_k, supply_pa, dp_true_pa, pos_true_m, leak_m3_s, force_n;
+  double time_s, pos_cmd_m, oil_temp_k, supply_pa, dp_true_pa, pos_true_m, leak_m3_s, force_n,
+      current_cmd_a;
   core::Phase phase;
   int bit_id, segment;
 };
@@ -26,7 +27,8 @@ std::vector<Row> run(const ScenarioSpec& s, double duration_s, RunOptions option
   (void)run_scenario(load_builtin_params(), s, options, [&rows](const SampleRecord& r) {
     rows.push_back(Row{static_cast<double>(r.frame.time_us) * 1e-6, r.frame.pos_cmd_m,
                        r.frame.oil_temp_k, r.frame.supply_pa, r.truth.p1_pa - r.truth.p2_pa,
-                       r.truth.pos_rel_m, r.truth.leak_m3_s, r.command.ext_force_n, r.frame.phase,
+                       r.truth.pos_rel_m, r.truth.leak_m3_s, r.command.ext_force_n,
+                       r.truth.current_cmd_a, r.frame.phase,
                        r.frame.bit_id, r.command.segment});
   });
   return rows;
@@ -93,6 +95,19 @@ TEST_F(RunTest, BitProfileMarksItsSamplesAndSegments) {
     EXPECT_EQ(rows[k].segment, k < 20 ? 0 : (k < 40 ? 1 : -1)) << k;
     EXPECT_EQ(rows[k].pos_cmd_m, k < 20 ? 0.0005 : -0.0005) << k;
   }
+}
+
+TEST_F(RunTest, OpenLoopSegmentCommandsTheValveCurrentDirectly) {
+  const ScenarioSpec& s = set_.find("bit_valve_open_loop");
+  const auto rows = run(s, s.duration_s);
+  // Segment 1 (0.3-0.4 s) and 3 (0.7-0.8 s): the controller output is the segment's current,
+  // exactly (it is inside the current limit), and the rod moves with the current's sign.
+  for (std::size_t k = 300; k < 400; ++k) EXPECT_EQ(rows[k].current_cmd_a, 0.0005) << k;
+  for (std::size_t k = 700; k < 800; ++k) EXPECT_EQ(rows[k].current_cmd_a, -0.0005) << k;
+  EXPECT_GT(rows[399].pos_true_m, rows[299].pos_true_m);
+  EXPECT_LT(rows[799].pos_true_m, rows[699].pos_true_m);
+  // Back in closed loop the rod returns to the held null within 0.1 mm by the end.
+  EXPECT_NEAR(rows.back().pos_true_m, 0.0, 1e-4);
 }
 
 TEST_F(RunTest, AirborneScenarioRunsInFlightPhase) {

@@ -197,6 +197,23 @@ TEST(CommandProfileTest, BitSegmentsRunInOrderWithRampsFromThePreviousLevel) {
   EXPECT_EQ(p.at(3.0).segment, -1);
 }
 
+TEST(CommandProfileTest, CurrentSegmentDrivesTheValveOpenLoopAndKeepsThePreviousLevel) {
+  ScenarioSpec s = make(ScenarioType::kBit);
+  BitSegment current;
+  current.kind = SegmentKind::kCurrent;
+  current.duration_s = 0.1;
+  current.current_a = 0.0005;
+  s.segments = {{SegmentKind::kHold, 0.2, 0.002, 0.0, 1.0, 0.0}, current};
+  const CommandProfile p(s);
+  EXPECT_FALSE(p.at(0.1).open_loop);
+  const CommandSample c = p.at(0.25);
+  EXPECT_TRUE(c.open_loop);
+  EXPECT_EQ(c.current_cmd_a, 0.0005);
+  EXPECT_EQ(c.pos_cmd_m, 0.002);  // the loop resumes from the level held before
+  EXPECT_EQ(p.at(0.5).pos_cmd_m, 0.002);
+  EXPECT_FALSE(p.at(0.5).open_loop);
+}
+
 TEST(CommandProfileTest, IsAPureFunctionOfTime) {
   ScenarioSpec s = make(ScenarioType::kChirp);
   s.amplitude_m = 0.001;
@@ -328,6 +345,27 @@ TEST(ScenarioConfigTest, BadSegmentIsReportedWithItsIndexAndLine) {
       "scenarios:\n"
       "  - {name: b, type: bit, duration_s: 2, segments: []}\n");
   EXPECT_EQ(e2.key_path(), "scenarios[0].segments");
+}
+
+TEST(ScenarioConfigTest, CurrentSegmentTakesACurrentInsteadOfALevel) {
+  const ScenarioSet set = load_scenarios_text(
+      "scenarios:\n"
+      "  - name: b\n"
+      "    type: bit\n"
+      "    duration_s: 1\n"
+      "    segments:\n"
+      "      - {kind: current, duration_s: 0.1, current_a: -0.001}\n",
+      "s.yaml");
+  EXPECT_EQ(set.scenarios[0].segments[0].current_a, -0.001);
+  const ConfigError e = scenario_error(
+      "scenarios:\n"
+      "  - name: b\n"
+      "    type: bit\n"
+      "    duration_s: 1\n"
+      "    segments:\n"
+      "      - {kind: current, duration_s: 0.1, current_a: 0.001, level_m: 0}\n");
+  EXPECT_EQ(e.key_path(), "scenarios[0].segments[0].level_m");
+  EXPECT_EQ(e.line(), 6);
 }
 
 TEST(ScenarioConfigTest, DuplicateNamesAndUnknownTopLevelKeysAreRejected) {

@@ -12,13 +12,14 @@ namespace ehsa::sim {
 
 enum class ScenarioType { kStep, kSine, kChirp, kRamp, kHoldLoad, kBit };
 enum class SweepKind { kLinear, kLog };
-// BIT segment: hold a level, ramp linearly to a level, or oscillate about a level.
-enum class SegmentKind { kHold, kRamp, kSine };
+// BIT segment: hold a level, ramp linearly to a level, oscillate about a level, or drive the
+// servo valve open loop with a fixed current (the position loop is bypassed; valve tests).
+enum class SegmentKind { kHold, kRamp, kSine, kCurrent };
 
 inline constexpr const char* kScenarioTypeNames[] = {"step", "sine", "chirp",
                                                      "ramp", "hold_load", "bit"};
 inline constexpr const char* kSweepKindNames[] = {"linear", "log"};
-inline constexpr const char* kSegmentKindNames[] = {"hold", "ramp", "sine"};
+inline constexpr const char* kSegmentKindNames[] = {"hold", "ramp", "sine", "current"};
 
 // Operating conditions held constant through a run (the plant's PlantInputs besides command
 // and force). Defaults: on ground, 40 C oil, reference supply and return pressure.
@@ -49,6 +50,7 @@ struct BitSegment {
   double amplitude_m = 0.0;   ///< sine amplitude (m)
   double frequency_hz = 1.0;  ///< sine frequency (Hz)
   double force_n = 0.0;       ///< extra external force during the segment (N)
+  double current_a = 0.0;     ///< open-loop valve current (A), kind current only
 };
 
 struct ScenarioSpec {
@@ -76,6 +78,8 @@ struct CommandSample {
   double ext_force_n = 0.0;   ///< external rod force (N)
   core::Phase phase = core::Phase::kIdle;
   int segment = -1;           ///< BIT segment index, -1 outside a BIT profile
+  bool open_loop = false;     ///< valve driven by current_cmd_a, position loop bypassed
+  double current_cmd_a = 0.0; ///< open-loop current command (A)
 };
 
 // Chirp phase (rad) at time tau since the sweep start: linear sweep f(tau) = f0 + (f1 - f0)
@@ -103,6 +107,7 @@ class CommandProfile {
   std::vector<double> starts_s_;
   std::vector<double> from_m_;  // level each segment starts from (ramps start there)
   double bit_length_s_ = 0.0;
+  double end_level_m_ = 0.0;    // level held after the profile
 };
 
 }  // namespace ehsa::sim
