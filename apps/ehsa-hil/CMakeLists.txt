@@ -1,0 +1,9 @@
+# ehsa-hil: the HIL loop (local / rig / external over UDP). Needs the plant model, ehsa::sim
+# (parameter files) and ehsa::hil.
+if(NOT TARGET ehsa_hil OR NOT TARGET ehsa_plant OR NOT TARGET ehsa_sim)
+  return()
+endif()
+find_package(CLI11 REQUIRED)
+add_executable(ehsa-hil main.cpp)
+target_link_libraries(ehsa-hil PRIVATE ehsa::hil ehsa::sim CLI11::CLI11)
+ehsa_target_defaults(ehsa-hil)

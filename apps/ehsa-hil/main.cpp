@@ -1,0 +1,189 @@
+// ehsa-hil: the hardware-in-the-loop runner. Plant step -> SensorFrame -> PhmEngine ->
+// HealthReport at the plant's sample rate, in-process (local), or split over UDP between a
+// process that plays the rig and one that runs the engine (rig / external), as fast as possible
+// or paced in real time. With no arguments: one accelerated aircraft life with growing
+// internal leakage, a health line per flight and a summary. Wire format:
+// include/ehsa/link/frames.hpp.
+//
+// Exit codes: 0 success; 1 unexpected internal error; 2 bad usage or configuration; 3 solver
+// failure (CVODE); 4 I/O (socket errors, peer not answering).
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ehsa/hil/life.hpp"
+#include "ehsa/hil/loop.hpp"
+#include "ehsa/hil/udp_socket.hpp"
+#include "ehsa/plant/errors.hpp"
+#include "ehsa/sim/config_error.hpp"
+#include "ehsa/sim/params_config.hpp"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;
+constexpr int kExitUsage = 2;
+constexpr int kExitSolver = 3;
+constexpr int kExitIo = 4;
+constexpr std::uint16_t kDefaultPort = 47800;
+
+constexpr const char* kExitCodesText =
+    "Exit codes: 0 success; 1 unexpected internal error; 2 bad usage or configuration;\n"
+    "3 solver failure (CVODE); 4 I/O (socket error, peer not answering).";
+
+int fail(int code, const std::string& message) {
+  std::fflush(stdout);
+  std::fprintf(stderr, "ehsa-hil: error: %s\n", message.c_str());
+  return code;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"Hardware-in-the-loop runner: plant -> sensor frames -> PHM engine -> health "
+               "reports, in-process or over UDP.",
+               "ehsa-hil"};
+  app.footer(kExitCodesText);
+  std::string mode_name = "local";
+  bool realtime = false;
+  int listen_port = kDefaultPort;
+  std::string peer_text = "127.0.0.1:" + std::to_string(kDefaultPort);
+  std::string config_path;
+  std::vector<std::string> params;
+  std::uint64_t seed = 1;
+  ehsa::hil::LifeConfig life;
+  ehsa::hil::RunConfig rc;
+  double failure_feature = 0.0;
+  double max_age_ms = 0.0;
+  bool quiet = false;
+  app.add_option("--mode", mode_name, "local | rig | external (default local)")
+      ->check(CLI::IsMember({"local", "rig", "external"}));
+  app.add_flag("--realtime", realtime,
+               "pace the loop at the sample rate (absolute deadlines); default as fast as possible");
+  app.add_option("--listen", listen_port, "external: UDP port on 127.0.0.1 (0: ephemeral, printed)")
+      ->check(CLI::Range(0, 65535));
+  app.add_option("--peer", peer_text, "rig: HOST:PORT of the external side");
+  app.add_option("--config", config_path,
+                 "plant parameter file (YAML); default: the built-in config/ehsa_reference.yaml");
+  app.add_option("--param", params, "override one plant parameter, key=value (repeatable)");
+  app.add_option("--seed", seed, "plant noise and particle-filter seed (default 1)");
+  app.add_option("--flights", life.flights, "flights in the life (default 60)")
+      ->check(CLI::Range(2u, 100000u));
+  app.add_option("--healthy-flights", life.healthy_flights,
+                 "first flights at healthy leakage, the detector baseline (default 24)");
+  app.add_option("--bit-s", life.bit_s, "BIT length per flight (s, default 1.5)");
+  app.add_option("--duration-s", rc.duration_s,
+                 "local/rig: stop after this much simulated time (s; default: the whole life)");
+  app.add_option("--max-wall-s", rc.max_wall_s, "hard wall-clock limit of any mode (s, default 600)");
+  app.add_option("--idle-timeout-s", rc.idle_timeout_s,
+                 "external: stop this long after the last datagram (s, default 2)");
+  app.add_option("--failure-feature", failure_feature,
+                 "failure threshold in feature units (Pa/m); default: calibrated by one BIT at "
+                 "the failure leakage");
+  app.add_option("--max-age-ms", max_age_ms,
+                 "external: drop frames delivered this much later than the fastest (ms, 0 off)");
+  app.add_option("--inject-every", rc.inject.every,
+                 "rig: after every N-th frame send one corrupted datagram of each kind");
+  app.add_option("--inject-flood", rc.inject.flood,
+                 "rig: random garbage datagrams per injection point (default 0)");
+  app.add_flag("--quiet", quiet, "no health lines, only the summary");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(kExitUsage, std::string(e.what()) + " (see --help)");
+  }
+  rc.mode = mode_name == "rig"        ? ehsa::hil::Mode::kRig
+            : mode_name == "external" ? ehsa::hil::Mode::kExternal
+                                      : ehsa::hil::Mode::kLocal;
+  rc.realtime = realtime;
+  rc.print_health = !quiet;
+  rc.listen.port = static_cast<std::uint16_t>(listen_port);
+  rc.max_age_us = static_cast<std::uint64_t>(max_age_ms * 1000.0);
+  life.seed = seed;
+  if (!(rc.max_wall_s > 0.0) || !(rc.idle_timeout_s > 0.0) || !(rc.duration_s >= 0.0) ||
+      !(max_age_ms >= 0.0) || !(failure_feature >= 0.0)) {
+    return fail(kExitUsage, "--max-wall-s, --idle-timeout-s must be > 0; --duration-s, "
+                            "--max-age-ms, --failure-feature >= 0");
+  }
+  try {
+    rc.peer = ehsa::hil::parse_endpoint(peer_text);
+  } catch (const ehsa::hil::UdpError& e) {
+    return fail(kExitUsage, std::string("--peer: ") + e.what());
+  }
+
+  try {
+    ehsa::plant::EhsaParams p = config_path.empty() ? ehsa::sim::load_builtin_params()
+                                                    : ehsa::sim::load_params_file(config_path);
+    ehsa::sim::apply_param_overrides(p, params);
+    ehsa::hil::validate(life);
+
+    std::unique_ptr<ehsa::hil::LifeSource> source;
+    if (rc.mode != ehsa::hil::Mode::kExternal) {
+      source = std::make_unique<ehsa::hil::LifeSource>(p, life);
+    }
+    std::unique_ptr<ehsa::engine::PhmEngine> engine;
+    if (rc.mode != ehsa::hil::Mode::kRig) {
+      if (failure_feature == 0.0) {
+        failure_feature = ehsa::hil::calibrate_feature(p, life, life.k1_failure_m3_s_pa);
+      }
+      engine = std::make_unique<ehsa::engine::PhmEngine>();
+      const ehsa::core::Status s =
+          engine->init(ehsa::hil::hil_engine_config(life, failure_feature, seed));
+      if (s != ehsa::core::Status::kOk) {
+        return fail(kExitUsage, std::string("engine configuration refused: ") +
+                                    ehsa::core::to_string(s));
+      }
+    }
+    if (rc.mode != ehsa::hil::Mode::kExternal && !quiet) {
+      std::printf("ehsa-hil: %s, %u flights of %.1f h, BIT %.2f s, leakage k1 %.1e -> %.1e "
+                  "m^3/(s Pa), failure at k1 = %.1e\n",
+                  mode_name.c_str(), life.flights, life.flight_h, life.bit_s,
+                  life.k1_healthy_m3_s_pa, life.k1_end_m3_s_pa, life.k1_failure_m3_s_pa);
+    }
+    if (engine && !quiet) {
+      std::printf("ehsa-hil: failure threshold %.6e Pa/m (pressure gain at the failure leakage)\n",
+                  failure_feature);
+    }
+    const ehsa::hil::RunResult result = ehsa::hil::run(rc, source.get(), engine.get());
+    ehsa::hil::print_summary(stdout, rc, result, source.get());
+    std::fflush(stdout);
+    if (rc.mode == ehsa::hil::Mode::kRig && result.link.report_timeouts > 0) {
+      return fail(kExitIo, std::to_string(result.link.report_timeouts) +
+                               " report(s) did not arrive in time");
+    }
+    if (rc.mode == ehsa::hil::Mode::kExternal && result.frames == 0) {
+      return fail(kExitIo, "no sensor frame received");
+    }
+    return kExitOk;
+  } catch (const ehsa::sim::ConfigError& e) {
+    return fail(kExitUsage, e.what());
+  } catch (const ehsa::plant::ParameterError& e) {
+    return fail(kExitUsage, e.what());
+  } catch (const std::invalid_argument& e) {
+    return fail(kExitUsage, e.what());
+  } catch (const ehsa::plant::SolverError& e) {
+    return fail(kExitSolver, e.what());
+  } catch (const ehsa::hil::UdpError& e) {
+    return fail(kExitIo, e.what());
+  } catch (const ehsa::hil::LinkError& e) {
+    return fail(kExitIo, e.what());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    return fail(kExitInternal, std::string("internal error: ") + e.what());
+  } catch (...) {
+    return fail(kExitInternal, "internal error (unknown exception)");
+  }
+}
