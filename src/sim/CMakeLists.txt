@@ -23,13 +23,11 @@ if(TARGET ehsa_plant)
 endif()
 ehsa_target_defaults(ehsa_sim)
 
-# The files of config/ are the built-in defaults: embedded so the apps run with no arguments.
-set(_ehsa_embedded_configs "")
-foreach(_cfg ehsa_reference.yaml scenarios.yaml)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/config/${_cfg})
-    list(APPEND _ehsa_embedded_configs ${PROJECT_SOURCE_DIR}/config/${_cfg})
-  endif()
-endforeach()
+# The files of config/ are the built-in defaults: every config/*.yaml is embedded (by file
+# name, e.g. embedded_file("scenarios.yaml")) so the apps run with no arguments. CONFIGURE_DEPENDS
+# picks up a new file at the next build; editing one regenerates the .cpp (EhsaEmbed.cmake).
+file(GLOB _ehsa_embedded_configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/*.yaml)
+list(SORT _ehsa_embedded_configs)
 ehsa_embed_files(ehsa_sim
   NAMESPACE ehsa::sim
   HEADER ehsa/sim/embedded.hpp

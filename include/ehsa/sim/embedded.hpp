@@ -13,6 +13,7 @@ struct EmbeddedFile {
   std::size_t size;  ///< bytes
 };
 
+// kEmbeddedFileCount entries, then one {nullptr, nullptr, 0} terminator.
 extern const EmbeddedFile kEmbeddedFiles[];
 extern const std::size_t kEmbeddedFileCount;
 
