@@ -1,6 +1,7 @@
 #include "ehsa/hil/life.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -144,8 +145,13 @@ double calibrate_feature(const plant::EhsaParams& base, const LifeConfig& config
     (void)engine->step(frame, report);
     if (report.feature_new) return report.feature;
   }
-  throw std::runtime_error("calibrate_feature: the BIT produced no feature (k1 = " +
-                           std::to_string(k1_m3_s_pa) + ")");
+  char k1_text[32];
+  std::snprintf(k1_text, sizeof k1_text, "%g", k1_m3_s_pa);
+  // A configuration problem (BIT too short for the settle time and one load cycle, load too
+  // small to move the spool), not a fault of the run: invalid_argument, exit code 2.
+  throw std::invalid_argument(std::string("calibration BIT at k1 = ") + k1_text +
+                              " m^3/(s Pa) produced no pressure-gain feature (BIT too short or "
+                              "load too small? bit_s = " + std::to_string(config.bit_s) + " s)");
 }
 
 engine::EngineConfig hil_engine_config(const LifeConfig& life, double failure_feature,
