@@ -43,7 +43,10 @@ struct ReportDigest {
   void add(const engine::HealthReport& r, std::uint32_t sequence) {
     std::uint8_t b[link::kReportFrameSize];
     const std::size_t n = link::encode(r, sequence, b, sizeof b);
-    state = link::crc32_update(state, b, n);
+    // Without the frame's own trailing CRC: a CRC register that has run over a message and
+    // its CRC always holds the same residue, which would make the digest depend on the
+    // number of frames only.
+    state = link::crc32_update(state, b, n - link::kCrcSize);
   }
   std::uint32_t value() const { return link::crc32_final(state); }
 };
