@@ -48,7 +48,7 @@ EhsaModel::State EhsaModel::rest_state(double supply_pa, double return_pa) const
 
 EhsaModel::State EhsaModel::state_scale() const {
   // Per-state magnitudes; CVODE's absolute tolerance is abs_tol_fraction times these (at the
-  // default 1e-3: 1e-5 A, 20 kPa, 0.4 um at the spool, 10 um at the rod and load, 1 um at the
+  // default 1e-3: 3e-5 A, 20 kPa, 0.4 um at the spool, 10 um at the rod and load, 1 um at the
   // case). The armature and spool speeds are internal fast states whose error reaches the
   // outputs only integrated, so their scale is larger (their accuracy otherwise set the steps).
   const auto& s = p_.servovalve;
@@ -56,8 +56,12 @@ EhsaModel::State EhsaModel::state_scale() const {
   const double theta = s.flapper_null_gap_m / s.flapper_length_m;  // flapper on the nozzle
   const double spool = 4.0e-4;                                      // about rated opening
   State sc{};
-  sc[kCurrent] = s.rated_current_a;
-  sc[kTheta] = theta;
+  // Coil current and armature angle at 3x their full-scale values: the position loop feeds
+  // LVDT noise into the current command every sample, and resolving the valve's response to it
+  // below 1e-5 A cost 40 % more steps for no visible change at the rod (measured, see
+  // bench_plant.cpp); 3e-5 A is about the current sensor's own noise.
+  sc[kCurrent] = 3.0 * s.rated_current_a;
+  sc[kTheta] = 3.0 * theta;
   sc[kOmega] = theta * 1.0e5;
   sc[kPilotA] = ps;
   sc[kPilotB] = ps;

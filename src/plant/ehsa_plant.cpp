@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -67,8 +68,10 @@ struct EhsaPlant::Impl {
   double last_cmd_m = 0.0;
   double i_cmd_a = 0.0;
   double last_aero_force_n = 0.0;
+  double air_altitude_m = std::numeric_limits<double>::quiet_NaN(), air_density = 1.225;
   long k = 0;  // samples taken
   PlantTruth truth;
+  bool truth_flows_valid = false;
   CvodeStats base_stats;  // counters carried over reinitialisations
 
   Impl(const EhsaParams& p, std::uint64_t seed) : params(p), model(p), rng(seed, 0x9e11) {
@@ -88,7 +91,7 @@ struct EhsaPlant::Impl {
     last_spool_true = spool_lvdt.value();
     measured_pos_m = last_rod_true;
     last_cmd_m = last_rod_true;
-    fill_truth(in0);
+    fill_truth();
   }
 
   void configure_sensors() {
@@ -123,9 +126,10 @@ struct EhsaPlant::Impl {
     configure_sensors();
   }
 
-  void fill_truth(const PlantInputs& in) {
+  // States every sample (the sensors need them); flows and forces (one more right-hand-side
+  // evaluation) only when truth() is read, so a real-time loop that does not log them saves it.
+  void fill_truth() {
     const auto& x = integrator->state();
-    const auto a = model.aux(integrator->time_s(), x.data());
     using M = EhsaModel;
     PlantTruth& t = truth;
     t.time_s = integrator->time_s();
@@ -147,6 +151,17 @@ struct EhsaPlant::Impl {
     t.p2_pa = x[M::kP2];
     t.pilot_a_pa = x[M::kPilotA];
     t.pilot_b_pa = x[M::kPilotB];
+    t.gust_m_s = gust.value();
+    t.density_kg_m3 = model.fluid().density_kg_m3;
+    t.viscosity_m2_s = model.fluid().nu_m2_s;
+    truth_flows_valid = false;
+  }
+
+  const PlantTruth& full_truth() {
+    if (truth_flows_valid) return truth;
+    const auto& x = integrator->state();
+    const auto a = model.aux(integrator->time_s(), x.data());
+    PlantTruth& t = truth;
     t.q1_m3_s = a.valve.q1;
     t.q2_m3_s = a.valve.q2;
     t.leak_m3_s = a.leak;
@@ -155,12 +170,10 @@ struct EhsaPlant::Impl {
     t.hydraulic_force_n = a.hydraulic;
     t.friction_force_n = a.friction;
     t.aero_force_n = a.aero;
-    t.gust_m_s = gust.value();
     t.beta1_pa = a.beta1;
     t.beta2_pa = a.beta2;
-    t.density_kg_m3 = model.fluid().density_kg_m3;
-    t.viscosity_m2_s = model.fluid().nu_m2_s;
-    (void)in;
+    truth_flows_valid = true;
+    return truth;
   }
 
   ehsa::core::SensorFrame step(const PlantInputs& in) {
@@ -205,14 +218,20 @@ struct EhsaPlant::Impl {
     mi.t0_s = t0;
     mi.dt_s = dt;
     mi.ext_force_n = in.ext_force_n;
-    if (airborne) mi.aero = hinge_load(params.load, in.airspeed_m_s, in.altitude_m, gust.value());
+    if (airborne) {
+      if (in.altitude_m != air_altitude_m) {  // the ISA power law only when the altitude moves
+        air_altitude_m = in.altitude_m;
+        air_density = isa_density_kg_m3(in.altitude_m);
+      }
+      mi.aero = hinge_load_at_density(params.load, in.airspeed_m_s, air_density, gust.value());
+    }
     mi.aero_force_prev_n = last_aero_force_n;
     last_aero_force_n = mi.aero.force_n;
     model.set_inputs(mi);
 
     integrator->advance_to(t0 + dt);
     ++k;
-    fill_truth(in);
+    fill_truth();
     return sample(in);
   }
 
@@ -289,7 +308,7 @@ void EhsaPlant::set_profiles(std::vector<ParameterProfile> profiles) {
 }
 
 const EhsaParams& EhsaPlant::params() const { return impl_->params; }
-const PlantTruth& EhsaPlant::truth() const { return impl_->truth; }
+const PlantTruth& EhsaPlant::truth() const { return impl_->full_truth(); }
 double EhsaPlant::time_s() const { return impl_->integrator->time_s(); }
 double EhsaPlant::sample_period_s() const { return impl_->params.controller.sample_period_s; }
 

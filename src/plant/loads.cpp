@@ -28,9 +28,14 @@ double DrydenGust::update(double airspeed_m_s, double dt_s, const DrydenScale& s
 }
 
 AeroLoad hinge_load(const LoadParams& l, double airspeed_m_s, double altitude_m, double gust_m_s) {
+  return hinge_load_at_density(l, airspeed_m_s, isa_density_kg_m3(altitude_m), gust_m_s);
+}
+
+AeroLoad hinge_load_at_density(const LoadParams& l, double airspeed_m_s, double air_density_kg_m3,
+                               double gust_m_s) {
   AeroLoad out;
   if (!l.aero_enabled || airspeed_m_s <= 0.0) return out;
-  const double q = 0.5 * isa_density_kg_m3(altitude_m) * airspeed_m_s * airspeed_m_s;
+  const double q = 0.5 * air_density_kg_m3 * airspeed_m_s * airspeed_m_s;
   const double qsc = q * l.surface_area_m2 * l.surface_chord_m;
   const double alpha = l.alpha_rad + gust_m_s / airspeed_m_s;
   // Rod force = H / r; delta = x / r gives the spring term C_hd q S c / r^2.

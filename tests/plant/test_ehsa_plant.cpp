@@ -506,6 +506,6 @@ TEST(EhsaPlantTest, LinearSolverAndJacobianChoicesAgreeWithinTolerance) {
   EXPECT_GT(std::fabs(pa.truth().pos_rel_m), 1e-3);  // it did move
   EXPECT_LT(worst_b, 1e-8);
   EXPECT_LT(worst_c, 1e-8);
-  // Difference quotients cost N = 15 extra right-hand sides per Jacobian.
+  // Difference quotients cost kN extra right-hand sides per Jacobian.
   EXPECT_GT(pc.stats().rhs_evals, pa.stats().rhs_evals);
 }

@@ -40,5 +40,8 @@ struct AeroLoad {
   double stiffness_n_m = 0.0;
 };
 AeroLoad hinge_load(const LoadParams& l, double airspeed_m_s, double altitude_m, double gust_m_s);
+// The same with the air density given (the plant caches it: altitude changes slowly).
+AeroLoad hinge_load_at_density(const LoadParams& l, double airspeed_m_s, double air_density_kg_m3,
+                               double gust_m_s);
 
 }  // namespace ehsa::plant
