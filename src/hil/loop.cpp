@@ -428,7 +428,10 @@ void print_summary(std::FILE* out, const RunConfig& cfg, const RunResult& r,
                    const LifeSource* source) {
   const char* mode = cfg.mode == Mode::kLocal ? "local" : cfg.mode == Mode::kRig ? "rig"
                                                                                  : "external";
-  std::fprintf(out, "summary (%s, %s):\n", mode, cfg.realtime ? "real time" : "as fast as possible");
+  std::fprintf(out, "summary (%s, %s):\n", mode,
+               cfg.mode == Mode::kExternal ? "paced by the rig"
+               : cfg.realtime              ? "real time"
+                                           : "as fast as possible");
   std::fprintf(out, "  frames %" PRIu64 ", reports %" PRIu64 ", features %" PRIu64
                     ", report digest crc32 0x%08X\n",
                r.frames, r.reports, r.features, r.report_digest);
