@@ -81,6 +81,11 @@ int run(int argc, char** argv) {
   app.add_option("--max-wall-s", rc.max_wall_s, "hard wall-clock limit of any mode (s, default 600)");
   app.add_option("--idle-timeout-s", rc.idle_timeout_s,
                  "external: stop this long after the last datagram (s, default 2)");
+  app.add_option("--first-frame-timeout-s", rc.first_frame_timeout_s,
+                 "external: give up if no datagram came by then (s, default 60)");
+  app.add_option("--report-timeout-s", rc.report_timeout_s,
+                 "rig (lockstep): wait this long for each report (s, default 2); 3 misses in a "
+                 "row end the run with exit code 4");
   app.add_option("--failure-feature", failure_feature,
                  "failure threshold in feature units (Pa/m); default: calibrated by one BIT at "
                  "the failure leakage");
@@ -106,10 +111,12 @@ int run(int argc, char** argv) {
   rc.listen.port = static_cast<std::uint16_t>(listen_port);
   rc.max_age_us = static_cast<std::uint64_t>(max_age_ms * 1000.0);
   life.seed = seed;
-  if (!(rc.max_wall_s > 0.0) || !(rc.idle_timeout_s > 0.0) || !(rc.duration_s >= 0.0) ||
-      !(max_age_ms >= 0.0) || !(failure_feature >= 0.0)) {
-    return fail(kExitUsage, "--max-wall-s, --idle-timeout-s must be > 0; --duration-s, "
-                            "--max-age-ms, --failure-feature >= 0");
+  if (!(rc.max_wall_s > 0.0) || !(rc.idle_timeout_s > 0.0) || !(rc.first_frame_timeout_s > 0.0) ||
+      !(rc.report_timeout_s > 0.0) || !(rc.duration_s >= 0.0) || !(max_age_ms >= 0.0) ||
+      !(failure_feature >= 0.0)) {
+    return fail(kExitUsage, "--max-wall-s, --idle-timeout-s, --first-frame-timeout-s, "
+                            "--report-timeout-s must be > 0; --duration-s, --max-age-ms, "
+                            "--failure-feature >= 0");
   }
   try {
     rc.peer = ehsa::hil::parse_endpoint(peer_text);

@@ -253,7 +253,7 @@ RunResult run_rig(const RunConfig& cfg, LifeSource& source) {
   std::uint8_t tx[link::kSensorFrameSize];
   const std::uint64_t limit =
       cfg.duration_s > 0.0 ? static_cast<std::uint64_t>(std::llround(cfg.duration_s / dt_s)) : 0;
-  const int report_timeout_ms = static_cast<int>(cfg.report_timeout_s * 1000.0);
+  const auto report_timeout_ns = static_cast<std::uint64_t>(cfg.report_timeout_s * 1e9);
   std::uint32_t consecutive_timeouts = 0;
   pacer.start();
   std::uint32_t seq = 0;
@@ -270,10 +270,13 @@ RunResult run_rig(const RunConfig& cfg, LifeSource& source) {
     if (injector.due(res.frames)) injector.send(sock, cfg.peer, frame, seq, res.link);
     if (!cfg.realtime) {
       // Lockstep: this frame's report (older ones may still be queued before it).
+      // One deadline for the whole wait: unrelated datagrams do not extend it.
       bool got = false;
-      while (!got) {
-        const auto d = sock.receive(rx->buf, sizeof rx->buf, report_timeout_ms);
-        if (!d) break;
+      const std::uint64_t wait_end = clock.now_ns() + report_timeout_ns;
+      for (std::uint64_t now = clock.now_ns(); !got && now < wait_end; now = clock.now_ns()) {
+        const int ms = static_cast<int>((wait_end - now + 999'999) / 1'000'000);
+        const auto d = sock.receive(rx->buf, sizeof rx->buf, ms);
+        if (!d) continue;
         got = rx->handle(*d, res, digest, cfg, source) == static_cast<std::int64_t>(seq);
       }
       if (!got) {

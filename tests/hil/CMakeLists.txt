@@ -15,3 +15,38 @@ add_test(NAME hil.InjectedFaultsAreCountedAndDroppedAndReportsStayTheSame
 set_tests_properties(hil.LoopbackRigAndExternalReproduceTheLocalReportsBitExactly
                      hil.InjectedFaultsAreCountedAndDroppedAndReportsStayTheSame
                      PROPERTIES LABELS "hil;e2e" TIMEOUT 150 RUN_SERIAL ON)
+
+# End-to-end: exit codes and messages of ehsa-hil (2 usage/config, 4 I/O), and the default run.
+function(ehsa_hil_e2e name code)
+  cmake_parse_arguments(ARG "" "STDERR;STDOUT" "ARGS" ${ARGN})
+  list(JOIN ARG_ARGS "|" _args)
+  set(_defs -DEXE=$<TARGET_FILE:ehsa-hil> "-DARGS=${_args}" -DEXPECT_CODE=${code})
+  if(ARG_STDERR)
+    list(APPEND _defs "-DEXPECT_STDERR=${ARG_STDERR}")
+  endif()
+  if(ARG_STDOUT)
+    list(APPEND _defs "-DEXPECT_STDOUT=${ARG_STDOUT}")
+  endif()
+  add_test(NAME ehsa_hil_e2e.${name}
+           COMMAND ${CMAKE_COMMAND} ${_defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
+  set_tests_properties(ehsa_hil_e2e.${name} PROPERTIES LABELS "hil;e2e" TIMEOUT 150)
+endfunction()
+
+ehsa_hil_e2e(DefaultRunIsOneLifeWithAHealthLinePerFlightAndASummary 0
+  STDOUT "flight +1 usage .*\nflight +60 usage [^\n]*truth[^\n]*\nsummary \\(local, as fast as possible\\):\n.*detection: .*deadline misses")
+ehsa_hil_e2e(UnknownModeExitsWith2 2 ARGS --mode bogus STDERR "^ehsa-hil: error: --mode")
+ehsa_hil_e2e(MalformedPeerExitsWith2 2 ARGS --mode rig --peer nowhere
+  STDERR "^ehsa-hil: error: --peer: 'nowhere': bad endpoint")
+ehsa_hil_e2e(BadParamExitsWith2NamingTheKey 2 ARGS --param leakage.k1_m3_s_pa=abc
+  STDERR "leakage\\.k1_m3_s_pa")
+ehsa_hil_e2e(TooShortBitExitsWith2 2 ARGS --bit-s 0.1
+  STDERR "produced no pressure-gain feature")
+ehsa_hil_e2e(NonPositiveTimeoutExitsWith2 2 ARGS --report-timeout-s 0 STDERR "must be > 0")
+# Port 9 (discard) on loopback has no UDP listener in a test environment: the datagrams are
+# refused and no report comes back.
+ehsa_hil_e2e(RigWithoutAnExternalSideExitsWith4 4
+  ARGS --mode rig --peer 127.0.0.1:9 --report-timeout-s 0.1 --flights 2 --healthy-flights 1
+  STDERR "no report from 127\\.0\\.0\\.1:9")
+ehsa_hil_e2e(ExternalThatReceivesNothingExitsWith4 4
+  ARGS --mode external --listen 0 --first-frame-timeout-s 0.2
+  STDOUT "listening on 127\\.0\\.0\\.1:[0-9]+" STDERR "no sensor frame received")
