@@ -38,18 +38,7 @@ std::string fmt1(double v) {
 // Receive buffer one byte larger than the largest frame, so MSG_TRUNC tells oversized apart.
 constexpr std::size_t kRxCapacity = link::kMaxFrameSize + 1;
 
-struct ReportDigest {
-  std::uint32_t state = link::kCrc32Init;
-  void add(const engine::HealthReport& r, std::uint32_t sequence) {
-    std::uint8_t b[link::kReportFrameSize];
-    const std::size_t n = link::encode(r, sequence, b, sizeof b);
-    // Without the frame's own trailing CRC: a CRC register that has run over a message and
-    // its CRC always holds the same residue, which would make the digest depend on the
-    // number of frames only.
-    state = link::crc32_update(state, b, n - link::kCrcSize);
-  }
-  std::uint32_t value() const { return link::crc32_final(state); }
-};
+
 
 void note_report(RunResult& res, const engine::HealthReport& r, std::uint32_t sequence,
                  ReportDigest& digest, const RunConfig& cfg, const LifeSource* source) {
@@ -379,6 +368,15 @@ void print_percentiles(std::FILE* out, const char* name, const Percentiles& p, d
 }
 
 }  // namespace
+
+void ReportDigest::add(const engine::HealthReport& r, std::uint32_t sequence) noexcept {
+  std::uint8_t b[link::kReportFrameSize];
+  const std::size_t n = link::encode(r, sequence, b, sizeof b);
+  // Without the frame's own trailing CRC: a CRC register that has run over a message and its
+  // CRC always holds the same residue, which would make the digest depend on the number of
+  // frames only.
+  state_ = link::crc32_update(state_, b, n - link::kCrcSize);
+}
 
 std::uint64_t LinkCounters::dropped() const noexcept {
   std::uint64_t n = sequencer.dropped();

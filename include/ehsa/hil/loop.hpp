@@ -20,6 +20,7 @@
 #include "ehsa/hil/loop_stats.hpp"
 #include "ehsa/hil/pacer.hpp"
 #include "ehsa/hil/udp_socket.hpp"
+#include "ehsa/link/crc32.hpp"
 #include "ehsa/link/frames.hpp"
 #include "ehsa/link/sequencer.hpp"
 
@@ -98,6 +99,18 @@ struct RunResult {
   PacerCounters pacer{};
   LinkCounters link{};
   std::uint16_t listen_port = 0;     ///< external: the port actually bound
+};
+
+// Digest of a report stream: CRC-32 over each report's frame encoding (ehsa/link/frames.hpp)
+// without its trailing CRC, in order. Equal digests mean the same reports bit for bit (up to
+// CRC collisions), whichever process computed them: the determinism check over the wire.
+class ReportDigest {
+ public:
+  void add(const engine::HealthReport& r, std::uint32_t sequence) noexcept;
+  std::uint32_t value() const noexcept { return link::crc32_final(state_); }
+
+ private:
+  std::uint32_t state_ = link::kCrc32Init;
 };
 
 // One health line (no trailing newline). truth may be null (the engine side has none).

@@ -1,0 +1,100 @@
+// The HIL loop pieces that do not need a second process: report digest, health line, and the
+// local loop's reproducibility.
+#include "ehsa/hil/loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "ehsa/link/crc32.hpp"
+#include "ehsa/link/frames.hpp"
+
+namespace {
+
+using ehsa::engine::HealthReport;
+using ehsa::hil::ReportDigest;
+
+TEST(ReportDigestTest, IsTheCrcOfTheFramesWithoutTheirOwnCrcs) {
+  HealthReport a, b;
+  a.time_us = 1;
+  b.time_us = 2;
+  b.feature = 3.5;
+  // Independent computation: concatenate the encodings minus the 4 CRC bytes, CRC once.
+  std::vector<std::uint8_t> all;
+  for (auto [r, seq] : {std::pair<HealthReport, std::uint32_t>{a, 0}, {b, 1}}) {
+    std::uint8_t f[ehsa::link::kReportFrameSize];
+    ASSERT_EQ(ehsa::link::encode(r, seq, f, sizeof f), sizeof f);
+    all.insert(all.end(), f, f + sizeof f - ehsa::link::kCrcSize);
+  }
+  ReportDigest d;
+  d.add(a, 0);
+  d.add(b, 1);
+  EXPECT_EQ(d.value(), ehsa::link::crc32(all.data(), all.size()));
+}
+
+TEST(ReportDigestTest, ChangesWithOneBitOfOneReportAndWithTheSequence) {
+  HealthReport r;
+  r.rul_mean_h = 100.0;
+  ReportDigest base, other_value, other_seq;
+  base.add(r, 5);
+  other_seq.add(r, 6);
+  r.rul_mean_h = std::nextafter(100.0, 200.0);  // one ulp
+  other_value.add(r, 5);
+  EXPECT_NE(base.value(), other_value.value());
+  EXPECT_NE(base.value(), other_seq.value());
+}
+
+TEST(HealthLineTest, ShowsRulIntervalInfinityAndTruth) {
+  HealthReport r;
+  r.usage_h = 250.0;
+  r.feature = 2.5e12;
+  r.rul_valid = true;
+  r.rul_median_h = 40.0;
+  r.rul_lower_h = 10.0;
+  r.rul_upper_h = INFINITY;
+  ehsa::hil::FlightPlan truth;
+  truth.index = 49;
+  truth.k1_m3_s_pa = 1e-13;
+  truth.true_rul_h = 23.5;
+  const std::string with = ehsa::hil::health_line(r, &truth);
+  EXPECT_EQ(with.rfind("flight   50 usage    250.0 h", 0), 0u) << with;
+  EXPECT_NE(with.find("RUL 40.0 h [10.0, inf]"), std::string::npos) << with;
+  EXPECT_NE(with.find("| truth k1 1.000e-13 m^3/(s Pa) RUL 23.5 h"), std::string::npos) << with;
+  r.rul_valid = false;
+  const std::string without = ehsa::hil::health_line(r, nullptr);
+  EXPECT_EQ(without.rfind("usage ", 0), 0u) << without;
+  EXPECT_NE(without.find("RUL -"), std::string::npos) << without;
+  EXPECT_EQ(without.find("truth"), std::string::npos) << without;
+}
+
+ehsa::hil::RunResult local_run(std::uint64_t seed) {
+  ehsa::hil::LifeConfig life;
+  life.flights = 3;
+  life.healthy_flights = 2;
+  life.bit_s = 1.0;
+  life.seed = seed;
+  ehsa::hil::LifeSource src(ehsa::plant::EhsaParams{}, life);
+  auto engine = std::make_unique<ehsa::engine::PhmEngine>();
+  // Any positive threshold: the test is about reproducibility, not detection.
+  EXPECT_EQ(engine->init(ehsa::hil::hil_engine_config(life, 1e12, seed)),
+            ehsa::core::Status::kOk);
+  ehsa::hil::RunConfig rc;
+  rc.print_health = false;
+  return ehsa::hil::run(rc, &src, engine.get());
+}
+
+TEST(LocalLoopTest, GivesBitIdenticalReportsForTheSameSeed) {
+  const auto a = local_run(5), b = local_run(5), c = local_run(6);
+  EXPECT_EQ(a.frames, 3u * 1020u);
+  EXPECT_EQ(a.reports, a.frames);
+  EXPECT_EQ(a.features, 3u);  // one pressure-gain feature per BIT
+  EXPECT_EQ(a.report_digest, b.report_digest);
+  EXPECT_NE(a.report_digest, c.report_digest);
+  EXPECT_EQ(a.stats.iterations(), a.frames);
+  EXPECT_EQ(a.pacer.deadline_misses(), 0u);  // as fast as possible: nothing can be missed
+}
+
+}  // namespace
