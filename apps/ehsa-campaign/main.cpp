@@ -1,11 +1,19 @@
 // ehsa-campaign: seed 000 end to end on the plant.
+//   ehsa-campaign run [--histories N] [--healthy M] [--seed S] [--jobs J] [--out DIR]
 //   ehsa-campaign select-features [--levels N] [--repeats M] [--seed S] [--jobs J]
+// Exit codes: 0 ok, 2 usage or configuration, 3 plant/solver or run-time error, 4 I/O.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <algorithm>
+#include <cstdlib>
 #include <exception>
 
+#include "ehsa/campaign/campaign.hpp"
 #include "ehsa/campaign/selection.hpp"
+#include <filesystem>
+#include <string>
+#include <thread>
 #include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/params_config.hpp"
 
@@ -24,12 +32,66 @@ int main(int argc, char** argv) {
   sel->add_option("--dp-levels", bit.dp_levels_pa, "BIT pressure levels (Pa), in order")
       ->delimiter(',');
   sel->add_option("--level-s", bit.level_s, "time per pressure level (s)");
+  ehsa::campaign::CampaignConfig cc;
+  std::string out_dir = "campaign-out";
+  bool plots = true;
+  auto* run = app.add_subcommand("run", "life-history campaign: detection and RUL metrics");
+  run->add_option("--histories", cc.degraded_histories, "degraded histories")
+      ->check(CLI::Range(0, 1000));
+  run->add_option("--healthy", cc.healthy_histories, "healthy histories (false alarms)")
+      ->check(CLI::Range(0, 1000));
+  run->add_option("--seed", cc.seed, "campaign seed");
+  cc.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run->add_option("--jobs", cc.jobs, "worker threads (results do not depend on it)")
+      ->check(CLI::Range(1, 64));
+  run->add_option("--out", out_dir, "output directory");
+  run->add_option("--baseline", cc.life.baseline_flights, "detector baseline flights")
+      ->check(CLI::Range(10, 500));
+  run->add_flag("!--no-plots", plots, "skip the PNG plots");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
+    if (*run) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto params = ehsa::sim::load_builtin_params();
+      const auto r = ehsa::campaign::run_campaign(params, cc);
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::error_code ec;
+      std::filesystem::create_directories(out_dir, ec);
+      std::vector<std::string> files;
+      try {
+        files = ehsa::campaign::write_campaign(r, cc, out_dir);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "ehsa-campaign: %s\n", e.what());
+        return 4;
+      }
+      int flights = 0;
+      for (const auto& h : r.histories) flights += static_cast<int>(h.flights.size());
+      std::printf("ehsa-campaign: %zu histories, %d flights, %.1f s wall (%d jobs), "
+                  "%.1f ms per flight BIT, %ld plant samples\n",
+                  r.histories.size(), flights, wall, cc.jobs,
+                  flights > 0 ? 1e3 * wall * cc.jobs / flights : 0.0, r.plant_samples);
+      std::printf("failure threshold (feature units, m/Pa): mean %.4g sd %.3g [%.4g, %.4g]; "
+                  "healthy mean %.4g sd %.3g\n\n",
+                  r.threshold.threshold.mean, r.threshold.threshold.sd,
+                  r.threshold.threshold.lower, r.threshold.threshold.upper,
+                  r.threshold.healthy_mean, r.threshold.healthy_sd);
+      std::printf("%s", ehsa::campaign::results_markdown(r, cc).c_str());
+      if (plots) {
+        const std::string script = EHSA_PLOT_SCRIPT;
+        const std::string cmd = "python3 '" + script + "' '" + out_dir + "' > /dev/null 2>&1";
+        if (std::system(cmd.c_str()) != 0)
+          std::fprintf(stderr, "ehsa-campaign: plots skipped (python3 with matplotlib needed: %s)\n",
+                       script.c_str());
+        else
+          std::printf("\nplots: %s/*.png\n", out_dir.c_str());
+      }
+      std::printf("results: %s/summary.json\n", out_dir.c_str());
+    }
     if (*sel) {
       const auto t0 = std::chrono::steady_clock::now();
       const auto params = ehsa::sim::load_builtin_params();

@@ -3,7 +3,7 @@
 if(NOT TARGET ehsa_plant OR NOT TARGET ehsa_sim)
   return()
 endif()
-add_library(ehsa_campaign STATIC bit.cpp engine_setup.cpp features.cpp selection.cpp)
+add_library(ehsa_campaign STATIC bit.cpp campaign.cpp engine_setup.cpp failure.cpp features.cpp life.cpp selection.cpp)
 add_library(ehsa::campaign ALIAS ehsa_campaign)
 target_compile_features(ehsa_campaign PUBLIC cxx_std_17)
 target_include_directories(ehsa_campaign PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

@@ -1,6 +1,9 @@
 #include "ehsa/campaign/engine_setup.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <memory>
+#include <stdexcept>
 
 namespace ehsa::campaign {
 
@@ -16,10 +19,43 @@ engine::EngineConfig bit_engine_config(const BitConfig& bit) {
   c.feature.spool_band_m = 1.0e-3;      // the pressure levels set the spool; no window on it
   c.feature.max_rod_speed_m_s = 2.0e-3; // rod on the stop
   c.feature.min_samples = 200;
-  c.feature.min_spool_spread_m = 1.0e-7;
+  c.feature.regression = features::GainRegression::kSpoolOnPressure;
+  c.feature.min_dp_spread_pa = 0.25 * (*hi - *lo);
   c.bit_settle_s = bit.approach_s + bit.dwell_s;  // nothing before pressure control counts
-  c.detector.direction = detect::Direction::kFalling;
+  c.detector.direction = detect::Direction::kRising;  // spool per pressure rises with leakage
   return c;
+}
+
+BitRun run_bit_on_fresh_plant(const plant::EhsaParams& base, double k1_m3_s_pa,
+                              double oil_temp_k, double supply_pa, const BitConfig& bit,
+                              std::uint64_t seed) {
+  plant::EhsaParams params = base;
+  params.leakage.k1_m3_s_pa = k1_m3_s_pa;
+  plant::EhsaPlant plant(params, seed);
+  auto engine = std::make_unique<engine::PhmEngine>();
+  engine::EngineConfig ec = bit_engine_config(bit);
+  // Only the feature is read here, but init() requires a threshold.
+  ec.failure.units = engine::ThresholdUnits::kIndicator;
+  ec.failure.mean = ec.failure.lower = ec.failure.upper = 0.5;
+  if (engine->init(ec) != core::Status::kOk)
+    throw std::logic_error("bit_engine_config does not initialise the engine");
+  sim::Environment env;
+  env.oil_temp_k = oil_temp_k;
+  env.supply_pa = supply_pa;
+  engine::HealthReport report;
+  core::SensorFrame last;
+  BitRun out;
+  out.bit = run_bit(plant, env, bit, 1, 1.0,
+                    [&](const core::SensorFrame& f, const plant::PlantTruth&) {
+                      (void)engine->step(f, report);
+                      last = f;
+                    });
+  last.time_us += 1000;
+  last.phase = core::Phase::kIdle;  // closes the BIT run: the engine finishes the feature
+  (void)engine->step(last, report);
+  out.engine_feature =
+      report.feature_new ? report.feature : std::numeric_limits<double>::quiet_NaN();
+  return out;
 }
 
 }  // namespace ehsa::campaign

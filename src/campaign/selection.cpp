@@ -4,12 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
-#include <limits>
 #include <thread>
 
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/core/rng.hpp"
-#include <memory>
 
 namespace ehsa::campaign {
 
@@ -42,33 +40,11 @@ SelectionResult run_selection(const plant::EhsaParams& base, const BitConfig& bi
   auto work = [&](int first, int step) {
     for (int i = first; i < n; i += step) {
       SelectionPoint& p = out.points[static_cast<std::size_t>(i)];
-      plant::EhsaParams params = base;
-      params.leakage.k1_m3_s_pa = p.k1_m3_s_pa;
-      plant::EhsaPlant plant(params, c.seed * 1000003ULL + static_cast<std::uint64_t>(i));
-      sim::Environment env;
-      env.oil_temp_k = p.oil_temp_k;
-      env.supply_pa = p.supply_pa;
-      // The onboard engine on the same frames: its feature is a candidate too. The failure
-      // threshold is irrelevant here (only the feature is read) but init() requires one.
-      auto engine = std::make_unique<engine::PhmEngine>();
-      engine::EngineConfig ec = bit_engine_config(bit);
-      ec.failure.units = engine::ThresholdUnits::kIndicator;
-      ec.failure.mean = ec.failure.lower = ec.failure.upper = 0.5;
-      if (engine->init(ec) != core::Status::kOk)
-        throw std::logic_error("bit_engine_config does not initialise the engine");
-      engine::HealthReport report;
-      core::SensorFrame last;
-      const BitResult r = run_bit(plant, env, bit, 1, 1.0,
-                                  [&](const core::SensorFrame& f, const plant::PlantTruth&) {
-                                    (void)engine->step(f, report);
-                                    last = f;
-                                  });
-      last.time_us += 1000;
-      last.phase = core::Phase::kIdle;  // closes the BIT run: the engine finishes the feature
-      (void)engine->step(last, report);
-      p.features = compute_candidates(r);
-      p.features.values.back() = report.feature_new ? report.feature
-                                                    : std::numeric_limits<double>::quiet_NaN();
+      const BitRun run = run_bit_on_fresh_plant(
+          base, p.k1_m3_s_pa, p.oil_temp_k, p.supply_pa, bit,
+          c.seed * 1000003ULL + static_cast<std::uint64_t>(i));
+      p.features = compute_candidates(run.bit);
+      p.features.values.back() = run.engine_feature;
     }
   };
   std::vector<std::thread> threads;

@@ -31,7 +31,9 @@ Status check_filter_config(const prognosis::FilterConfig& f) noexcept {
 
 EngineConfig default_engine_config() noexcept {
   EngineConfig c;
-  c.detector.direction = detect::Direction::kFalling;  // leakage lowers the pressure gain
+  // The default BIT feature is the spool opening per unit pressure (1/K_p), which rises
+  // with internal leakage.
+  c.detector.direction = detect::Direction::kRising;
   return c;
 }
 

@@ -35,6 +35,7 @@ int main(void) {
   CHECK(rc == EHSA_INVALID_ARGUMENT && engine == NULL, "init must refuse an unset threshold");
   CHECK(ehsa_status_string(rc)[0] != '\0', "status string");
 
+  cfg.direction = EHSA_DIRECTION_FALLING; /* this synthetic feature falls with the fault */
   cfg.failure_mean = cfg.failure_lower = cfg.failure_upper = 1.0e11; /* 50 % of 2e11 */
   cfg.growth_rate_prior_sd = 0.02;
   cfg.indicator_noise_sd_per_sqrt_h = 5e-4;

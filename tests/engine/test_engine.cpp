@@ -104,8 +104,9 @@ TEST_F(PhmEngineTest, BitFramesYieldThePressureGainOfTheData) {
   for (const auto& f : frames) ASSERT_EQ(engine_->step(f, report_), Status::kOk);
   ASSERT_EQ(report_.feature_count, 1u);
   // dP and spool pass through identical linear filters, so the filtered pair stays exactly
-  // proportional: only rounding separates the fit from the true gain.
-  EXPECT_NEAR(report_.feature, 1.7e11, 1.7e11 * 1e-9);
+  // proportional: only rounding separates the fit (spool per pressure, the default
+  // regression) from the reciprocal of the true gain.
+  EXPECT_NEAR(report_.feature, 1.0 / 1.7e11, 1e-9 / 1.7e11);
   EXPECT_NEAR(report_.usage_h, 2.0, 0.0);
 }
 

@@ -13,7 +13,11 @@ using ehsa::features::PressureGainFeature;
 
 class PressureGainTest : public ::testing::Test {
  protected:
-  void SetUp() override { ASSERT_EQ(f_.configure(PressureGainConfig{}), Status::kOk); }
+  void SetUp() override {
+    PressureGainConfig c;
+    c.regression = ehsa::features::GainRegression::kPressureOnSpool;
+    ASSERT_EQ(f_.configure(c), Status::kOk);
+  }
   // A slow triangle sweep of the spool through +/- amp around a null bias, dP linear in it.
   void sweep(double gain, double bias_m, double amp_m, double noise_pa, int n, Rng& rng) {
     f_.begin(bias_m);
@@ -81,6 +85,39 @@ TEST_F(PressureGainTest, TooFewSamplesOrNoSpreadGivesNotReadyAndLeavesOutputAlon
   for (int i = 0; i < 500; ++i) ASSERT_EQ(f_.add(1e-7, 1.0 * i, 0.0), Status::kOk);
   EXPECT_EQ(f_.finish(g), Status::kNotReady);  // spool constant: slope undefined
   EXPECT_EQ(g, -1);
+}
+
+TEST_F(PressureGainTest, SpoolOnPressureReturnsTheReciprocalGainUnbiasedBySpoolNoise) {
+  // x_s = dP / K_p + bias + noise with dP exact: regressing x_s on dP is unbiased, while dP on
+  // a noisy x_s is attenuated by var(x) / (var(x) + var(noise)) (errors in the regressor).
+  const double kp = 7e12, bias = 1e-6, noise = 5e-7;
+  PressureGainConfig c;  // default regression: spool on pressure
+  ASSERT_EQ(f_.configure(c), Status::kOk);
+  PressureGainFeature other;
+  PressureGainConfig co;
+  co.regression = ehsa::features::GainRegression::kPressureOnSpool;
+  co.min_spool_spread_m = 1e-8;
+  ASSERT_EQ(other.configure(co), Status::kOk);
+  Rng rng(9);
+  f_.begin(0.0);
+  other.begin(0.0);
+  const int n = 6000;
+  for (int i = 0; i < n; ++i) {
+    const double dp = 4e6 + 8e6 * static_cast<double>(i % 3) / 2.0;  // 4, 8, 12 MPa levels
+    const double xs = dp / kp + bias + noise * rng.normal();
+    ASSERT_EQ(f_.add(xs, dp, 0.0), Status::kOk);
+    ASSERT_EQ(other.add(xs, dp, 0.0), Status::kOk);
+  }
+  double s = 0, g = 0;
+  ASSERT_EQ(f_.finish(s), Status::kOk);
+  ASSERT_EQ(other.finish(g), Status::kOk);
+  // Slope sd = noise / sqrt(n var(dP)); var(dP) of three equal levels 4, 8, 12 MPa = 32/3e12.
+  const double se = noise / std::sqrt(n * 32.0 / 3.0 * 1e12);
+  EXPECT_NEAR(s, 1.0 / kp, 5 * se);
+  // The other way round is biased low by far more than its own sampling error.
+  const double var_x = 32.0 / 3.0 * 1e12 / (kp * kp);
+  EXPECT_NEAR(g, kp * var_x / (var_x + noise * noise), 0.05 * kp);
+  EXPECT_LT(g, 0.5 * kp);
 }
 
 TEST_F(PressureGainTest, RejectsInvalidConfigurationAndKeepsThePreviousOne) {

@@ -38,7 +38,8 @@ struct BitConfig {
   // Falling levels only: the first is reached from below, then every step is downwards, so the
   // spool hysteresis is on one branch (a rising-and-falling sweep mixes two branches).
   std::vector<double> dp_levels_pa{12.0e6, 8.0e6, 4.0e6};  ///< (Pa)
-  double level_s = 0.55;               ///< time per pressure level (s)
+  double level_s = 1.0;                ///< time per pressure level (s): the pressure loop and
+                                       ///< the 5 Hz conditioning settle in ~0.4 s
   double settle_fraction = 0.6;        ///< share of each level discarded as transient
   double pi_ki_a_per_pa_s = 3.0e-10;   ///< pressure loop integral gain (A/(Pa s))
   double pi_kp_a_per_pa = 2.0e-11;     ///< pressure loop proportional gain (A/Pa)

@@ -59,6 +59,7 @@ inline std::vector<SyntheticPoint> make_synthetic_history(const SyntheticHistory
 inline engine::EngineConfig synthetic_engine_config(std::uint64_t seed = 7,
                                                     double healthy_feature = 2.0e11) {
   engine::EngineConfig c = engine::default_engine_config();
+  c.detector.direction = detect::Direction::kFalling;  // the synthetic feature falls
   c.failure.units = engine::ThresholdUnits::kFeature;
   c.failure.mean = c.failure.lower = c.failure.upper = 0.5 * healthy_feature;
   c.failure.sd = 0.0;

@@ -1,9 +1,16 @@
 #pragma once
-// Pressure-gain feature from one BIT run: the slope K_p = d(dP)/d(x_s) of the differential
-// pressure against the spool position near null, fitted by least squares with an intercept
-// (so a servo-valve null bias does not read as a gain change). Seed 001 eq. (20) F_Aw1 =
-// |dP_a / x_s|; PHM.md: internal leakage lowers it, because a leak path across the piston
-// drains the pressure the valve builds (blocked-load K_p = K_q / (K_c + k_leak)).
+// Blocked-load pressure-gain feature from one BIT run, fitted by least squares with an
+// intercept (so a servo-valve null bias does not read as a gain change). Seed 001 eq. (20)
+// F_Aw1 = |dP_a / x_s|; PHM.md: internal leakage lowers the pressure gain, because a leak path
+// across the piston drains the pressure the valve builds: K_p = K_q / (K_c + k_leak).
+//
+// Two regressions are offered. kSpoolOnPressure (the default) fits x_s against dP and returns
+// the spool opening per unit pressure, 1/K_p = (K_c + k_leak) / K_q (m/Pa): it rises LINEARLY
+// with the leak coefficient, and it regresses the noisy quantity (the spool LVDT, noise of the
+// order of the whole spool travel of a healthy valve) on the accurately controlled one (dP),
+// which is the unbiased way round. kPressureOnSpool fits dP against x_s and returns K_p
+// (Pa/m); with a noisy x_s that slope is attenuated (errors in the regressor), kept for
+// comparison and for rigs with a fine spool sensor.
 //
 // The BIT holds the rod still (against a stop or a known load) and steps the pressure through a
 // few levels (ehsa/campaign/bit.hpp); only samples with |x_s - x_centre| <= band, |rod speed|
@@ -16,11 +23,18 @@
 
 namespace ehsa::features {
 
+enum class GainRegression : std::uint8_t {
+  kSpoolOnPressure = 0,  ///< slope dx_s/dP (m/Pa): 1/K_p, rises with leakage
+  kPressureOnSpool = 1,  ///< slope dP/dx_s (Pa/m): K_p, falls with leakage
+};
+
 struct PressureGainConfig {
+  GainRegression regression = GainRegression::kSpoolOnPressure;
   double spool_band_m = 50e-6;       ///< half-width of the spool window around its centre (m)
   double max_rod_speed_m_s = 2e-3;   ///< samples with faster rod motion are skipped (m/s)
   std::uint32_t min_samples = 200;   ///< fewer accepted samples -> no feature (kNotReady)
-  double min_spool_spread_m = 5e-6;  ///< required sd of x_s in the fit, else the slope is noise
+  double min_spool_spread_m = 5e-6;  ///< kPressureOnSpool: required sd of x_s in the fit (m)
+  double min_dp_spread_pa = 1e5;     ///< kSpoolOnPressure: required sd of dP in the fit (Pa)
   double dp_min_pa = -1e12;          ///< samples with dP below this are skipped (Pa)
   double dp_max_pa = 1e12;           ///< samples with dP above this are skipped (Pa)
   double max_dp_rate_pa_s = 1e15;    ///< samples with a faster-moving dP are skipped (Pa/s)
@@ -37,9 +51,9 @@ class PressureGainFeature {
   // samples outside the window return kOk and are only counted as skipped.
   core::Status add(double spool_m, double dp_pa, double rod_speed_m_s,
                    double dp_rate_pa_s = 0.0) noexcept;
-  // Ends the run: gain_pa_per_m = |slope| of dP versus x_s (Pa/m). kNotReady with too few
-  // samples or too little spool spread; gain left unchanged then.
-  core::Status finish(double& gain_pa_per_m) const noexcept;
+  // Ends the run: value = |slope| in the configured regression (m/Pa or Pa/m). kNotReady with
+  // too few samples or too little spread of the regressor; value left unchanged then.
+  core::Status finish(double& value) const noexcept;
 
   std::uint32_t accepted() const noexcept { return n_; }
   std::uint32_t skipped() const noexcept { return skipped_; }
@@ -51,7 +65,7 @@ class PressureGainFeature {
   double centre_m_ = 0.0;
   // Sums of deviations from the first accepted sample (x0, y0): shift-invariant LS slope.
   double x0_ = 0.0, y0_ = 0.0;
-  double sx_ = 0.0, sy_ = 0.0, sxx_ = 0.0, sxy_ = 0.0;
+  double sx_ = 0.0, sy_ = 0.0, sxx_ = 0.0, sxy_ = 0.0, syy_ = 0.0;
   std::uint32_t n_ = 0;
   std::uint32_t skipped_ = 0;
 };

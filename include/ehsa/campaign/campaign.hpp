@@ -1,0 +1,116 @@
+#pragma once
+// The seed 000 campaign: per history, per flight, BIT on the plant -> the engine's feature ->
+// detector (baseline = the first flights) -> particle filter after detection -> RUL in flight
+// hours; then detection and Saxena metrics per history and over the campaign.
+// Results are identical for any number of jobs: each history has its own seeded streams, and
+// histories are collected by index.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ehsa/campaign/bit.hpp"
+#include "ehsa/campaign/failure.hpp"
+#include "ehsa/campaign/life.hpp"
+#include "ehsa/engine/health_report.hpp"
+#include "ehsa/engine/phm_engine.hpp"
+#include "ehsa/plant/params.hpp"
+
+namespace ehsa::campaign {
+
+struct MetricsConfig {
+  double alpha_lambda_alpha = 0.2;  ///< alpha-lambda accuracy band (Saxena 2008)
+  double lambda = 0.5;              ///< t_lambda = t_P + lambda (t_EoL - t_P)
+  double beta = 0.5;                ///< probability mass required inside a band
+  double horizon_alpha = 0.1;       ///< PH band r* +/- alpha t_EoL (constant band, first entry)
+};
+
+struct CampaignConfig {
+  int degraded_histories = 10;
+  int healthy_histories = 10;
+  std::uint64_t seed = 1;
+  int jobs = 1;
+  LifeConfig life;
+  BitConfig bit;
+  FailureDefinition failure;
+  int threshold_samples = 16;       ///< BITs at failure leakage for the feature threshold
+  MetricsConfig metrics;
+  // Detector: the seeds' 95 % level alarms on about half of healthy 300-feature histories
+  // with a latching alarm (detect/ tests and h1's sweep); 99.9 % with 3-of-3 persistence
+  // keeps that near 4 % at a mean delay of ~57 features after a 1-sd step.
+  double detector_confidence = 0.999;
+  std::size_t persistence_k = 3;
+  std::size_t persistence_n = 3;
+  std::size_t particles = 1000;
+};
+
+struct FlightRecord {
+  Flight flight;
+  bool bit_ran = false;
+  double true_leak_flow_rated_m3_s = 0.0;  ///< k1 * rated dP: the failure criterion's quantity
+  double true_rul_h = 0.0;                 ///< eol - usage (inf for healthy histories)
+  engine::HealthReport report;
+};
+
+struct HistoryMetrics {
+  bool detected = false;
+  double detection_h = 0.0;
+  double k1_at_detection = 0.0;
+  double leak_fraction_at_detection = 0.0;  ///< k1 / k1_failure at detection (the fault size)
+  bool false_alarm = false;                 ///< alarm before onset (or at all, healthy)
+  bool missed = false;                      ///< degraded and never detected before EoL
+  int predictions = 0;
+  bool horizon_found = false;
+  double prognostic_horizon_h = 0.0;
+  bool alpha_lambda_evaluated = false;
+  bool alpha_lambda_pass = false;
+  double ra_at_lambda = 0.0;
+  double cra = 0.0;
+  double convergence = 0.0;
+  double rul_error_at_lambda_h = 0.0;       ///< median RUL - true RUL at t_lambda
+};
+
+struct HistoryResult {
+  LifeHistory history;
+  std::vector<FlightRecord> flights;
+  HistoryMetrics metrics;
+  bool failed = false;           ///< a plant/solver error stopped this history
+  std::string failure_message;
+  long plant_samples = 0;
+};
+
+struct AggregateMetrics {
+  int degraded = 0, healthy = 0;
+  int detected = 0, missed = 0;
+  int false_alarms_healthy = 0, false_alarms_degraded = 0;
+  int failed_histories = 0;
+  double mean_leak_fraction_at_detection = 0.0;
+  double mean_detection_lead_h = 0.0;   ///< EoL - detection time
+  int horizons_found = 0;
+  double mean_prognostic_horizon_h = 0.0;
+  int alpha_lambda_evaluated = 0, alpha_lambda_passed = 0;
+  double mean_ra_at_lambda = 0.0;
+  double mean_cra = 0.0;
+  double mean_convergence = 0.0;
+  double mean_abs_rul_error_at_lambda_h = 0.0;
+};
+
+struct CampaignResult {
+  FeatureThreshold threshold;
+  engine::EngineConfig engine_config;
+  std::vector<HistoryResult> histories;  ///< degraded first, then healthy, by id
+  AggregateMetrics aggregate;
+  long plant_samples = 0;
+};
+
+engine::EngineConfig campaign_engine_config(const CampaignConfig& c, const FeatureThreshold& t);
+
+CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig& config);
+
+// Output directory: summary.json, history_<kind>_<id>.csv per history; returns the files.
+std::vector<std::string> write_campaign(const CampaignResult& r, const CampaignConfig& c,
+                                        const std::string& dir);
+
+// Markdown results table in the shape of seed 001's results paragraph.
+std::string results_markdown(const CampaignResult& r, const CampaignConfig& c);
+
+}  // namespace ehsa::campaign

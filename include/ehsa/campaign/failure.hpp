@@ -1,0 +1,62 @@
+#pragma once
+// The physical failure definition of internal leakage and its one-time mapping into feature
+// space: the only prior knowledge the particle filter gets (seed 000 sec. 1).
+//
+// Requirement. The actuator fails its internal-leakage requirement when the leakage across the
+// piston at the rated pressure difference (supply, 20.7 MPa) exceeds 0.30 l/min (5.0e-6 m^3/s):
+// the acceptance-test limit, taken inside PHYSICS.md's "failed" range 0.25-0.5 l/min [E]. With
+// eq. (1) and k2 = 0 that is k1 = 5.0e-6 / 20.7e6 = 2.42e-13 m^3/(s Pa), 60 times the healthy
+// 4e-15. Consequences the model shows at that leakage (tests/campaign): the blocked-load
+// pressure gain has lost more than a third of its healthy value, and holding a load needs a
+// spool offset of Q_leak / K_q.
+//
+// Mapping. The BIT is simulated at the failure leakage over the environment's range (oil
+// temperature, supply pressure, sensor noise); the engine's feature values there give the
+// hazard zone: a normal with their mean and sd, truncated to [min, max] of the samples
+// widened by one sd.
+#include <cstdint>
+#include <string>
+
+#include "ehsa/campaign/bit.hpp"
+#include "ehsa/engine/phm_engine.hpp"
+#include "ehsa/plant/params.hpp"
+
+namespace ehsa::campaign {
+
+struct FailureDefinition {
+  double leak_flow_limit_m3_s = 5.0e-6;  ///< 0.30 l/min [E, PHYSICS.md failed range]
+  double rated_dp_pa = 20.7e6;           ///< rated supply [S]
+  double k1_m3_s_pa() const { return leak_flow_limit_m3_s / rated_dp_pa; }
+};
+
+// Environment range of the pre/post-flight BIT (post-flight oil is warm; the BIT's cold lockout
+// is 10 C).
+struct EnvironmentRange {
+  double oil_temp_min_k = 288.15;  ///< 15 C
+  double oil_temp_max_k = 343.15;  ///< 70 C
+  double supply_nominal_pa = 20.7e6;
+  double supply_rel_sd = 0.01;     ///< 1 % (1 sd), pump compensator tolerance [E]
+};
+
+struct FeatureThreshold {
+  engine::FailureThreshold threshold;  ///< feature units, for EngineConfig::failure
+  double healthy_mean = 0.0;           ///< feature mean at the healthy leakage, same sweep
+  double healthy_sd = 0.0;
+  double failure_mean = 0.0;
+  double failure_sd = 0.0;
+  int samples = 0;
+};
+
+// The engine's BIT feature for one BIT run on a fresh plant at leakage k1 in `env`.
+// NaN when the BIT did not produce a feature (e.g. cold lockout).
+double bit_feature(const plant::EhsaParams& base, double k1_m3_s_pa, double oil_temp_k,
+                   double supply_pa, const BitConfig& bit, std::uint64_t seed);
+
+// Runs `samples` BITs at the failure leakage and at the healthy leakage (k1 of `base`) with
+// environment draws from `range`, on `jobs` threads (results independent of jobs).
+FeatureThreshold map_failure_to_feature(const plant::EhsaParams& base, const BitConfig& bit,
+                                        const FailureDefinition& failure,
+                                        const EnvironmentRange& range, int samples,
+                                        std::uint64_t seed, int jobs);
+
+}  // namespace ehsa::campaign

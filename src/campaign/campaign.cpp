@@ -1,0 +1,426 @@
+#include "ehsa/campaign/campaign.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "ehsa/campaign/engine_setup.hpp"
+#include "ehsa/eval/detection_metrics.hpp"
+#include "ehsa/eval/prognostic_metrics.hpp"
+#include "ehsa/plant/ehsa_plant.hpp"
+
+namespace ehsa::campaign {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Prediction from the filter's failure-time pmf at the moment it was computed. Bins are centred
+// on k dt (P(T = k) is the mass of failing at step k).
+eval::RulPrediction prediction_from(const engine::PhmEngine& e, double t_h) {
+  const auto& f = e.filter();
+  const double dt = f.prediction_dt();
+  std::vector<double> edges, masses;
+  for (std::size_t k = 0; k < f.pmf_size(); ++k) {
+    edges.push_back((static_cast<double>(k) - 0.5) * dt);
+    masses.push_back(f.pmf(k));
+  }
+  edges.push_back((static_cast<double>(f.pmf_size()) - 0.5) * dt);
+  eval::RulPrediction p;
+  p.time = t_h;
+  const double median = f.rul().median_s;
+  // A median beyond the horizon is scored at the horizon (a lower bound on it).
+  p.rul = std::isfinite(median) ? median : f.rul().horizon_s;
+  p.distribution = eval::RulDistribution::pmf(edges, masses, f.rul().mass_beyond_horizon);
+  return p;
+}
+
+HistoryMetrics score_history(const HistoryResult& h, const std::vector<eval::RulPrediction>& preds,
+                             double k1_failure, const MetricsConfig& m) {
+  HistoryMetrics out;
+  std::vector<double> times, size;
+  std::vector<bool> alarm;
+  for (const auto& f : h.flights) {
+    times.push_back(f.flight.usage_h);
+    alarm.push_back(f.report.alarm);
+    size.push_back(f.flight.k1_m3_s_pa / k1_failure);
+  }
+  if (times.empty()) return out;
+  if (h.history.degraded) {
+    const auto o = eval::evaluate_faulty_history(times, alarm, size, h.history.onset_h);
+    out.detected = o.detected;
+    out.detection_h = o.detection_time;
+    out.leak_fraction_at_detection = o.fault_size_at_detection;
+    out.k1_at_detection = o.fault_size_at_detection * k1_failure;
+    out.false_alarm = o.false_alarms > 0;
+    out.missed = !o.detected;
+  } else {
+    const auto o = eval::evaluate_healthy_history(times, alarm);
+    out.false_alarm = o.false_alarms > 0;
+  }
+  out.predictions = static_cast<int>(preds.size());
+  if (!h.history.degraded || preds.size() < 2) return out;
+  const double eol = h.history.eol_h;
+  const auto ph = eval::prognostic_horizon(preds, eol, m.horizon_alpha, m.beta,
+                                           eval::HorizonBand::kConstant,
+                                           eval::HorizonRule::kFirstEntry);
+  out.horizon_found = ph.found;
+  out.prognostic_horizon_h = ph.horizon;
+  const auto al = eval::alpha_lambda(preds, eol, m.alpha_lambda_alpha, m.lambda, m.beta);
+  out.alpha_lambda_evaluated = al.evaluated;
+  out.alpha_lambda_pass = al.passed;
+  if (al.evaluated) out.rul_error_at_lambda_h = preds[al.index].rul - (eol - preds[al.index].time);
+  const auto ra = eval::relative_accuracy_at_lambda(preds, eol, m.lambda);
+  out.ra_at_lambda = ra.evaluated ? ra.ra : 0.0;
+  out.cra = eval::cumulative_relative_accuracy(preds, eol, m.lambda);
+  std::vector<double> t, err;
+  for (const auto& p : preds) {
+    t.push_back(p.time);
+    err.push_back(std::fabs(p.rul - (eol - p.time)));
+  }
+  bool positive_area = false;
+  for (std::size_t i = 0; i + 1 < err.size(); ++i) positive_area = positive_area || err[i] > 0.0;
+  if (positive_area) out.convergence = eval::convergence(t, err).distance;
+  return out;
+}
+
+HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c,
+                          const engine::EngineConfig& ec, const LifeHistory& life) {
+  HistoryResult out;
+  out.history = life;
+  const std::uint64_t seed =
+      c.seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(life.id) * 2 +
+      (life.degraded ? 1 : 0);
+  engine::EngineConfig cfg = ec;
+  cfg.filter.seed = seed;
+  auto engine = std::make_unique<engine::PhmEngine>();
+  if (engine->init(cfg) != core::Status::kOk)
+    throw std::logic_error("campaign engine configuration refused by the engine");
+  std::vector<eval::RulPrediction> preds;
+  try {
+    plant::EhsaParams params = base;
+    plant::EhsaPlant plant(params, seed);
+    engine::HealthReport report;
+    for (const Flight& f : life.flights) {
+      params.leakage.k1_m3_s_pa = f.k1_m3_s_pa;
+      plant.set_params(params);
+      sim::Environment env;
+      env.oil_temp_k = f.oil_temp_k;
+      env.supply_pa = f.supply_pa;
+      core::SensorFrame last;
+      bool any = false;
+      const std::uint16_t bit_id = static_cast<std::uint16_t>(f.index + 1);
+      const BitResult bit = run_bit(plant, env, c.bit, bit_id, f.usage_h,
+                                    [&](const core::SensorFrame& fr, const plant::PlantTruth&) {
+                                      (void)engine->step(fr, report);
+                                      last = fr;
+                                      any = true;
+                                    });
+      if (any) {
+        last.time_us += 1000;
+        last.phase = core::Phase::kIdle;  // the BIT ends: the engine completes the feature
+        (void)engine->step(last, report);
+        while (report.status & engine::kHealthPredictionPending)
+          (void)engine->continue_prediction(report);
+      }
+      FlightRecord rec;
+      rec.flight = f;
+      rec.bit_ran = bit.ran;
+      rec.true_leak_flow_rated_m3_s = f.k1_m3_s_pa * c.failure.rated_dp_pa;
+      rec.true_rul_h = life.eol_h - f.usage_h;
+      rec.report = report;
+      out.flights.push_back(rec);
+      if (report.rul_valid && report.feature_new && report.rul_reference_usage_h == f.usage_h &&
+          engine->filter().prediction_done())
+        preds.push_back(prediction_from(*engine, f.usage_h));
+    }
+    out.plant_samples = plant.stats().samples;
+  } catch (const std::exception& e) {
+    out.failed = true;
+    out.failure_message = e.what();
+  }
+  out.metrics = score_history(out, preds, c.failure.k1_m3_s_pa(), c.metrics);
+  return out;
+}
+
+AggregateMetrics aggregate(const std::vector<HistoryResult>& hs) {
+  AggregateMetrics a;
+  int lead_n = 0, ra_n = 0;
+  for (const auto& h : hs) {
+    if (h.failed) ++a.failed_histories;
+    const HistoryMetrics& m = h.metrics;
+    if (!h.history.degraded) {
+      ++a.healthy;
+      if (m.false_alarm) ++a.false_alarms_healthy;
+      continue;
+    }
+    ++a.degraded;
+    if (m.false_alarm) ++a.false_alarms_degraded;
+    if (m.missed) ++a.missed;
+    if (m.detected) {
+      ++a.detected;
+      a.mean_leak_fraction_at_detection += m.leak_fraction_at_detection;
+      a.mean_detection_lead_h += h.history.eol_h - m.detection_h;
+      ++lead_n;
+    }
+    if (m.horizon_found) {
+      ++a.horizons_found;
+      a.mean_prognostic_horizon_h += m.prognostic_horizon_h;
+    }
+    if (m.alpha_lambda_evaluated) {
+      ++a.alpha_lambda_evaluated;
+      if (m.alpha_lambda_pass) ++a.alpha_lambda_passed;
+      a.mean_ra_at_lambda += m.ra_at_lambda;
+      a.mean_cra += m.cra;
+      a.mean_convergence += m.convergence;
+      a.mean_abs_rul_error_at_lambda_h += std::fabs(m.rul_error_at_lambda_h);
+      ++ra_n;
+    }
+  }
+  if (lead_n > 0) {
+    a.mean_leak_fraction_at_detection /= lead_n;
+    a.mean_detection_lead_h /= lead_n;
+  }
+  if (a.horizons_found > 0) a.mean_prognostic_horizon_h /= a.horizons_found;
+  if (ra_n > 0) {
+    a.mean_ra_at_lambda /= ra_n;
+    a.mean_cra /= ra_n;
+    a.mean_convergence /= ra_n;
+    a.mean_abs_rul_error_at_lambda_h /= ra_n;
+  }
+  return a;
+}
+
+// Minimal JSON output: numbers with 17 significant digits, non-finite as null.
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+std::string quote(const std::string& s) {
+  std::string o = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') {
+      o += '\\';
+      o += ch;
+    } else if (static_cast<unsigned char>(ch) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(ch)));
+      o += b;
+    } else {
+      o += ch;
+    }
+  }
+  return o + "\"";
+}
+const char* boolean(bool b) { return b ? "true" : "false"; }
+
+std::string history_file(const HistoryResult& h) {
+  char b[64];
+  std::snprintf(b, sizeof b, "history_%s_%02d.csv", h.history.degraded ? "degraded" : "healthy",
+                h.history.id);
+  return b;
+}
+}  // namespace
+
+engine::EngineConfig campaign_engine_config(const CampaignConfig& c, const FeatureThreshold& t) {
+  engine::EngineConfig e = bit_engine_config(c.bit);
+  e.failure = t.threshold;
+  e.detector.baseline_count = static_cast<std::size_t>(c.life.baseline_flights);
+  e.detector.confidence_level = c.detector_confidence;
+  e.detector.persistence_k = c.persistence_k;
+  e.detector.persistence_n = c.persistence_n;
+  e.filter.particle_count = c.particles;
+  e.growth_form = prognosis::GrowthForm::kExponential;
+  e.growth_rate_prior_mean = 0.0;
+  e.growth_rate_prior_sd = 0.02;             // 1/h: broad; the filter learns the rate
+  e.indicator_noise_sd_per_sqrt_h = 5e-4;
+  e.growth_noise_sd_per_sqrt_h = 1e-4;
+  e.prediction_dt_h = 5.0;
+  e.horizon_steps = 300;                     // 1500 h
+  e.prediction_budget = 50000;
+  e.rul_summary.histogram_bin_width_s = 50.0;
+  e.rul_summary.histogram_bins = 30;
+  return e;
+}
+
+CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig& c) {
+  if (c.degraded_histories < 0 || c.healthy_histories < 0 ||
+      c.degraded_histories + c.healthy_histories == 0)
+    throw std::invalid_argument("campaign: need at least one history");
+  if (c.jobs < 1) throw std::invalid_argument("campaign: --jobs must be >= 1");
+  CampaignResult r;
+  r.threshold = map_failure_to_feature(base, c.bit, c.failure, c.life.environment,
+                                       c.threshold_samples, c.seed, c.jobs);
+  r.engine_config = campaign_engine_config(c, r.threshold);
+  std::vector<LifeHistory> lives;
+  for (int i = 0; i < c.degraded_histories; ++i)
+    lives.push_back(make_history(c.life, c.failure, c.seed, i, true));
+  for (int i = 0; i < c.healthy_histories; ++i)
+    lives.push_back(make_history(c.life, c.failure, c.seed, i, false));
+  r.histories.resize(lives.size());
+  auto work = [&](std::size_t first) {
+    for (std::size_t i = first; i < lives.size(); i += static_cast<std::size_t>(c.jobs))
+      r.histories[i] = run_history(base, c, r.engine_config, lives[i]);
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < c.jobs; ++j) threads.emplace_back(work, static_cast<std::size_t>(j));
+  work(0);
+  for (auto& t : threads) t.join();
+  r.aggregate = aggregate(r.histories);
+  for (const auto& h : r.histories) r.plant_samples += h.plant_samples;
+  return r;
+}
+
+std::vector<std::string> write_campaign(const CampaignResult& r, const CampaignConfig& c,
+                                        const std::string& dir) {
+  std::vector<std::string> files;
+  auto open = [&](const std::string& name) {
+    const std::string path = dir + "/" + name;
+    std::ofstream os(path);
+    if (!os) throw std::runtime_error("cannot write " + path);
+    files.push_back(path);
+    return os;
+  };
+  for (const auto& h : r.histories) {
+    std::ofstream os = open(history_file(h));
+    os << "flight,usage_h,k1_m3_s_pa,leak_flow_rated_m3_s,oil_temp_k,supply_pa,bit_ran,"
+          "feature_m_pa,indicator,detector_state,confidence,alarm,fault_mean,fault_lower,"
+          "fault_upper,rul_valid,rul_mean_h,rul_median_h,rul_lower_h,rul_upper_h,"
+          "rul_beyond_horizon,true_rul_h,status\n";
+    for (const auto& f : h.flights) {
+      const auto& p = f.report;
+      char line[1024];
+      std::snprintf(line, sizeof line,
+                    "%d,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%.9g,%.9g,%d,%.9g,%d,%.9g,%.9g,%.9g,%d,%.9g,"
+                    "%.9g,%.9g,%.9g,%.9g,%.9g,%u\n",
+                    f.flight.index, f.flight.usage_h, f.flight.k1_m3_s_pa,
+                    f.true_leak_flow_rated_m3_s, f.flight.oil_temp_k, f.flight.supply_pa,
+                    f.bit_ran ? 1 : 0, p.feature, p.indicator, static_cast<int>(p.detector_state),
+                    p.confidence, p.alarm ? 1 : 0, p.fault_mean, p.fault_lower, p.fault_upper,
+                    p.rul_valid ? 1 : 0, p.rul_mean_h, p.rul_median_h, p.rul_lower_h,
+                    p.rul_upper_h, p.rul_beyond_horizon, f.true_rul_h, p.status);
+      os << line;
+    }
+  }
+  std::ofstream js = open("summary.json");
+  const auto& a = r.aggregate;
+  const auto& m = c.metrics;
+  js << "{\n  \"seed\": " << c.seed << ",\n";
+  js << "  \"failure\": {\"definition\": " << quote("internal leakage at rated dP exceeds limit")
+     << ", \"leak_flow_limit_m3_s\": " << num(c.failure.leak_flow_limit_m3_s)
+     << ", \"rated_dp_pa\": " << num(c.failure.rated_dp_pa)
+     << ", \"k1_m3_s_pa\": " << num(c.failure.k1_m3_s_pa()) << "},\n";
+  js << "  \"feature_threshold\": {\"feature\": \"engine_spool_per_pressure_m_pa\", \"mean\": "
+     << num(r.threshold.threshold.mean) << ", \"sd\": " << num(r.threshold.threshold.sd)
+     << ", \"lower\": " << num(r.threshold.threshold.lower)
+     << ", \"upper\": " << num(r.threshold.threshold.upper)
+     << ", \"healthy_mean\": " << num(r.threshold.healthy_mean)
+     << ", \"healthy_sd\": " << num(r.threshold.healthy_sd)
+     << ", \"samples\": " << r.threshold.samples << "},\n";
+  js << "  \"metrics_parameters\": {\"alpha_lambda_alpha\": " << num(m.alpha_lambda_alpha)
+     << ", \"lambda\": " << num(m.lambda) << ", \"beta\": " << num(m.beta)
+     << ", \"horizon_alpha\": " << num(m.horizon_alpha)
+     << ", \"horizon_variant\": \"constant band r* +/- alpha t_EoL, first entry\""
+     << ", \"rul_point\": \"median (horizon when beyond)\"},\n";
+  js << "  \"detector\": {\"baseline\": " << c.life.baseline_flights
+     << ", \"confidence_level\": " << num(c.detector_confidence)
+     << ", \"persistence\": \"" << c.persistence_k << " of " << c.persistence_n << "\"},\n";
+  js << "  \"aggregate\": {\"degraded\": " << a.degraded << ", \"healthy\": " << a.healthy
+     << ", \"detected\": " << a.detected << ", \"missed_detections\": " << a.missed
+     << ", \"false_alarms_healthy\": " << a.false_alarms_healthy
+     << ", \"false_alarms_degraded_before_onset\": " << a.false_alarms_degraded
+     << ", \"failed_histories\": " << a.failed_histories
+     << ", \"mean_leak_fraction_at_detection\": " << num(a.mean_leak_fraction_at_detection)
+     << ", \"mean_detection_lead_h\": " << num(a.mean_detection_lead_h)
+     << ", \"horizons_found\": " << a.horizons_found
+     << ", \"mean_prognostic_horizon_h\": " << num(a.mean_prognostic_horizon_h)
+     << ", \"alpha_lambda_evaluated\": " << a.alpha_lambda_evaluated
+     << ", \"alpha_lambda_passed\": " << a.alpha_lambda_passed
+     << ", \"mean_ra_at_lambda\": " << num(a.mean_ra_at_lambda)
+     << ", \"mean_cra\": " << num(a.mean_cra)
+     << ", \"mean_convergence\": " << num(a.mean_convergence)
+     << ", \"mean_abs_rul_error_at_lambda_h\": " << num(a.mean_abs_rul_error_at_lambda_h)
+     << "},\n  \"histories\": [\n";
+  for (std::size_t i = 0; i < r.histories.size(); ++i) {
+    const auto& h = r.histories[i];
+    const auto& hm = h.metrics;
+    js << "    {\"id\": " << h.history.id << ", \"kind\": \""
+       << (h.history.degraded ? "degraded" : "healthy") << "\", \"file\": "
+       << quote(history_file(h)) << ", \"flights\": " << h.flights.size()
+       << ", \"shape\": \"" << to_string(h.history.shape) << "\", \"power_exponent\": "
+       << num(h.history.power_exponent) << ", \"onset_h\": " << num(h.history.onset_h)
+       << ", \"eol_h\": " << num(h.history.eol_h) << ", \"failed\": " << boolean(h.failed)
+       << ", \"failure_message\": " << quote(h.failure_message)
+       << ", \"detected\": " << boolean(hm.detected)
+       << ", \"detection_h\": " << (hm.detected ? num(hm.detection_h) : "null")
+       << ", \"leak_fraction_at_detection\": "
+       << (hm.detected ? num(hm.leak_fraction_at_detection) : "null")
+       << ", \"false_alarm\": " << boolean(hm.false_alarm)
+       << ", \"missed\": " << boolean(hm.missed) << ", \"predictions\": " << hm.predictions
+       << ", \"prognostic_horizon_h\": " << (hm.horizon_found ? num(hm.prognostic_horizon_h) : "null")
+       << ", \"alpha_lambda_pass\": "
+       << (hm.alpha_lambda_evaluated ? boolean(hm.alpha_lambda_pass) : "null")
+       << ", \"ra_at_lambda\": " << (hm.alpha_lambda_evaluated ? num(hm.ra_at_lambda) : "null")
+       << ", \"cra\": " << (hm.alpha_lambda_evaluated ? num(hm.cra) : "null")
+       << ", \"convergence\": " << (hm.alpha_lambda_evaluated ? num(hm.convergence) : "null")
+       << ", \"rul_error_at_lambda_h\": "
+       << (hm.alpha_lambda_evaluated ? num(hm.rul_error_at_lambda_h) : "null") << "}"
+       << (i + 1 < r.histories.size() ? "," : "") << "\n";
+  }
+  js << "  ]\n}\n";
+  return files;
+}
+
+std::string results_markdown(const CampaignResult& r, const CampaignConfig& c) {
+  const auto& a = r.aggregate;
+  const auto& m = c.metrics;
+  std::ostringstream o;
+  char b[512];
+  o << "| metric (" << a.degraded << " degraded + " << a.healthy << " healthy histories) | value |\n";
+  o << "|---|---|\n";
+  std::snprintf(b, sizeof b, "| mean leakage at detection (%% of the failure leakage) | %.1f %% |\n",
+                100.0 * a.mean_leak_fraction_at_detection);
+  o << b;
+  std::snprintf(b, sizeof b, "| mean detection lead before end of life | %.0f h |\n",
+                a.mean_detection_lead_h);
+  o << b;
+  std::snprintf(b, sizeof b, "| detections / missed | %d / %d |\n", a.detected, a.missed);
+  o << b;
+  std::snprintf(b, sizeof b, "| false alarms (healthy histories; degraded before onset) | %d of %d; %d |\n",
+                a.false_alarms_healthy, a.healthy, a.false_alarms_degraded);
+  o << b;
+  std::snprintf(b, sizeof b,
+                "| prognostic horizon (alpha %.2g, beta %.2g, constant band, first entry) | %.0f h (%d found) |\n",
+                m.horizon_alpha, m.beta, a.mean_prognostic_horizon_h, a.horizons_found);
+  o << b;
+  std::snprintf(b, sizeof b, "| alpha-lambda pass (alpha %.2g, lambda %.2g, beta %.2g) | %d of %d |\n",
+                m.alpha_lambda_alpha, m.lambda, m.beta, a.alpha_lambda_passed,
+                a.alpha_lambda_evaluated);
+  o << b;
+  std::snprintf(b, sizeof b, "| relative accuracy RA at lambda %.2g | %.1f %% |\n", m.lambda,
+                100.0 * a.mean_ra_at_lambda);
+  o << b;
+  std::snprintf(b, sizeof b, "| cumulative relative accuracy CRA (to t_lambda) | %.1f %% |\n",
+                100.0 * a.mean_cra);
+  o << b;
+  std::snprintf(b, sizeof b, "| mean abs RUL error at t_lambda | %.0f h |\n",
+                a.mean_abs_rul_error_at_lambda_h);
+  o << b;
+  std::snprintf(b, sizeof b, "| convergence of abs RUL error (distance to centroid) | %.0f |\n",
+                a.mean_convergence);
+  o << b;
+  if (a.failed_histories > 0) {
+    std::snprintf(b, sizeof b, "| histories stopped by a solver error | %d |\n", a.failed_histories);
+    o << b;
+  }
+  return o.str();
+}
+
+}  // namespace ehsa::campaign

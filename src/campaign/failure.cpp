@@ -1,0 +1,76 @@
+#include "ehsa/campaign/failure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "ehsa/campaign/engine_setup.hpp"
+#include "ehsa/core/rng.hpp"
+
+namespace ehsa::campaign {
+
+double bit_feature(const plant::EhsaParams& base, double k1_m3_s_pa, double oil_temp_k,
+                   double supply_pa, const BitConfig& bit, std::uint64_t seed) {
+  return run_bit_on_fresh_plant(base, k1_m3_s_pa, oil_temp_k, supply_pa, bit, seed)
+      .engine_feature;
+}
+
+FeatureThreshold map_failure_to_feature(const plant::EhsaParams& base, const BitConfig& bit,
+                                        const FailureDefinition& failure,
+                                        const EnvironmentRange& range, int samples,
+                                        std::uint64_t seed, int jobs) {
+  if (samples < 3) throw std::invalid_argument("map_failure_to_feature: samples must be >= 3");
+  if (jobs < 1) throw std::invalid_argument("map_failure_to_feature: jobs must be >= 1");
+  struct Point {
+    double temp_k, supply_pa, healthy, failed;
+  };
+  std::vector<Point> pts(static_cast<std::size_t>(samples));
+  core::Rng rng(seed, 0xfa11);
+  for (auto& p : pts) {
+    p.temp_k = rng.uniform(range.oil_temp_min_k, range.oil_temp_max_k);
+    p.supply_pa = range.supply_nominal_pa * (1.0 + range.supply_rel_sd * rng.normal());
+  }
+  auto work = [&](int first) {
+    for (int i = first; i < samples; i += jobs) {
+      Point& p = pts[static_cast<std::size_t>(i)];
+      const std::uint64_t s = seed * 7919ULL + static_cast<std::uint64_t>(i);
+      p.failed = bit_feature(base, failure.k1_m3_s_pa(), p.temp_k, p.supply_pa, bit, s);
+      p.healthy = bit_feature(base, base.leakage.k1_m3_s_pa, p.temp_k, p.supply_pa, bit, s);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(work, j);
+  work(0);
+  for (auto& t : threads) t.join();
+
+  auto stats = [](const std::vector<double>& v, double& mean, double& sd) {
+    mean = 0.0;
+    for (double x : v) mean += x;
+    mean /= static_cast<double>(v.size());
+    double ss = 0.0;
+    for (double x : v) ss += (x - mean) * (x - mean);
+    sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  };
+  std::vector<double> failed, healthy;
+  for (const auto& p : pts) {
+    if (std::isfinite(p.failed)) failed.push_back(p.failed);
+    if (std::isfinite(p.healthy)) healthy.push_back(p.healthy);
+  }
+  if (failed.size() < 3 || healthy.size() < 3)
+    throw std::runtime_error("map_failure_to_feature: the BIT gave too few features");
+  FeatureThreshold out;
+  out.samples = static_cast<int>(failed.size());
+  stats(failed, out.failure_mean, out.failure_sd);
+  stats(healthy, out.healthy_mean, out.healthy_sd);
+  const auto [mn, mx] = std::minmax_element(failed.begin(), failed.end());
+  out.threshold.units = engine::ThresholdUnits::kFeature;
+  out.threshold.mean = out.failure_mean;
+  out.threshold.sd = out.failure_sd;
+  out.threshold.lower = std::max(*mn - out.failure_sd, 0.5 * *mn);
+  out.threshold.upper = *mx + out.failure_sd;
+  return out;
+}
+
+}  // namespace ehsa::campaign
