@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <string>
 #include <thread>
+#include <unistd.h>
 #include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/params_config.hpp"
 
@@ -83,7 +84,9 @@ int main(int argc, char** argv) {
       std::printf("%s", ehsa::campaign::results_markdown(r, cc).c_str());
       if (plots) {
         const std::string script = EHSA_PLOT_SCRIPT;
-        const std::string cmd = "python3 '" + script + "' '" + out_dir + "' > /dev/null 2>&1";
+        // Debian's interpreter first: its python3-matplotlib is what .ci/install-deps installs.
+        const std::string py = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+        const std::string cmd = py + " '" + script + "' '" + out_dir + "' > /dev/null 2>&1";
         if (std::system(cmd.c_str()) != 0)
           std::fprintf(stderr, "ehsa-campaign: plots skipped (python3 with matplotlib needed: %s)\n",
                        script.c_str());
