@@ -3,12 +3,16 @@
 // with Dryden gusts. Counters: rt_factor = simulated seconds per CPU second (the brief asks
 // >= 500, aim 1000), and CVODE steps, RHS and Jacobian evaluations and LU setups per sample.
 // BM_PlantReferenceEhsaQuiet: the same with sensor noise off, the floor set by the model's
-// own dynamics.
+// own dynamics. BM_CvodeFloorTrivial15: the same CVODE wrapper and settings (BDF2, 1e-3, stop
+// time every 1 ms) on a trivial 15-state linear system: the cost of CVODE itself at one step per
+// sample, which bounds the real-time factor any 15-state CVODE plant can reach on the machine.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <vector>
 
 #include "ehsa/plant/ehsa_plant.hpp"
+#include "ehsa/plant/integrator.hpp"
 
 namespace {
 
@@ -45,5 +49,35 @@ void BM_PlantReferenceEhsaQuiet(benchmark::State& state) {
   run_plant(state, p);
 }
 BENCHMARK(BM_PlantReferenceEhsaQuiet)->MinTime(2.0);
+
+class Trivial15 final : public ehsa::plant::OdeSystem {
+ public:
+  int size() const override { return 15; }
+  bool rhs(double t, const double* x, double* dx) override {
+    for (int i = 0; i < 15; ++i) dx[i] = -(1.0 + i) * x[i] + std::sin(10.0 * t);
+    return true;
+  }
+  bool jacobian(double, const double*, double* j) override {
+    for (int i = 0; i < 225; ++i) j[i] = 0.0;
+    for (int i = 0; i < 15; ++i) j[i * 16] = -(1.0 + i);
+    return true;
+  }
+  bool has_jacobian() const override { return true; }
+};
+
+void BM_CvodeFloorTrivial15(benchmark::State& state) {
+  Trivial15 sys;
+  ehsa::plant::CvodeOptions o;
+  o.rel_tol = 1e-3;
+  o.abs_tol.assign(15, 1e-5);
+  o.max_order = 2;
+  ehsa::plant::CvodeIntegrator integ(sys, std::vector<double>(15, 1.0), 0.0, o);
+  long k = 0;
+  for (auto _ : state) integ.advance_to(static_cast<double>(++k) * 1e-3);
+  const double n = static_cast<double>(state.iterations());
+  state.counters["rt_factor"] = benchmark::Counter(n * 1e-3, benchmark::Counter::kIsRate);
+  state.counters["steps_per_sample"] = static_cast<double>(integ.stats().steps) / n;
+}
+BENCHMARK(BM_CvodeFloorTrivial15)->MinTime(2.0);
 
 }  // namespace
