@@ -84,6 +84,8 @@ class EhsaPlant {
   // Progressive profiles, applied at the start of every step at the step's start time.
   void set_profiles(std::vector<ParameterProfile> profiles);  // each checked
   const EhsaParams& params() const;
+  // True states at the end of the last step. Flows and forces (one extra right-hand-side
+  // evaluation) are filled on the first call after a step: call it from the stepping thread.
   const PlantTruth& truth() const;
   double time_s() const;
   double sample_period_s() const;
