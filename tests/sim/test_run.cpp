@@ -3,8 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <limits>
+#include <string>
 #include <vector>
+
+#include "ehsa/core/rng.hpp"
 
 #include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/params_config.hpp"
@@ -46,6 +51,36 @@ class RunTest : public ::testing::Test {
   const ScenarioSet set_ = load_builtin_scenarios();
   const plant::EhsaParams params_ = load_builtin_params();
 };
+
+TEST(CsvTest, RowPrintsRealsExactlyAsPrintfPercent9g) {
+  // The CSV promise is %.9g bytes; csv_row formats with std::to_chars for speed, so check the
+  // two agree on values across the whole double range (signs, zeros, subnormals, integers,
+  // ties in the 9th digit).
+  core::Rng rng(7);
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.1, 1e-320, 5e-324, 1.7976931348623157e308,
+                                123456789.5, 0.1234567895, 20.7e6, 313.15, 1e21, 1e-7};
+  for (int i = 0; i < 20000; ++i) {
+    double v = 0.0;
+    const std::uint64_t bits = rng.next_u64();
+    std::memcpy(&v, &bits, sizeof v);
+    if (std::isfinite(v)) values.push_back(v);
+    values.push_back(rng.uniform(-1.0, 1.0) * std::pow(10.0, rng.uniform(-12.0, 12.0)));
+  }
+  core::SensorFrame frame;
+  plant::PlantTruth truth;
+  CommandSample cmd;
+  for (double v : values) {
+    frame.pos_m = v;
+    const std::string row = csv_row(SampleRecord{frame, truth, cmd});
+    // pos_m is the third column.
+    const auto c1 = row.find(',');
+    const auto c2 = row.find(',', c1 + 1);
+    const auto c3 = row.find(',', c2 + 1);
+    char want[40];
+    std::snprintf(want, sizeof want, "%.9g", v);
+    ASSERT_EQ(row.substr(c2 + 1, c3 - c2 - 1), want) << v;
+  }
+}
 
 TEST_F(RunTest, SampleCountRoundsTheDurationAndRejectsNonsense) {
   EXPECT_EQ(sample_count(1.0, 1e-3), 1000);
