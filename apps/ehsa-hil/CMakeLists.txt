@@ -1,6 +1,6 @@
 # ehsa-hil: the HIL loop (local / rig / external over UDP). Needs the plant model, ehsa::sim
 # (parameter files) and ehsa::hil.
-if(NOT TARGET ehsa_hil OR NOT TARGET ehsa_plant OR NOT TARGET ehsa_sim)
+if(NOT TARGET ehsa_hil OR NOT TARGET ehsa_plant OR NOT TARGET ehsa_sim OR NOT TARGET ehsa_campaign)
   return()
 endif()
 find_package(CLI11 REQUIRED)

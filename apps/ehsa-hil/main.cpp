@@ -75,7 +75,8 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(2u, 100000u));
   app.add_option("--healthy-flights", life.healthy_flights,
                  "first flights at healthy leakage, the detector baseline (default 24)");
-  app.add_option("--bit-s", life.bit_s, "BIT length per flight (s, default 1.5)");
+  app.add_option("--bit-level-s", life.bit.level_s,
+                 "time per pressure level of the leakage BIT (s, default 0.55)");
   app.add_option("--duration-s", rc.duration_s,
                  "local/rig: stop after this much simulated time (s; default: the whole life)");
   app.add_option("--max-wall-s", rc.max_wall_s, "hard wall-clock limit of any mode (s, default 600)");
@@ -87,7 +88,7 @@ int run(int argc, char** argv) {
                  "rig (lockstep): wait this long for each report (s, default 2); 3 misses in a "
                  "row end the run with exit code 4");
   app.add_option("--failure-feature", failure_feature,
-                 "failure threshold in feature units (Pa/m); default: calibrated by one BIT at "
+                 "failure threshold in feature units; default: calibrated by one BIT at "
                  "the failure leakage");
   app.add_option("--max-age-ms", max_age_ms,
                  "external: drop frames delivered this much later than the fastest (ms, 0 off)");
@@ -150,11 +151,12 @@ int run(int argc, char** argv) {
     if (rc.mode != ehsa::hil::Mode::kExternal && !quiet) {
       std::printf("ehsa-hil: %s, %u flights of %.1f h, BIT %.2f s, leakage k1 %.1e -> %.1e "
                   "m^3/(s Pa), failure at k1 = %.1e\n",
-                  mode_name.c_str(), life.flights, life.flight_h, life.bit_s,
+                  mode_name.c_str(), life.flights, life.flight_h,
+                  ehsa::campaign::bit_duration_s(life.bit),
                   life.k1_healthy_m3_s_pa, life.k1_end_m3_s_pa, life.k1_failure_m3_s_pa);
     }
     if (engine && !quiet) {
-      std::printf("ehsa-hil: failure threshold %.6e Pa/m (pressure gain at the failure leakage)\n",
+      std::printf("ehsa-hil: failure threshold %.6e (feature of one BIT at the failure leakage)\n",
                   failure_feature);
     }
     const ehsa::hil::RunResult result = ehsa::hil::run(rc, source.get(), engine.get());

@@ -2,14 +2,15 @@
 
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <stdexcept>
 #include <string>
+
+#include "ehsa/campaign/engine_setup.hpp"
+#include "ehsa/sim/scenario.hpp"
 
 namespace ehsa::hil {
 
 namespace {
-constexpr double kTwoPi = 6.283185307179586;
 
 void require(bool ok, const char* field, const char* rule) {
   if (!ok) throw std::invalid_argument(std::string("life.") + field + ": " + rule);
@@ -25,8 +26,10 @@ double k1_at(const LifeConfig& c, double i) {
 }
 
 std::uint64_t frames_for(double s, double dt_s) {
-  return static_cast<std::uint64_t>(std::llround(s / dt_s));
+  const auto n = static_cast<std::uint64_t>(std::llround(s / dt_s));
+  return n == 0 ? 1 : n;
 }
+
 }  // namespace
 
 void validate(const LifeConfig& c) {
@@ -39,14 +42,11 @@ void validate(const LifeConfig& c) {
           "k1_end_m3_s_pa", "must be >= k1_healthy_m3_s_pa");
   require(c.k1_failure_m3_s_pa > c.k1_healthy_m3_s_pa && std::isfinite(c.k1_failure_m3_s_pa),
           "k1_failure_m3_s_pa", "must be > k1_healthy_m3_s_pa");
-  require(std::isfinite(c.bit_s) && c.bit_s > 0.0 && c.bit_s <= 600.0, "bit_s",
-          "must be in (0, 600]");
   require(std::isfinite(c.idle_s) && c.idle_s > 0.0 && c.idle_s <= 600.0, "idle_s",
           "must be in (0, 600]");
-  require(std::isfinite(c.load_amplitude_n) && c.load_amplitude_n >= 0.0, "load_amplitude_n",
-          "must be >= 0");
-  require(std::isfinite(c.load_frequency_hz) && c.load_frequency_hz > 0.0, "load_frequency_hz",
-          "must be > 0");
+  const double bit_s = campaign::bit_duration_s(c.bit);
+  require(std::isfinite(bit_s) && bit_s > 0.0 && bit_s <= 600.0, "bit",
+          "BIT length must be in (0, 600] s");
 }
 
 double failure_usage_h(const LifeConfig& c) {
@@ -65,11 +65,9 @@ std::vector<FlightPlan> make_life(const LifeConfig& c) {
   for (std::uint32_t i = 0; i < c.flights; ++i) {
     FlightPlan& f = plan[i];
     f.index = i;
-    // Usage counts from the first BIT at flight_h: flight i has flown i + 1 flights' worth
-    // when its (post-flight) BIT runs, so usage is never 0 and always increases.
+    // The BIT after flight i has flown i + 1 flights' worth: usage is never 0 and increases.
     f.usage_h = static_cast<double>(i + 1) * c.flight_h;
     f.k1_m3_s_pa = k1_at(c, static_cast<double>(i));
-    f.oil_temp_k = c.oil_temp_k;
     f.true_rul_h = fail_h + c.flight_h - f.usage_h;
   }
   return plan;
@@ -79,12 +77,54 @@ LifeSource::LifeSource(const plant::EhsaParams& base, const LifeConfig& config)
     : config_(config),
       params_(base),
       plan_(make_life(config)),
-      plant_(base, config.seed),
-      dt_s_(plant_.sample_period_s()),
-      bit_frames_(frames_for(config.bit_s, dt_s_)),
+      plant_(std::make_unique<plant::EhsaPlant>(base, config.seed)),
+      dt_s_(plant_->sample_period_s()),
+      bit_frames_(frames_for(campaign::bit_duration_s(config.bit), dt_s_)),
       idle_frames_(frames_for(config.idle_s, dt_s_)) {
-  if (bit_frames_ == 0) bit_frames_ = 1;
-  if (idle_frames_ == 0) idle_frames_ = 1;
+  // The first flight now, so configuration and plant errors surface in the constructor.
+  current_ = produce(0);
+  launch(1);
+}
+
+LifeSource::~LifeSource() {
+  // Let a background flight finish before the plant it uses goes away.
+  if (pending_.valid()) pending_.wait();
+}
+
+std::vector<core::SensorFrame> LifeSource::produce(std::size_t flight) {
+  const FlightPlan& f = plan_[flight];
+  params_.leakage.k1_m3_s_pa = f.k1_m3_s_pa;
+  plant_->set_params(params_);
+  sim::Environment env;
+  env.oil_temp_k = config_.oil_temp_k;
+  env.supply_pa = config_.supply_pa;
+  std::vector<core::SensorFrame> frames;
+  frames.reserve(frames_per_flight());
+  const auto bit_id = static_cast<std::uint16_t>(f.index + 1);
+  const campaign::BitResult r =
+      campaign::run_bit(*plant_, env, config_.bit, bit_id, f.usage_h,
+                        [&frames](const core::SensorFrame& s, const plant::PlantTruth&) {
+                          frames.push_back(s);
+                        });
+  if (!r.ran) throw std::invalid_argument("life: BIT not run: " + r.skipped);
+  // Idle after the BIT: rod at null, phase idle, which closes the engine's feature.
+  plant::PlantInputs in;
+  in.oil_temp_k = env.oil_temp_k;
+  in.supply_pa = env.supply_pa;
+  in.on_ground = true;
+  for (std::uint64_t k = 0; k < idle_frames_; ++k) {
+    core::SensorFrame s = plant_->step(in);
+    s.phase = core::Phase::kIdle;
+    s.bit_id = bit_id;
+    s.usage_h = f.usage_h;
+    frames.push_back(s);
+  }
+  return frames;
+}
+
+void LifeSource::launch(std::size_t flight) {
+  if (flight >= plan_.size()) return;
+  pending_ = std::async(std::launch::async, [this, flight]() { return produce(flight); });
 }
 
 const FlightPlan& LifeSource::flight_at(double usage_h) const {
@@ -95,77 +135,45 @@ const FlightPlan& LifeSource::flight_at(double usage_h) const {
 }
 
 bool LifeSource::next(core::SensorFrame& out) {
-  if (flight_ >= plan_.size()) return false;
-  const FlightPlan& f = plan_[flight_];
-  if (in_flight_ == 0) {
-    params_.leakage.k1_m3_s_pa = f.k1_m3_s_pa;
-    plant_.set_params(params_);
-  }
-  const bool bit = in_flight_ < bit_frames_;
-  plant::PlantInputs in;
-  in.pos_cmd_m = 0.0;
-  in.oil_temp_k = f.oil_temp_k;
-  in.on_ground = true;
-  if (bit) {
-    const double t_s = static_cast<double>(in_flight_) * dt_s_;
-    in.ext_force_n = config_.load_amplitude_n * std::sin(kTwoPi * config_.load_frequency_hz * t_s);
-  }
-  out = plant_.step(in);
-  out.phase = bit ? core::Phase::kBit : core::Phase::kIdle;
-  out.bit_id = static_cast<std::uint16_t>(f.index + 1);
-  out.usage_h = f.usage_h;
-  ++produced_;
-  if (++in_flight_ >= frames_per_flight()) {
-    in_flight_ = 0;
+  while (index_ >= current_.size()) {
+    if (flight_ + 1 >= plan_.size()) return false;
+    current_ = pending_.get();  // rethrows a plant error of the producer
+    index_ = 0;
     ++flight_;
+    launch(flight_ + 1);
   }
+  out = current_[index_++];
+  ++produced_;
   return true;
 }
 
 double calibrate_feature(const plant::EhsaParams& base, const LifeConfig& config,
                          double k1_m3_s_pa) {
-  LifeConfig one = config;
-  one.flights = 2;
-  one.healthy_flights = 1;
-  one.k1_healthy_m3_s_pa = k1_m3_s_pa;
-  one.k1_end_m3_s_pa = k1_m3_s_pa;
-  one.k1_failure_m3_s_pa = 2.0 * k1_m3_s_pa;
-  LifeSource source(base, one);
-  // Any valid threshold will do: only the feature of the first BIT is read.
-  auto engine = std::make_unique<engine::PhmEngine>();
-  engine::EngineConfig ec = hil_engine_config(config, 1.0, config.seed);
-  const core::Status st = engine->init(ec);
-  if (st != core::Status::kOk) {
-    throw std::invalid_argument(std::string("calibrate_feature: engine configuration refused: ") +
-                                core::to_string(st));
-  }
-  core::SensorFrame frame;
-  engine::HealthReport report;
-  for (std::uint64_t i = 0; i < source.frames_per_flight() + 1 && source.next(frame); ++i) {
-    (void)engine->step(frame, report);
-    if (report.feature_new) return report.feature;
-  }
+  const campaign::BitRun run = campaign::run_bit_on_fresh_plant(
+      base, k1_m3_s_pa, config.oil_temp_k, config.supply_pa, config.bit, config.seed);
+  if (std::isfinite(run.engine_feature)) return run.engine_feature;
   char k1_text[32];
   std::snprintf(k1_text, sizeof k1_text, "%g", k1_m3_s_pa);
-  // A configuration problem (BIT too short for the settle time and one load cycle, load too
-  // small to move the spool), not a fault of the run: invalid_argument, exit code 2.
+  // A configuration problem (holds too short to settle, cold lockout), not a fault of the run:
+  // invalid_argument, exit code 2.
   throw std::invalid_argument(std::string("calibration BIT at k1 = ") + k1_text +
-                              " m^3/(s Pa) produced no pressure-gain feature (BIT too short or "
-                              "load too small? bit_s = " + std::to_string(config.bit_s) + " s)");
+                              " m^3/(s Pa) produced no pressure-gain feature (" +
+                              (run.bit.ran ? "holds too short to settle? level_s = " +
+                                                 std::to_string(config.bit.level_s) + " s"
+                                           : run.bit.skipped) +
+                              ")");
 }
 
 engine::EngineConfig hil_engine_config(const LifeConfig& life, double failure_feature,
                                        std::uint64_t seed) {
-  engine::EngineConfig c = engine::default_engine_config();
+  engine::EngineConfig c = campaign::bit_engine_config(life.bit);
   c.detector.baseline_count = life.healthy_flights < 2 ? 2 : life.healthy_flights;
-  // The load-sweep BIT moves the spool by only a few um (healthy: about 3 um at 10 MPa, seed
-  // 000 blocked-load gain): the reference 5 um spread floor would refuse every healthy BIT.
-  // 1 um is still 2x the spool LVDT noise (0.5 um rms), filtered by the 5 Hz conditioning.
-  c.feature.min_spool_spread_m = 1e-6;
   c.detector.window = 10;
   // The empirical 5 % quantile needs (N + 1) 0.05 >= 1, i.e. N >= 19 baseline values; a
   // shorter baseline (short test lives) uses the normal fit instead.
-  if (c.detector.baseline_count < 19) c.detector.threshold_method = detect::ThresholdMethod::kNormalFit;
+  if (c.detector.baseline_count < 19) {
+    c.detector.threshold_method = detect::ThresholdMethod::kNormalFit;
+  }
   c.failure.units = engine::ThresholdUnits::kFeature;
   c.failure.mean = c.failure.lower = c.failure.upper = failure_feature;
   c.failure.sd = 0.0;

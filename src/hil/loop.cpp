@@ -391,7 +391,7 @@ std::string health_line(const engine::HealthReport& r, const FlightPlan* truth) 
     std::snprintf(b, sizeof b, "flight %4u ", truth->index + 1);
     s += b;
   }
-  std::snprintf(b, sizeof b, "usage %8.1f h  feature %.6e Pa/m  ind %+.4f  conf %.3f %-10s",
+  std::snprintf(b, sizeof b, "usage %8.1f h  feature %.6e  ind %+.4f  conf %.3f %-10s",
                 r.usage_h, r.feature, r.indicator, r.confidence, state_name(r.detector_state));
   s += b;
   if (r.rul_valid) {

@@ -1,7 +1,7 @@
 ehsa_add_gtest(test_hil_pacer SOURCES test_pacer.cpp LIBS ehsa::hil LABELS hil)
 ehsa_add_gtest(test_hil_loop_stats SOURCES test_loop_stats.cpp LIBS ehsa::hil LABELS hil)
 ehsa_add_gtest(test_hil_udp_socket SOURCES test_udp_socket.cpp LIBS ehsa::hil LABELS hil)
-if(TARGET ehsa_plant)
+if(TARGET ehsa_plant AND TARGET ehsa_campaign)
   ehsa_add_gtest(test_hil_life SOURCES test_life.cpp LIBS ehsa::hil LABELS hil)
   ehsa_add_gtest(test_hil_loop SOURCES test_loop.cpp LIBS ehsa::hil LABELS hil)
 endif()
@@ -43,7 +43,7 @@ ehsa_hil_e2e(MalformedPeerExitsWith2 2 ARGS --mode rig --peer nowhere
   STDERR "^ehsa-hil: error: --peer: 'nowhere': bad endpoint")
 ehsa_hil_e2e(BadParamExitsWith2NamingTheKey 2 ARGS --param leakage.k1_m3_s_pa=abc
   STDERR "leakage\\.k1_m3_s_pa")
-ehsa_hil_e2e(TooShortBitExitsWith2 2 ARGS --bit-s 0.1
+ehsa_hil_e2e(TooShortBitExitsWith2 2 ARGS --bit-level-s 0.05
   STDERR "produced no pressure-gain feature")
 ehsa_hil_e2e(NonPositiveTimeoutExitsWith2 2 ARGS --report-timeout-s 0 STDERR "must be > 0")
 # Port 9 (discard) on loopback has no UDP listener in a test environment: the datagrams are

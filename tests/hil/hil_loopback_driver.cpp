@@ -142,10 +142,9 @@ int main(int argc, char** argv) {
   const bool inject = std::string(argv[2]) == "inject";
   std::vector<std::string> common;
   for (int i = 3; i < argc; ++i) common.push_back(argv[i]);
-  // A short life: 5 flights of 1 s BITs (one load cycle) + 20 ms idle = 5100 frames,
-  // baseline of 3.
-  const std::vector<std::string> life = {"--flights", "5", "--healthy-flights", "3", "--bit-s",
-                                         "1.0", "--seed", "7"};
+  // A short life: 5 flights of the reference BIT, baseline of 3.
+  const std::vector<std::string> life = {"--flights", "5", "--healthy-flights", "3", "--seed",
+                                         "7"};
   auto with = [&](std::vector<std::string> a) {
     a.insert(a.begin(), exe);
     a.insert(a.end(), life.begin(), life.end());
@@ -193,7 +192,8 @@ int main(int argc, char** argv) {
   check(match1(ext.output, digest_re) == d_local, "external report digest equals local");
 
   const long frames = number(local.output, "frames ([0-9]+), reports");
-  check(frames == 5100, "local ran 5 x 1020 frames, got " + std::to_string(frames));
+  check(frames > 0 && frames % 5 == 0, "local ran 5 equal flights, got " +
+                                          std::to_string(frames) + " frames");
   check(number(rig.output, "frames ([0-9]+), reports ([0-9]+)") == frames, "rig sent every frame");
   check(number(rig.output, "frames [0-9]+, reports ([0-9]+)") == frames,
         "rig received a report for every frame");

@@ -72,8 +72,8 @@ TEST(LifePlanTest, ValidationNamesTheOffendingField) {
   c.healthy_flights = 10;
   expect_field(c, "life.healthy_flights");
   c = short_life();
-  c.bit_s = NAN;
-  expect_field(c, "life.bit_s");
+  c.idle_s = NAN;
+  expect_field(c, "life.idle_s");
   c = short_life();
   c.k1_failure_m3_s_pa = 1e-14;
   expect_field(c, "life.k1_failure_m3_s_pa");
@@ -88,7 +88,12 @@ class LifeSourceTest : public ::testing::Test {
     LifeConfig c = short_life();
     c.flights = 2;
     c.healthy_flights = 1;
-    c.bit_s = 0.05;
+    // A BIT cut short (the stream, not the feature, is under test): 50 + 40 + 30 = 120 ms.
+    c.bit.approach_s = 0.05;
+    c.bit.dwell_s = 0.0;
+    c.bit.dp_levels_pa = {12e6, 8e6};
+    c.bit.level_s = 0.02;
+    c.bit.return_s = 0.03;
     c.idle_s = 0.01;
     return c;
   }
@@ -96,12 +101,12 @@ class LifeSourceTest : public ::testing::Test {
 
 TEST_F(LifeSourceTest, StreamsEachFlightAsBitFramesThenIdleFramesWithItsUsageAndId) {
   ehsa::hil::LifeSource src(ehsa::plant::EhsaParams{}, tiny());
-  ASSERT_EQ(src.frames_per_flight(), 60u);  // 50 BIT + 10 idle at 1 ms
+  ASSERT_EQ(src.frames_per_flight(), 130u);  // 120 BIT + 10 idle at 1 ms
   ehsa::core::SensorFrame f;
   std::uint64_t n = 0, prev_time = 0;
   while (src.next(f)) {
-    const std::uint64_t flight = n / 60, in_flight = n % 60;
-    EXPECT_EQ(f.phase, in_flight < 50 ? ehsa::core::Phase::kBit : ehsa::core::Phase::kIdle) << n;
+    const std::uint64_t flight = n / 130, in_flight = n % 130;
+    EXPECT_EQ(f.phase, in_flight < 120 ? ehsa::core::Phase::kBit : ehsa::core::Phase::kIdle) << n;
     EXPECT_EQ(f.bit_id, flight + 1) << n;
     EXPECT_EQ(f.usage_h, src.plan()[flight].usage_h) << n;
     if (n > 0) {

@@ -70,25 +70,26 @@ TEST(HealthLineTest, ShowsRulIntervalInfinityAndTruth) {
   EXPECT_EQ(without.find("truth"), std::string::npos) << without;
 }
 
-ehsa::hil::RunResult local_run(std::uint64_t seed) {
+ehsa::hil::RunResult local_run(std::uint64_t seed, std::uint64_t* expected_frames = nullptr) {
   ehsa::hil::LifeConfig life;
   life.flights = 3;
   life.healthy_flights = 2;
-  life.bit_s = 1.0;
   life.seed = seed;
   ehsa::hil::LifeSource src(ehsa::plant::EhsaParams{}, life);
+  if (expected_frames != nullptr) *expected_frames = src.total_frames();
   auto engine = std::make_unique<ehsa::engine::PhmEngine>();
   // Any positive threshold: the test is about reproducibility, not detection.
-  EXPECT_EQ(engine->init(ehsa::hil::hil_engine_config(life, 1e12, seed)),
-            ehsa::core::Status::kOk);
+  const ehsa::core::Status s = engine->init(ehsa::hil::hil_engine_config(life, 1e12, seed));
+  EXPECT_EQ(s, ehsa::core::Status::kOk) << ehsa::core::to_string(s);
   ehsa::hil::RunConfig rc;
   rc.print_health = false;
   return ehsa::hil::run(rc, &src, engine.get());
 }
 
 TEST(LocalLoopTest, GivesBitIdenticalReportsForTheSameSeed) {
-  const auto a = local_run(5), b = local_run(5), c = local_run(6);
-  EXPECT_EQ(a.frames, 3u * 1020u);
+  std::uint64_t frames = 0;
+  const auto a = local_run(5, &frames), b = local_run(5), c = local_run(6);
+  EXPECT_EQ(a.frames, frames);
   EXPECT_EQ(a.reports, a.frames);
   EXPECT_EQ(a.features, 3u);  // one pressure-gain feature per BIT
   EXPECT_EQ(a.report_digest, b.report_digest);
