@@ -509,3 +509,42 @@ TEST(EhsaPlantTest, LinearSolverAndJacobianChoicesAgreeWithinTolerance) {
   // Difference quotients cost kN extra right-hand sides per Jacobian.
   EXPECT_GT(pc.stats().rhs_evals, pa.stats().rhs_evals);
 }
+
+// The accuracy the default integrator settings are documented with (params.hpp): against a
+// 1e-8 reference on the benchmark's airborne 1.5 Hz, 4 mm motion (rod noise off, so the two
+// runs see the same ADC codes), rms errors about 3 um at the rod, 0.3-0.5 bar in p1, 0.2 um at the
+// spool. The bounds are those figures with a 1.5-2x margin; they fail if a change to the model or
+// the tolerances degrades the default accuracy.
+TEST(EhsaPlantTest, DefaultToleranceMeetsItsDocumentedAccuracy) {
+  EhsaParams p;
+  p.sensors.rod_lvdt.ch.noise_sd = 0.0;
+  EhsaParams ref = p;
+  ref.integrator.rel_tol = 1e-8;
+  ref.integrator.abs_tol_fraction = 1e-8;
+  ref.integrator.max_order = 5;
+  ref.integrator.max_steps_per_sample = 100000;
+  EhsaPlant a(ref, 7), b(p, 7);
+  PlantInputs in;
+  in.on_ground = false;
+  in.airspeed_m_s = 110.0;
+  in.altitude_m = 300.0;
+  double ex = 0.0, ep = 0.0, es = 0.0;
+  int m = 0;
+  for (int k = 0; k < 1500; ++k) {
+    in.pos_cmd_m = 0.004 * std::sin(2.0 * kPi * 1.5 * k * 1e-3);
+    a.step(in);
+    b.step(in);
+    if (k < 200) continue;
+    const auto& ta = a.truth();
+    const auto& tb = b.truth();
+    ex += std::pow(ta.pos_rel_m - tb.pos_rel_m, 2);
+    ep += std::pow(ta.p1_pa - tb.p1_pa, 2);
+    es += std::pow(ta.spool_m - tb.spool_m, 2);
+    ++m;
+  }
+  EXPECT_LT(std::sqrt(ex / m), 6.0e-6);
+  EXPECT_LT(std::sqrt(ep / m), 0.8e5);
+  EXPECT_LT(std::sqrt(es / m), 0.5e-6);
+  std::printf("default vs reference rms: rod %.2g m, p1 %.2g Pa, spool %.2g m\n", std::sqrt(ex / m),
+              std::sqrt(ep / m), std::sqrt(es / m));
+}

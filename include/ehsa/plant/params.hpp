@@ -179,7 +179,7 @@ struct SensorParams {
 
 struct IntegratorParams {
   // Defaults chosen for real-time speed (see bench_plant.cpp): against a 1e-9 reference over
-  // 3 s airborne the truth differs by about 3 um rms at the rod, 0.3 bar rms in p1 and 0.25 um
+  // 1.5-3 s airborne the truth differs by about 3 um rms at the rod, 0.3-0.5 bar rms in p1, 0.25 um
   // at the spool. rel_tol = abs_tol_fraction = 1e-4 with max_order 5 gives about 0.4 um /
   // 0.1 bar at 3-4x the cost.
   double rel_tol = 1.0e-3;                   ///< CVODE relative tolerance (-)
