@@ -72,6 +72,7 @@ int run(int argc, char** argv) {
   std::string config_path;
   std::string scenarios_path;
   std::vector<std::string> params;
+  std::vector<std::string> sets;
   std::uint64_t seed = 1;
   bool list = false;
   bool print_params = false;
@@ -86,6 +87,8 @@ int run(int argc, char** argv) {
                  "scenario file (YAML); default: the built-in config/scenarios.yaml");
   app.add_option("--param", params, "override one parameter, key=value (repeatable), e.g. "
                                     "--param leakage.k1_m3_s_pa=2e-13");
+  app.add_option("--set", sets, "override one key of the chosen scenario, key=value (repeatable), "
+                                "e.g. --set amplitude_m=0.002 --set environment.oil_temp_k=253.15");
   app.add_option("--seed", seed, "noise and gust seed (default 1)");
   app.add_flag("--list", list, "list the scenarios and exit");
   app.add_flag("--print-params", print_params, "print the resolved parameters (path=value) and exit");
@@ -140,7 +143,8 @@ int run(int argc, char** argv) {
     }
     if (scenario_name.empty()) return fail(kExitUsage, "--scenario is required (see --list)");
     if (out_path.empty()) return fail(kExitUsage, "--out is required ('-' for stdout)");
-    const ehsa::sim::ScenarioSpec& scenario = scenarios.find(scenario_name);
+    ehsa::sim::ScenarioSpec scenario = scenarios.find(scenario_name);
+    for (const std::string& a : sets) ehsa::sim::apply_scenario_override(scenario, a);
     ehsa::sim::RunOptions options;
     options.duration_s = duration_s;
     options.seed = seed;

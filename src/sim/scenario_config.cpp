@@ -169,6 +169,15 @@ void reject_foreign_keys(const YAML::Node& map, const FieldTable& table,
   throw ConfigError(file, at.line, at.column, key, msg);
 }
 
+// Cross-field rule of a ramp (the table checks each key alone): nullptr when fine.
+const char* ramp_problem(const ScenarioSpec& s) {
+  if (s.type == ScenarioType::kRamp && !(s.rate_m_s * (s.end_m - s.offset_m) > 0.0)) {
+    return "slope does not lead from offset_m to end_m (it must be nonzero, with the sign of "
+           "end_m - offset_m)";
+  }
+  return nullptr;
+}
+
 ScenarioSpec load_one(const YAML::Node& node, const std::string& file,
                       const std::string& prefix) {
   if (!node.IsMap()) {
@@ -194,12 +203,7 @@ ScenarioSpec load_one(const YAML::Node& node, const std::string& file,
   }
   if (s.name.empty()) fail_at(node["name"], file, prefix + "name", "empty name");
 
-  if (type == ScenarioType::kRamp && !(s.rate_m_s * (s.end_m - s.offset_m) > 0.0)) {
-    fail_at(node["rate_m_s"], file, prefix + "rate_m_s",
-            "value " + format_real(s.rate_m_s) + " does not lead from offset_m " +
-                format_real(s.offset_m) + " to end_m " + format_real(s.end_m) +
-                " (slope must be nonzero, with the sign of end_m - offset_m)");
-  }
+  if (const char* msg = ramp_problem(s)) fail_at(node["rate_m_s"], file, prefix + "rate_m_s", msg);
 
   if (type == ScenarioType::kBit) {
     const YAML::Node segs = node["segments"];
@@ -230,6 +234,20 @@ ScenarioSpec load_one(const YAML::Node& node, const std::string& file,
 }
 
 }  // namespace
+
+void apply_scenario_override(ScenarioSpec& s, std::string_view assignment) {
+  std::string key(assignment.substr(0, assignment.find('=')));
+  key.erase(0, key.find_first_not_of(" \t"));
+  key.erase(key.find_last_not_of(" \t") + 1);
+  if (key == "type" || key == "name" || key == "segments") {
+    throw ConfigError("--set", 0, 0, key,
+                      "cannot be overridden (choose another scenario or edit the scenario file)");
+  }
+  ScenarioSpec trial = s;
+  apply_override(scenario_table(trial, trial.type), assignment, "--set");
+  if (const char* msg = ramp_problem(trial)) throw ConfigError("--set", 0, 0, "rate_m_s", msg);
+  s = std::move(trial);
+}
 
 const ScenarioSpec& ScenarioSet::find(std::string_view name) const {
   std::vector<std::string> names;

@@ -95,6 +95,9 @@ ehsa_sim_e2e(WrittenParamsLoadBack 0
   STDOUT "leakage\\.k1_m3_s_pa=2e-13\n")
 set_tests_properties(ehsa_sim_e2e.WrittenParamsLoadBack PROPERTIES
   DEPENDS ehsa_sim_e2e.WriteParamsRoundTripsAnOverride)
+ehsa_sim_e2e(BadScenarioOverrideExitsWith2NamingTheKey 2
+  ARGS --scenario step_1mm --out ${_e2e_dir}/set.csv --set amplitude_m=1
+  STDERR "^ehsa-sim: error: --set: amplitude_m: value 1 above maximum 0\\.1 \\(m\\)\n$")
 ehsa_sim_e2e(ListShowsTheBuiltinScenarios 0 ARGS --list STDOUT "step_1mm +step")
 ehsa_sim_e2e(ShortRunWritesCsvAndPrintsTheRealTimeFactor 0
   ARGS --scenario bit_preflight --duration 0.05 --out ${_e2e_dir}/ok.csv

@@ -318,6 +318,37 @@ TEST(ScenarioConfigTest, MissingTypeAndUnknownTypeAreErrors) {
   EXPECT_NE(std::string(e.what()).find("did you mean 'step'"), std::string::npos) << e.what();
 }
 
+TEST(ScenarioConfigTest, OverrideSetsAKeyOfTheScenariosTypeOnly) {
+  ScenarioSpec s = load_builtin_scenarios().find("step_1mm");
+  apply_scenario_override(s, "amplitude_m=0.002");
+  apply_scenario_override(s, "environment.oil_temp_k=253.15");
+  EXPECT_EQ(s.amplitude_m, 0.002);
+  EXPECT_EQ(s.environment.oil_temp_k, 253.15);
+  try {
+    apply_scenario_override(s, "frequency_hz=3");  // a sine key: not in a step's table
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "--set");
+    EXPECT_EQ(e.key_path(), "frequency_hz");
+  }
+  try {
+    apply_scenario_override(s, "environment.oil_temp_k=40");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "--set: environment.oil_temp_k: value 40 below minimum 200 (K)");
+  }
+  EXPECT_THROW(apply_scenario_override(s, "type=sine"), ConfigError);
+  EXPECT_THROW(apply_scenario_override(s, " type =sine"), ConfigError);
+  EXPECT_EQ(s.type, ScenarioType::kStep);
+  EXPECT_EQ(s.environment.oil_temp_k, 253.15);  // unchanged by the failed overrides
+}
+
+TEST(ScenarioConfigTest, OverrideCannotBreakARampsSlopeRule) {
+  ScenarioSpec s = load_builtin_scenarios().find("ramp_slow");
+  EXPECT_THROW(apply_scenario_override(s, "end_m=-0.01"), ConfigError);
+  EXPECT_EQ(s.end_m, 0.020);
+}
+
 TEST(ScenarioConfigTest, RampWhoseSlopeLeadsAwayFromItsEndIsRejected) {
   const ConfigError e = scenario_error(
       "scenarios:\n"

@@ -23,6 +23,12 @@ ScenarioSet load_scenarios_file(const std::string& path);
 // The copy of config/scenarios.yaml embedded in the binary ("<builtin>/scenarios.yaml").
 ScenarioSet load_builtin_scenarios();
 
+// One "key=value" override of a scenario's own keys (the --set syntax of ehsa-sim), checked by
+// the same table as the file for that scenario's type: e.g. "amplitude_m=0.002",
+// "environment.oil_temp_k=253.15", "load.force_n=5000". name, type and segments cannot be set.
+// ConfigError ("--set: key: message") on failure; `s` is unchanged then.
+void apply_scenario_override(ScenarioSpec& s, std::string_view assignment);
+
 // Whole file as text; ConfigError naming the file if it cannot be read.
 std::string read_text_file(const std::string& path);
 
