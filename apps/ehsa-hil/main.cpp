@@ -76,7 +76,8 @@ int run(int argc, char** argv) {
   app.add_option("--healthy-flights", life.healthy_flights,
                  "first flights at healthy leakage, the detector baseline (default 24)");
   app.add_option("--bit-level-s", life.bit.level_s,
-                 "time per pressure level of the leakage BIT (s, default 0.55)");
+                 "time per pressure level of the leakage BIT (s)")
+      ->capture_default_str();
   app.add_option("--duration-s", rc.duration_s,
                  "local/rig: stop after this much simulated time (s; default: the whole life)");
   app.add_option("--max-wall-s", rc.max_wall_s, "hard wall-clock limit of any mode (s, default 600)");
