@@ -16,8 +16,11 @@ add_test(NAME hil.LoopbackRigAndExternalReproduceTheLocalReportsBitExactly
          COMMAND hil_loopback_driver $<TARGET_FILE:ehsa-hil> clean)
 add_test(NAME hil.InjectedFaultsAreCountedAndDroppedAndReportsStayTheSame
          COMMAND hil_loopback_driver $<TARGET_FILE:ehsa-hil> inject)
+add_test(NAME hil.GarbageFloodAtOneKilohertzIsDroppedAndEveryGoodFrameAnswered
+         COMMAND hil_loopback_driver $<TARGET_FILE:ehsa-hil> realtime-flood)
 set_tests_properties(hil.LoopbackRigAndExternalReproduceTheLocalReportsBitExactly
                      hil.InjectedFaultsAreCountedAndDroppedAndReportsStayTheSame
+                     hil.GarbageFloodAtOneKilohertzIsDroppedAndEveryGoodFrameAnswered
                      PROPERTIES LABELS "hil;e2e" TIMEOUT 150 RUN_SERIAL ON)
 
 # End-to-end: exit codes and messages of ehsa-hil (2 usage/config, 4 I/O), and the default run.

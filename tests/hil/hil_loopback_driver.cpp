@@ -1,9 +1,12 @@
 // Drives the loopback tests of ehsa-hil: two processes against each other on 127.0.0.1.
-//   hil_loopback_driver <ehsa-hil> clean|inject [extra ehsa-hil arguments...]
+//   hil_loopback_driver <ehsa-hil> clean|inject|realtime-flood [extra ehsa-hil arguments...]
 // 1. starts `ehsa-hil --mode external --listen 0` and reads the port it prints;
 // 2. runs `ehsa-hil --mode rig --peer 127.0.0.1:PORT` (lockstep: deterministic) against it;
 //    with `inject`, the rig also sends corrupted, duplicated, out-of-order, stale, oversized,
-//    truncated datagrams and random garbage after every 7th frame;
+//    truncated datagrams and random garbage after every 7th frame; with `realtime-flood` the
+//    rig runs paced at 1 kHz (not in lockstep) and adds 5 garbage datagrams after every 3rd
+//    frame on top: the engine side must still drop exactly those and answer every good frame
+//    (no timing is asserted; the rig's deadline statistics are only printed);
 // 3. runs `ehsa-hil --mode local` with the same arguments;
 // 4. checks: frames went both ways, the health lines the rig printed from received reports are
 //    the local run's lines byte for byte, the engine side printed the same lines (without the
@@ -31,8 +34,12 @@ extern char** environ;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr int kInjectEvery = 7;
-constexpr int kFlood = 3;
+struct Scenario {
+  int flights;
+  int inject_every;  // 0: none
+  int flood;
+  bool realtime;
+};
 constexpr int kInjectedKinds = 8;  // ehsa::hil::InjectedKind::kCount
 
 int failures = 0;
@@ -139,12 +146,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string exe = argv[1];
-  const bool inject = std::string(argv[2]) == "inject";
+  const std::string mode = argv[2];
+  Scenario sc{5, 0, 0, false};
+  if (mode == "inject") sc = Scenario{5, 7, 3, false};
+  if (mode == "realtime-flood") sc = Scenario{2, 3, 5, true};
+  const bool inject = sc.inject_every > 0;
   std::vector<std::string> common;
   for (int i = 3; i < argc; ++i) common.push_back(argv[i]);
-  // A short life: 5 flights of the reference BIT, baseline of 3.
-  const std::vector<std::string> life = {"--flights", "5", "--healthy-flights", "3", "--seed",
-                                         "7"};
+  // A short life of the reference BIT: 5 flights with a baseline of 3 (2 and 1 in real time).
+  const std::vector<std::string> life = {"--flights", std::to_string(sc.flights),
+                                         "--healthy-flights", std::to_string(sc.flights - 2 > 0 ? sc.flights - 2 : 1),
+                                         "--seed", "7"};
   auto with = [&](std::vector<std::string> a) {
     a.insert(a.begin(), exe);
     a.insert(a.end(), life.begin(), life.end());
@@ -165,9 +177,10 @@ int main(int argc, char** argv) {
   const std::string port = match1(ext.output, "listening on 127\\.0\\.0\\.1:([0-9]+)");
   std::vector<std::string> rig_args = {"--mode", "rig", "--peer", "127.0.0.1:" + port};
   if (inject) {
-    rig_args.insert(rig_args.end(), {"--inject-every", std::to_string(kInjectEvery),
-                                     "--inject-flood", std::to_string(kFlood)});
+    rig_args.insert(rig_args.end(), {"--inject-every", std::to_string(sc.inject_every),
+                                     "--inject-flood", std::to_string(sc.flood)});
   }
+  if (sc.realtime) rig_args.push_back("--realtime");
   Child rig = spawn(with(rig_args));
   finish(rig, deadline, "rig");
   finish(ext, deadline, "external");
@@ -178,8 +191,8 @@ int main(int argc, char** argv) {
   const auto local_lines = lines_starting(local.output, "flight ");
   const auto rig_lines = lines_starting(rig.output, "flight ");
   const auto ext_lines = lines_starting(ext.output, "usage ");
-  check(local_lines.size() == 5, "local printed one health line per flight (5), got " +
-                                     std::to_string(local_lines.size()));
+  check(local_lines.size() == static_cast<std::size_t>(sc.flights),
+        "local printed one health line per flight, got " + std::to_string(local_lines.size()));
   check(rig_lines == local_lines, "rig health lines equal the local ones byte for byte");
   std::vector<std::string> expected_ext;
   for (const auto& l : local_lines) expected_ext.push_back(engine_view(l));
@@ -192,8 +205,8 @@ int main(int argc, char** argv) {
   check(match1(ext.output, digest_re) == d_local, "external report digest equals local");
 
   const long frames = number(local.output, "frames ([0-9]+), reports");
-  check(frames > 0 && frames % 5 == 0, "local ran 5 equal flights, got " +
-                                          std::to_string(frames) + " frames");
+  check(frames > 0 && frames % sc.flights == 0,
+        "local ran equal flights, got " + std::to_string(frames) + " frames");
   check(number(rig.output, "frames ([0-9]+), reports ([0-9]+)") == frames, "rig sent every frame");
   check(number(rig.output, "frames [0-9]+, reports ([0-9]+)") == frames,
         "rig received a report for every frame");
@@ -203,9 +216,10 @@ int main(int argc, char** argv) {
   check(number(rig.output, "report timeouts ([0-9]+)") == 0, "no report timed out");
 
   // Drop counters on the engine side: one per kind and injection point, garbage as bad magic.
-  const long points = inject ? frames / kInjectEvery : 0;
+  const long points = inject ? frames / sc.inject_every : 0;
+  const long flood = sc.flood;
   const std::map<std::string, long> expected = {
-      {"truncated", points},     {"oversized", points},  {"bad_magic", points * (1 + kFlood)},
+      {"truncated", points},     {"oversized", points},  {"bad_magic", points * (1 + flood)},
       {"bad_version", points},   {"bad_length", 0},      {"bad_crc", points},
       {"invalid_value", 0},      {"new", frames},        {"gap", 0},
       {"duplicate", points},     {"out_of_order", points}, {"stale", points},
@@ -215,9 +229,9 @@ int main(int argc, char** argv) {
     check(got == n, "external counted " + name + " = " + std::to_string(n) + ", got " +
                         std::to_string(got));
   }
-  check(number(ext.output, "received ([0-9]+)") == frames + points * (kInjectedKinds + kFlood),
+  check(number(ext.output, "received ([0-9]+)") == frames + points * (kInjectedKinds + flood),
         "external received every datagram the rig sent");
-  check(number(ext.output, "dropped ([0-9]+):") == points * (kInjectedKinds + kFlood),
+  check(number(ext.output, "dropped ([0-9]+):") == points * (kInjectedKinds + flood),
         "external dropped exactly the injected datagrams");
 
   if (failures != 0) {
@@ -225,7 +239,11 @@ int main(int argc, char** argv) {
                  ext.output.c_str(), rig.output.c_str(), local.output.c_str());
     return 1;
   }
-  std::printf("loopback %s: ok (%ld frames, digest %s, %ld injection points)\n",
-              inject ? "inject" : "clean", frames, d_local.c_str(), points);
+  if (sc.realtime) {
+    std::printf("rig timing (not asserted):\n%s\n",
+                match1(rig.output, "(timing:\n(?:  [^\n]*\n)+)").c_str());
+  }
+  std::printf("loopback %s: ok (%ld frames, digest %s, %ld injection points)\n", mode.c_str(),
+              frames, d_local.c_str(), points);
   return 0;
 }
