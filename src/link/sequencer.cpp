@@ -27,6 +27,11 @@ SequenceClass Sequencer::classify(std::uint32_t sequence, std::uint64_t time_us,
   // changes matter (two's-complement wrap of the u64 difference gives the signed value).
   const auto offset_us = static_cast<std::int64_t>(rx_us - time_us);
   if (config_.max_age_us > 0 && have_offset_) {
+    // The reference creeps up by max_age / 1024 per frame, so it follows a slow clock drift
+    // between sender and receiver (50 ppm = 50 us/s) and, after about 1024 frames, a lasting
+    // latency step; a short backlog stays stale because the creep is slow.
+    const std::uint64_t leak = config_.max_age_us / 1024u;
+    min_offset_us_ += static_cast<std::int64_t>(leak > 0 ? leak : 1u);
     const std::int64_t late_us = offset_us - min_offset_us_;
     if (late_us > 0 && static_cast<std::uint64_t>(late_us) > config_.max_age_us) {
       // Sequence checks still come first below: a duplicate stays a duplicate.

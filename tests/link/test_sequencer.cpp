@@ -108,6 +108,29 @@ TEST(SequencerTest, DropsFramesDeliveredLaterThanTheMaximumAge) {
   EXPECT_EQ(s.classify(3, 3000, 3100 + 9000), SequenceClass::kDuplicate);
 }
 
+TEST(SequencerTest, FollowsALastingLatencyStepAfterAboutMaxAgeOverTheCreep) {
+  // max_age 2048 us: the reference creeps 2 us per frame. Latency 100 us, then 10 100 us for
+  // good. Stale while 10 100 - reference > 2048, i.e. until the reference has risen from 100
+  // to 8052: (8052 - 100) / 2 = 3976 frames, give or take the creep of the first frames.
+  Sequencer s(SequencerConfig{2048});
+  std::uint32_t seq = 0;
+  for (; seq < 10; ++seq) {
+    ASSERT_TRUE(ehsa::link::accepted(s.classify(seq, 1000ull * seq, 1000ull * seq + 100)));
+  }
+  std::uint64_t stale = 0;
+  SequenceClass last = SequenceClass::kNew;
+  for (int k = 0; k < 6000; ++k, ++seq) {
+    last = s.classify(seq, 1000ull * seq, 1000ull * seq + 10100);
+    if (last == SequenceClass::kStale) ++stale;
+  }
+  EXPECT_EQ(last, SequenceClass::kNew);  // accepted again
+  // The first accepted frame after the stale run is a gap over exactly the stale ones.
+  EXPECT_EQ(s.counters().lost_frames, stale);
+  EXPECT_EQ(n_of(s, SequenceClass::kGap), 1u);
+  EXPECT_GE(stale, 3960u);
+  EXPECT_LE(stale, 3990u);
+}
+
 TEST(SequencerTest, IgnoresDeliveryDelayWithoutAMaximumAge) {
   Sequencer s;
   EXPECT_EQ(s.classify(0, 0, 0), SequenceClass::kNew);

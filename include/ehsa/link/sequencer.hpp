@@ -10,9 +10,11 @@
 //   kOutOfOrder older than the newest accepted and never seen
 //   kStale      newer sequence number but time_us not after the newest accepted time_us
 //               (sender clock going backwards or a replay), or a frame older than max_age_us:
-//               its age is (rx_us - time_us) minus the smallest such offset seen so far, i.e.
-//               how much later than the fastest frame it was delivered (needs a receive time;
-//               max_age_us == 0 turns the age test off)
+//               its age is (rx_us - time_us) minus a reference offset: the smallest offset
+//               of accepted frames, creeping up by max_age_us / 1024 per frame so that clock
+//               drift and a lasting latency change are followed (1024 frames later), i.e. how
+//               much later than the recent fastest frame it was delivered (needs a receive
+//               time; max_age_us == 0 turns the age test off)
 // Sequence numbers compare in serial-number arithmetic (RFC 1982): a - b as int32, so the
 // wrap at 2^32 is transparent. Fixed size, no allocation, no clock (the caller passes rx_us).
 #include <cstddef>
