@@ -1,5 +1,6 @@
 ehsa_add_gtest(test_hil_pacer SOURCES test_pacer.cpp LIBS ehsa::hil LABELS hil)
-ehsa_add_gtest(test_hil_loop_stats SOURCES test_loop_stats.cpp LIBS ehsa::hil LABELS hil)
+ehsa_add_gtest(test_hil_loop_stats SOURCES test_loop_stats.cpp
+  LIBS ehsa::hil ehsa_test_alloc_counter LABELS hil)
 ehsa_add_gtest(test_hil_udp_socket SOURCES test_udp_socket.cpp LIBS ehsa::hil LABELS hil)
 if(TARGET ehsa_plant AND TARGET ehsa_campaign)
   ehsa_add_gtest(test_hil_life SOURCES test_life.cpp LIBS ehsa::hil LABELS hil)
@@ -41,6 +42,8 @@ endfunction()
 
 ehsa_hil_e2e(DefaultRunIsOneLifeWithAHealthLinePerFlightAndASummary 0
   STDOUT "flight +1 usage .*\nflight +60 usage [^\n]*truth[^\n]*\nsummary \\(local, as fast as possible\\):\n.*detection: .*deadline misses")
+ehsa_hil_e2e(DurationLimitsTheSimulatedTime 0 ARGS --duration-s 2.5 --quiet
+  STDOUT "frames 2500, reports 2500, .*simulated 2\\.500 s")
 ehsa_hil_e2e(UnknownModeExitsWith2 2 ARGS --mode bogus STDERR "^ehsa-hil: error: --mode")
 ehsa_hil_e2e(MalformedPeerExitsWith2 2 ARGS --mode rig --peer nowhere
   STDERR "^ehsa-hil: error: --peer: 'nowhere': bad endpoint")

@@ -6,6 +6,8 @@
 
 #include <vector>
 
+#include "alloc_counter.hpp"
+
 namespace {
 
 using ehsa::hil::LoopStats;
@@ -54,6 +56,15 @@ TEST(LoopStatsTest, KeepsExactMaximaBeyondTheCapacity) {
   EXPECT_EQ(s.period().max, 9e-3);
   EXPECT_EQ(s.step().max, 5e-3);
   EXPECT_EQ(s.iterations(), 11u);
+}
+
+TEST(LoopStatsTest, RecordingWithinTheReservedCapacityAllocatesNothing) {
+  LoopStats s(10000, 1e-3);
+  ehsa::test::AllocScope scope;
+  for (int i = 0; i < 20000; ++i) s.record(1e-3, 1e-6);  // half of them beyond the capacity
+  const auto stats = scope.stop();
+  EXPECT_EQ(stats.allocations, 0u);
+  EXPECT_EQ(s.iterations(), 20000u);
 }
 
 }  // namespace
