@@ -114,6 +114,14 @@ RunResult run_local(const RunConfig& cfg, LifeSource& source, engine::PhmEngine&
 }
 
 // ---------------------------------------------------------------------------------------------
+// Rewrites the trailing CRC after a deliberate edit, so the edit reaches the later checks.
+void refresh_crc(std::uint8_t* b, std::size_t n) {
+  const std::uint32_t c = link::crc32(b, n - link::kCrcSize);
+  for (std::size_t i = 0; i < link::kCrcSize; ++i) {
+    b[n - link::kCrcSize + i] = static_cast<std::uint8_t>(c >> (8 * i));
+  }
+}
+
 class Injector {
  public:
   Injector(const Injection& inj, std::uint64_t seed) : inj_(inj), rng_(seed) {}
@@ -165,16 +173,19 @@ class Injector {
           std::memset(b + n, 0, 8);
           put(n + 8);
           break;
-        case InjectedKind::kBadVersion: {
+        case InjectedKind::kBadVersion:
           (void)link::encode(f, seq, b, sizeof b);
           b[4] = 2;
           b[5] = 0;
-          const std::uint32_t c = link::crc32(b, n - 4);
-          for (int i = 0; i < 4; ++i) b[n - 4 + static_cast<std::size_t>(i)] =
-              static_cast<std::uint8_t>(c >> (8 * i));
+          refresh_crc(b, n);
           put(n);
           break;
-        }
+        case InjectedKind::kInvalidValue:
+          (void)link::encode(f, seq, b, sizeof b);
+          b[106] = 7;  // phase: no such Phase (frames.hpp layout)
+          refresh_crc(b, n);
+          put(n);
+          break;
         case InjectedKind::kReportFrame: {
           engine::HealthReport r;
           r.time_us = f.time_us;

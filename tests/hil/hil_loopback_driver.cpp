@@ -3,7 +3,8 @@
 // 1. starts `ehsa-hil --mode external --listen 0` and reads the port it prints;
 // 2. runs `ehsa-hil --mode rig --peer 127.0.0.1:PORT` (lockstep: deterministic) against it;
 //    with `inject`, the rig also sends corrupted, duplicated, out-of-order, stale, oversized,
-//    truncated datagrams and random garbage after every 7th frame; with `realtime-flood` the
+//    truncated, wrong-version, invalid-value datagrams and random garbage after every 7th
+//    frame; with `realtime-flood` the
 //    rig runs paced at 1 kHz (not in lockstep) and adds 5 garbage datagrams after every 3rd
 //    frame on top: the engine side must still drop exactly those and answer every good frame
 //    (no timing is asserted; the rig's deadline statistics are only printed);
@@ -40,7 +41,7 @@ struct Scenario {
   int flood;
   bool realtime;
 };
-constexpr int kInjectedKinds = 8;  // ehsa::hil::InjectedKind::kCount
+constexpr int kInjectedKinds = 9;  // ehsa::hil::InjectedKind::kCount
 
 int failures = 0;
 void check(bool ok, const std::string& what) {
@@ -221,7 +222,7 @@ int main(int argc, char** argv) {
   const std::map<std::string, long> expected = {
       {"truncated", points},     {"oversized", points},  {"bad_magic", points * (1 + flood)},
       {"bad_version", points},   {"bad_length", 0},      {"bad_crc", points},
-      {"invalid_value", 0},      {"new", frames},        {"gap", 0},
+      {"invalid_value", points},      {"new", frames},        {"gap", 0},
       {"duplicate", points},     {"out_of_order", points}, {"stale", points},
       {"lost", 0}};
   for (const auto& [name, n] : expected) {

@@ -51,6 +51,7 @@ enum class InjectedKind {
   kOversized,      ///< the frame plus 8 bytes                       -> decoder oversized
   kBadVersion,     ///< version 2 with a valid CRC                   -> decoder bad_version
   kReportFrame,    ///< a report frame where a sensor frame belongs  -> decoder bad_magic
+  kInvalidValue,   ///< phase byte 7 behind a valid CRC               -> decoder invalid_value
   kCount
 };
 constexpr std::uint32_t kInjectedKinds = static_cast<std::uint32_t>(InjectedKind::kCount);
