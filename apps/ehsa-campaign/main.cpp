@@ -49,6 +49,14 @@ int main(int argc, char** argv) {
   run->add_option("--baseline", cc.life.baseline_flights, "detector baseline flights")
       ->check(CLI::Range(10, 500));
   run->add_flag("!--no-plots", plots, "skip the PNG plots");
+  run->add_option("--particles", cc.particles, "particle count")->check(CLI::Range(10, 1000));
+  run->add_option("--x-noise", cc.indicator_noise_sd_per_sqrt_h,
+                  "process noise on the indicator (1/sqrt(h))");
+  run->add_option("--rate-noise", cc.growth_noise_sd_per_sqrt_h,
+                  "random walk of the growth rate (1/h per sqrt(h))");
+  run->add_option("--meas-rel", cc.measurement_sd_relative,
+                  "measurement noise growth with the indicator (default: from the sweep)");
+  run->add_flag("--adapt", cc.adapt_process_noise, "innovation-based process-noise adaptation");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

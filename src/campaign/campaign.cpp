@@ -237,11 +237,20 @@ engine::EngineConfig campaign_engine_config(const CampaignConfig& c, const Featu
   e.detector.persistence_k = c.persistence_k;
   e.detector.persistence_n = c.persistence_n;
   e.filter.particle_count = c.particles;
+  // The feature's scatter grows with the fault (its temperature sensitivity does): the same
+  // model sweep that maps the threshold gives the growth, as sd at failure over the indicator
+  // at failure, both relative to the healthy mean.
+  const double fail_indicator = t.failure_mean / t.healthy_mean - 1.0;
+  e.measurement_sd_relative =
+      std::isfinite(c.measurement_sd_relative) ? c.measurement_sd_relative
+      : fail_indicator > 0.0 ? (t.failure_sd / t.healthy_mean) / fail_indicator
+                             : 0.0;
+  e.filter.adaptation.enabled = c.adapt_process_noise;
   e.growth_form = prognosis::GrowthForm::kExponential;
   e.growth_rate_prior_mean = 0.0;
   e.growth_rate_prior_sd = 0.02;             // 1/h: broad; the filter learns the rate
-  e.indicator_noise_sd_per_sqrt_h = 5e-4;
-  e.growth_noise_sd_per_sqrt_h = 1e-4;
+  e.indicator_noise_sd_per_sqrt_h = c.indicator_noise_sd_per_sqrt_h;
+  e.growth_noise_sd_per_sqrt_h = c.growth_noise_sd_per_sqrt_h;
   e.prediction_dt_h = 5.0;
   e.horizon_steps = 300;                     // 1500 h
   e.prediction_budget = 50000;

@@ -64,12 +64,16 @@ FeatureThreshold map_failure_to_feature(const plant::EhsaParams& base, const Bit
   out.samples = static_cast<int>(failed.size());
   stats(failed, out.failure_mean, out.failure_sd);
   stats(healthy, out.healthy_mean, out.healthy_sd);
-  const auto [mn, mx] = std::minmax_element(failed.begin(), failed.end());
+  // The filter's state is the noise-free fault indicator; the BIT-to-BIT scatter at the failure
+  // leakage (oil temperature, supply, sensor noise) is measurement noise, which the filter's
+  // measurement model carries. What is uncertain about the failure level of the state is the
+  // mean feature at failure over the environment: its standard error from this sweep.
+  const double se = out.failure_sd / std::sqrt(static_cast<double>(failed.size()));
   out.threshold.units = engine::ThresholdUnits::kFeature;
   out.threshold.mean = out.failure_mean;
-  out.threshold.sd = out.failure_sd;
-  out.threshold.lower = std::max(*mn - out.failure_sd, 0.5 * *mn);
-  out.threshold.upper = *mx + out.failure_sd;
+  out.threshold.sd = se;
+  out.threshold.lower = out.failure_mean - 3.0 * se;
+  out.threshold.upper = out.failure_mean + 3.0 * se;
   return out;
 }
 

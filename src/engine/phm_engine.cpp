@@ -65,6 +65,7 @@ Status PhmEngine::check(const EngineConfig& c) const noexcept {
   mc.x_noise_sd_per_sqrt_time = c.indicator_noise_sd_per_sqrt_h;
   mc.a_noise_sd_per_sqrt_time = c.growth_noise_sd_per_sqrt_h;
   mc.measurement_sd = c.measurement_noise == MeasurementNoise::kFixed ? c.measurement_sd : 1.0;
+  mc.measurement_sd_relative = c.measurement_sd_relative;
   prognosis::GrowthModel probe_model;
   s = probe_model.configure(mc);
   if (s != Status::kOk) return s;
@@ -315,6 +316,7 @@ Status PhmEngine::start_prognosis(double indicator) noexcept {
   mc.x_noise_sd_per_sqrt_time = config_.indicator_noise_sd_per_sqrt_h;
   mc.a_noise_sd_per_sqrt_time = config_.growth_noise_sd_per_sqrt_h;
   mc.measurement_sd = meas_sd;
+  mc.measurement_sd_relative = config_.measurement_sd_relative;
   s = model_.configure(mc);
   if (s != Status::kOk) return s;
   s = filter_.init(model_, config_.filter);

@@ -120,5 +120,24 @@ TEST(GrowthModelTest, LogLikelihoodIsGaussianUpToAConstant) {
               -0.5 * (0.3 / 0.2) * (0.3 / 0.2), 1e-12);
 }
 
+TEST(GrowthModelTest, RelativeMeasurementNoiseWidensTheLikelihoodWithTheFault) {
+  // sd(x) = r0 + r1 |x|; log p = -0.5 ((y - x) / sd)^2 - log sd (the normalisation now differs
+  // between particles, so it must be kept).
+  GrowthModelConfig c;
+  c.measurement_sd = 0.02;
+  c.measurement_sd_relative = 0.1;
+  GrowthModel m;
+  ASSERT_EQ(m.configure(c), ehsa::core::Status::kOk);
+  const double x = 2.0, y = 2.3, sd = 0.02 + 0.1 * 2.0;
+  EXPECT_NEAR(m.log_likelihood(State{x, 0.0}, y),
+              -0.5 * (y - x) * (y - x) / (sd * sd) - std::log(sd), 1e-12);
+  EXPECT_NEAR(m.measurement_variance(x), sd * sd, 1e-15);
+  // A far measurement is likelier under a particle with the larger noise.
+  EXPECT_GT(m.log_likelihood(State{2.0, 0.0}, 3.0),
+            m.log_likelihood(State{0.5, 0.0}, 3.0));
+  c.measurement_sd_relative = -0.1;
+  EXPECT_EQ(m.configure(c), ehsa::core::Status::kInvalidArgument);
+}
+
 }  // namespace
 }  // namespace ehsa::prognosis

@@ -35,7 +35,7 @@ struct TableModel {
     return s[1] > 0.5 ? kNegInf : -1e4 - s[0] * y;
   }
   double predicted_measurement(const State& s) const noexcept { return s[0]; }
-  double measurement_variance() const noexcept { return 1.0; }
+  double measurement_variance(double) const noexcept { return 1.0; }
   double indicator(const State& s) const noexcept { return s[0]; }
   core::Status set_noise_scale(double) noexcept { return core::Status::kOk; }
   double noise_scale() const noexcept { return 1.0; }

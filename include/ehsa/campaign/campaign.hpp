@@ -5,6 +5,7 @@
 // Results are identical for any number of jobs: each history has its own seeded streams, and
 // histories are collected by index.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,12 @@ struct CampaignConfig {
   std::size_t persistence_k = 3;
   std::size_t persistence_n = 3;
   std::size_t particles = 1000;
+  // Particle-filter tuning (indicator units per sqrt(h), 1/h per sqrt(h)); NaN relative noise =
+  // derived from the threshold sweep (see campaign_engine_config).
+  double indicator_noise_sd_per_sqrt_h = 5e-4;
+  double growth_noise_sd_per_sqrt_h = 1e-4;
+  double measurement_sd_relative = std::numeric_limits<double>::quiet_NaN();
+  bool adapt_process_noise = false;
 };
 
 struct FlightRecord {

@@ -11,9 +11,11 @@
 // spool offset of Q_leak / K_q.
 //
 // Mapping. The BIT is simulated at the failure leakage over the environment's range (oil
-// temperature, supply pressure, sensor noise); the engine's feature values there give the
-// hazard zone: a normal with their mean and sd, truncated to [min, max] of the samples
-// widened by one sd.
+// temperature, supply pressure, sensor noise). The particle filter's state is the noise-free
+// indicator, so the hazard zone is the uncertainty of the MEAN feature at failure (a normal
+// with the sweep's mean and standard error, truncated at +/- 3 standard errors); the BIT-to-BIT
+// scatter around it is measurement noise, carried by the filter's measurement model (whose
+// growth with the fault is taken from the same sweep, campaign_engine_config()).
 #include <cstdint>
 #include <string>
 

@@ -70,6 +70,7 @@ struct EngineConfig {
   double growth_noise_sd_per_sqrt_h = 1e-3;    ///< random walk of a (1/h per sqrt(h))
   MeasurementNoise measurement_noise = MeasurementNoise::kFromBaseline;
   double measurement_sd = 0.0;        ///< used with kFixed (indicator units, > 0)
+  double measurement_sd_relative = 0.0;  ///< noise growth with the fault: sd = r0 + this |x|
   prognosis::FilterConfig filter{1000, prognosis::ResamplingScheme::kSystematic,
                                  prognosis::ResamplingPolicy::kWhenEssBelow, 0.5, 1, {}};
   double prediction_dt_h = 10.0;      ///< prediction step (h)

@@ -13,7 +13,9 @@
 // with dt), so the spread after time T does not depend on how T is cut into steps. q_x and q_a
 // are standard deviations over one unit of time. s is the adaptation scale (1 unless the
 // filter's innovation loop changes it).
-// Measurement: y = x + v, v ~ N(0, r^2); r must be configured (> 0): there is no default.
+// Measurement: y = x + v, v ~ N(0, r(x)^2), r(x) = r0 + r1 |x|: r0 (> 0) must be configured,
+// there is no default; r1 (>= 0, default 0) lets the noise grow with the fault, as a BIT
+// feature's scatter does when its temperature sensitivity scales with the fault.
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -42,6 +44,8 @@ struct GrowthModelConfig {
   double a_noise_sd_per_sqrt_time = 0.0;
   // Measurement noise standard deviation (> 0, required: 0 is rejected, never a default).
   double measurement_sd = 0.0;
+  // Relative part: sd(x) = measurement_sd + measurement_sd_relative |x| (>= 0).
+  double measurement_sd_relative = 0.0;
 };
 
 class GrowthModel {
@@ -88,13 +92,24 @@ class GrowthModel {
   }
 
   // log p(y | x) up to a constant (the constant cancels in the weight normalisation).
+  // With r1 = 0 the -log r term is the same for every particle and is left out.
   double log_likelihood(const State& s, double measurement) const noexcept {
-    const double e = (measurement - s[kX]) * inv_measurement_sd_;
-    return -0.5 * e * e;
+    if (config_.measurement_sd_relative == 0.0) {
+      const double e = (measurement - s[kX]) * inv_measurement_sd_;
+      return -0.5 * e * e;
+    }
+    const double sd = measurement_sd_at(s[kX]);
+    const double e = (measurement - s[kX]) / sd;
+    return -0.5 * e * e - std::log(sd);
   }
   double predicted_measurement(const State& s) const noexcept { return s[kX]; }
-  double measurement_variance() const noexcept {
-    return config_.measurement_sd * config_.measurement_sd;
+  // r(y)^2 at a predicted measurement y (the innovation normalisation of the adaptation).
+  double measurement_variance(double predicted) const noexcept {
+    const double sd = measurement_sd_at(predicted);
+    return sd * sd;
+  }
+  double measurement_sd_at(double x) const noexcept {
+    return config_.measurement_sd + config_.measurement_sd_relative * std::fabs(x);
   }
   // The value compared with the hazard zone.
   double indicator(const State& s) const noexcept { return s[kX]; }

@@ -13,7 +13,7 @@
 //   State transition(const State&, double dt, core::Rng&) const;   // with process noise
 //   double log_likelihood(const State&, double measurement) const; // up to a constant
 //   double predicted_measurement(const State&) const;
-//   double measurement_variance() const;
+//   double measurement_variance(double predicted) const;  // r^2 at a predicted measurement
 //   double indicator(const State&) const;                // compared with the hazard zone
 //   core::Status set_noise_scale(double); double noise_scale() const;  // adaptation hook
 //
@@ -399,7 +399,7 @@ class ParticleFilter {
     double var = mean_y2 - mean_y * mean_y;
     if (var < 0.0) var = 0.0;
     const double e = y - mean_y;
-    const double nu2 = e * e / (var + model_.measurement_variance());
+    const double nu2 = e * e / (var + model_.measurement_variance(mean_y));
     if (!std::isfinite(nu2)) return;
     innovation_ewma_ = a.smoothing * innovation_ewma_ + (1.0 - a.smoothing) * nu2;
     double scale = model_.noise_scale();

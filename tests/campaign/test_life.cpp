@@ -1,0 +1,73 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ehsa/campaign/life.hpp"
+
+using ehsa::campaign::FailureDefinition;
+using ehsa::campaign::LifeConfig;
+
+TEST(LifeHistoryTest, DegradedHistoryReachesTheFailureLeakageAtItsEndOfLife) {
+  const LifeConfig c;
+  const FailureDefinition f;
+  for (int id = 0; id < 6; ++id) {
+    const auto h = ehsa::campaign::make_history(c, f, 42, id, true);
+    ASSERT_TRUE(std::isfinite(h.eol_h));
+    EXPECT_GT(h.onset_h, 0.0);
+    EXPECT_NEAR(ehsa::campaign::leakage_at(h, h.eol_h, c.k1_healthy_m3_s_pa, f.k1_m3_s_pa()),
+                f.k1_m3_s_pa(), 1e-12 * f.k1_m3_s_pa());
+    // Healthy up to the onset, growing after, below failure on every recorded flight.
+    int before = 0;
+    double prev = 0.0;
+    for (const auto& fl : h.flights) {
+      if (fl.usage_h <= h.onset_h) {
+        EXPECT_EQ(fl.k1_m3_s_pa, c.k1_healthy_m3_s_pa);
+        ++before;
+      } else {
+        EXPECT_GT(fl.k1_m3_s_pa, prev);
+      }
+      EXPECT_LT(fl.k1_m3_s_pa, f.k1_m3_s_pa());
+      EXPECT_LT(fl.usage_h, h.eol_h);
+      EXPECT_GE(fl.oil_temp_k, c.environment.oil_temp_min_k);
+      EXPECT_LE(fl.oil_temp_k, c.environment.oil_temp_max_k);
+      prev = fl.k1_m3_s_pa;
+    }
+    EXPECT_GE(before, c.baseline_flights) << "the detector baseline would see the fault";
+  }
+}
+
+TEST(LifeHistoryTest, HealthyHistoryKeepsTheHealthyLeakage) {
+  const LifeConfig c;
+  const auto h = ehsa::campaign::make_history(c, FailureDefinition{}, 42, 3, false);
+  EXPECT_TRUE(std::isinf(h.eol_h));
+  EXPECT_EQ(static_cast<int>(h.flights.size()), c.healthy_history_flights);
+  for (const auto& fl : h.flights) EXPECT_EQ(fl.k1_m3_s_pa, c.k1_healthy_m3_s_pa);
+}
+
+TEST(LifeHistoryTest, HistoriesAreReproducibleAndIndependentOfEachOther) {
+  const LifeConfig c;
+  const FailureDefinition f;
+  const auto a = ehsa::campaign::make_history(c, f, 7, 2, true);
+  const auto b = ehsa::campaign::make_history(c, f, 7, 2, true);
+  const auto other = ehsa::campaign::make_history(c, f, 7, 3, true);
+  ASSERT_EQ(a.flights.size(), b.flights.size());
+  for (std::size_t i = 0; i < a.flights.size(); ++i) {
+    EXPECT_EQ(a.flights[i].usage_h, b.flights[i].usage_h);
+    EXPECT_EQ(a.flights[i].oil_temp_k, b.flights[i].oil_temp_k);
+  }
+  EXPECT_NE(a.eol_h, other.eol_h);
+}
+
+TEST(LifeHistoryTest, ExponentialProfileIsGeometricBetweenOnsetAndEndOfLife) {
+  ehsa::campaign::LifeHistory h;
+  h.degraded = true;
+  h.shape = ehsa::campaign::GrowthShape::kExponential;
+  h.onset_h = 100.0;
+  h.eol_h = 300.0;
+  const double k0 = 4e-15, kf = 2.4e-13;
+  // Halfway in time is the geometric mean of the two leakages.
+  EXPECT_NEAR(ehsa::campaign::leakage_at(h, 200.0, k0, kf), std::sqrt(k0 * kf), 1e-25);
+  h.shape = ehsa::campaign::GrowthShape::kPowerLaw;
+  h.power_exponent = 2.0;
+  EXPECT_NEAR(ehsa::campaign::leakage_at(h, 200.0, k0, kf), k0 + 0.25 * (kf - k0), 1e-25);
+}
