@@ -12,3 +12,10 @@ ehsa_target_defaults(test_engine_c_api)
 add_test(NAME engine.CApiDrivesTheEngineFromC COMMAND test_engine_c_api)
 set_tests_properties(engine.CApiDrivesTheEngineFromC PROPERTIES LABELS core
                      PASS_REGULAR_EXPRESSION "c api: ok")
+
+# ---- h6: cross-platform determinism vectors (tests/golden/determinism_*.txt) ----------------
+# Bit-for-bit comparison with the vectors recorded on x86-64; also run under qemu-aarch64 by
+# .ci/aarch64. Re-record deliberately: EHSA_DETERMINISM_RECORD=1 test_determinism_vectors.
+ehsa_add_gtest(test_determinism_vectors SOURCES test_determinism_vectors.cpp
+  LIBS ehsa::core ehsa::eval LABELS core golden)
+target_compile_definitions(test_determinism_vectors PRIVATE EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
