@@ -82,6 +82,17 @@ TEST(CsvTest, RowPrintsRealsExactlyAsPrintfPercent9g) {
   }
 }
 
+TEST_F(RunTest, EveryBuiltinScenarioRunsOnTheReferencePlant) {
+  // 50 ms of each: its environment and first commands are accepted by the plant's input checks
+  // and the solver; the frame times advance by exactly one sample period per row.
+  for (const ScenarioSpec& s : set_.scenarios) {
+    std::vector<Row> rows;
+    ASSERT_NO_THROW(rows = run(s, 0.05)) << s.name;
+    ASSERT_EQ(rows.size(), 50u) << s.name;
+    EXPECT_NEAR(rows.back().time_s, 0.05, 1e-12) << s.name;  // integer us times 1e-6: rounding only
+  }
+}
+
 TEST_F(RunTest, SampleCountRoundsTheDurationAndRejectsNonsense) {
   EXPECT_EQ(sample_count(1.0, 1e-3), 1000);
   EXPECT_EQ(sample_count(0.0104, 1e-3), 10);
