@@ -38,8 +38,6 @@ std::string fmt1(double v) {
 // Receive buffer one byte larger than the largest frame, so MSG_TRUNC tells oversized apart.
 constexpr std::size_t kRxCapacity = link::kMaxFrameSize + 1;
 
-
-
 void note_report(RunResult& res, const engine::HealthReport& r, std::uint32_t sequence,
                  ReportDigest& digest, const RunConfig& cfg, const LifeSource* source) {
   ++res.reports;
@@ -130,14 +128,14 @@ class Injector {
   }
   // Sends the fault datagrams derived from the good frame just sent.
   void send(UdpSocket& sock, const Endpoint& to, const core::SensorFrame& f, std::uint32_t seq,
-            LinkCounters& link) {
+            LinkCounters& counters) {
     std::uint8_t b[link::kMaxFrameSize + 16];
     const auto put = [&](std::size_t n) {
-      ++link.injected;
+      ++counters.injected;
       if (sock.send_to(b, n, to)) {
-        ++link.datagrams_sent;
+        ++counters.datagrams_sent;
       } else {
-        ++link.send_dropped;
+        ++counters.send_dropped;
       }
     };
     const std::size_t n = link::kSensorFrameSize;
