@@ -104,6 +104,241 @@ struct EigenDenseLs {
   }
 };
 
+// ---------------------------------------------------------------------------------------------
+// Compiled N_Vector and dense SUNMatrix kernels. Debian's SUNDIALS 6.4.1 is built without
+// optimisation (its objects are -O0: every element of every vector operation goes through the
+// stack), so on 15 states CVODE spent about 45 % of the plant's instructions in serial vector
+// loops and dense copy/scale (callgrind, bench_plant.cpp). The operations below replace the
+// ops-table entries of the state and tolerance vectors before CVODE clones them (clones copy the
+// table), and of the Jacobian matrix and its clones. Each performs, element by element, exactly
+// the IEEE operations of the library routine it replaces, in the same order, including the
+// special cases of N_VLinearSum (c (x + y) is not c x + c y) and the sequential order of the
+// weighted sum of squares (the compiler may not reassociate: no -ffast-math), so results are
+// bit-identical; FastKernelsReproduceTheLibraryBitForBit (tests/plant) checks it. The fused
+// operations reproduce SUNDIALS' generic fallbacks (one scale then linear sums), which is what
+// CVODE computes when the serial vector's fused operations are disabled, as they are by default.
+namespace fast {
+
+inline sunindextype len(N_Vector v) { return NV_LENGTH_S(v); }
+inline realtype* dat(N_Vector v) { return NV_DATA_S(v); }
+
+void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
+  const sunindextype n = len(x);
+  realtype* xd = dat(x);
+  realtype* yd = dat(y);
+  realtype* zd = dat(z);
+  // Dispatch in the library's order: the first matching case decides the arithmetic.
+  if (b == 1.0 && z == y) {  // y <- a x + y
+    if (a == 1.0) {
+      for (sunindextype i = 0; i < n; ++i) yd[i] += xd[i];
+    } else if (a == -1.0) {
+      for (sunindextype i = 0; i < n; ++i) yd[i] -= xd[i];
+    } else {
+      for (sunindextype i = 0; i < n; ++i) yd[i] += a * xd[i];
+    }
+    return;
+  }
+  if (a == 1.0 && z == x) {  // x <- b y + x
+    if (b == -1.0) {
+      for (sunindextype i = 0; i < n; ++i) xd[i] -= yd[i];
+    } else {
+      for (sunindextype i = 0; i < n; ++i) xd[i] += b * yd[i];
+    }
+    return;
+  }
+  if (a == 1.0 && b == 1.0) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + yd[i];
+    return;
+  }
+  if ((a == 1.0 && b == -1.0) || (a == -1.0 && b == 1.0)) {
+    const realtype* p = a == 1.0 ? xd : yd;  // the +1 term
+    const realtype* m = a == 1.0 ? yd : xd;  // the -1 term
+    for (sunindextype i = 0; i < n; ++i) zd[i] = p[i] - m[i];
+    return;
+  }
+  if (a == 1.0 || b == 1.0) {  // c v + w with w the unit term
+    const realtype c = a == 1.0 ? b : a;
+    const realtype* v = a == 1.0 ? yd : xd;
+    const realtype* w = a == 1.0 ? xd : yd;
+    for (sunindextype i = 0; i < n; ++i) zd[i] = c * v[i] + w[i];
+    return;
+  }
+  if (a == -1.0 || b == -1.0) {  // c v - w with w the -1 term
+    const realtype c = a == -1.0 ? b : a;
+    const realtype* v = a == -1.0 ? yd : xd;
+    const realtype* w = a == -1.0 ? xd : yd;
+    for (sunindextype i = 0; i < n; ++i) zd[i] = c * v[i] - w[i];
+    return;
+  }
+  if (a == b) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
+    return;
+  }
+  if (a == -b) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] - yd[i]);
+    return;
+  }
+  for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+}
+
+void constant(realtype c, N_Vector z) {
+  realtype* zd = dat(z);
+  for (sunindextype i = 0, n = len(z); i < n; ++i) zd[i] = c;
+}
+
+void prod(N_Vector x, N_Vector y, N_Vector z) {
+  const realtype* xd = dat(x);
+  const realtype* yd = dat(y);
+  realtype* zd = dat(z);
+  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] * yd[i];
+}
+
+void div(N_Vector x, N_Vector y, N_Vector z) {
+  const realtype* xd = dat(x);
+  const realtype* yd = dat(y);
+  realtype* zd = dat(z);
+  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] / yd[i];
+}
+
+void scale(realtype c, N_Vector x, N_Vector z) {
+  const sunindextype n = len(x);
+  realtype* xd = dat(x);
+  realtype* zd = dat(z);
+  if (z == x) {
+    for (sunindextype i = 0; i < n; ++i) xd[i] *= c;
+  } else if (c == 1.0) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i];
+  } else if (c == -1.0) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = -xd[i];
+  } else {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = c * xd[i];
+  }
+}
+
+void abs(N_Vector x, N_Vector z) {
+  const realtype* xd = dat(x);
+  realtype* zd = dat(z);
+  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = std::fabs(xd[i]);
+}
+
+void inv(N_Vector x, N_Vector z) {
+  const realtype* xd = dat(x);
+  realtype* zd = dat(z);
+  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = 1.0 / xd[i];
+}
+
+void add_const(N_Vector x, realtype b, N_Vector z) {
+  const realtype* xd = dat(x);
+  realtype* zd = dat(z);
+  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] + b;
+}
+
+realtype wsqr_sum(N_Vector x, N_Vector w) {
+  const realtype* xd = dat(x);
+  const realtype* wd = dat(w);
+  realtype sum = 0.0;
+  for (sunindextype i = 0, n = len(x); i < n; ++i) {
+    const realtype p = xd[i] * wd[i];
+    sum += p * p;  // sequential: the library's summation order
+  }
+  return sum;
+}
+
+realtype wrms_norm(N_Vector x, N_Vector w) {
+  const realtype s = wsqr_sum(x, w) / static_cast<realtype>(len(x));
+  return s <= 0.0 ? 0.0 : std::sqrt(s);
+}
+
+realtype max_norm(N_Vector x) {
+  const realtype* xd = dat(x);
+  realtype m = 0.0;
+  for (sunindextype i = 0, n = len(x); i < n; ++i)
+    if (std::fabs(xd[i]) > m) m = std::fabs(xd[i]);
+  return m;
+}
+
+realtype min(N_Vector x) {
+  const realtype* xd = dat(x);
+  realtype m = xd[0];
+  for (sunindextype i = 1, n = len(x); i < n; ++i)
+    if (xd[i] < m) m = xd[i];
+  return m;
+}
+
+int linear_combination(int nvec, realtype* c, N_Vector* xs, N_Vector z) {
+  scale(c[0], xs[0], z);
+  for (int i = 1; i < nvec; ++i) linear_sum(c[i], xs[i], 1.0, z, z);
+  return 0;
+}
+
+int scale_add_multi(int nvec, realtype* a, N_Vector x, N_Vector* ys, N_Vector* zs) {
+  for (int i = 0; i < nvec; ++i) linear_sum(a[i], x, 1.0, ys[i], zs[i]);
+  return 0;
+}
+
+void install(N_Vector v) {
+  N_Vector_Ops o = v->ops;
+  o->nvlinearsum = &linear_sum;
+  o->nvconst = &constant;
+  o->nvprod = &prod;
+  o->nvdiv = &div;
+  o->nvscale = &scale;
+  o->nvabs = &abs;
+  o->nvinv = &inv;
+  o->nvaddconst = &add_const;
+  o->nvwrmsnorm = &wrms_norm;
+  o->nvwsqrsumlocal = &wsqr_sum;
+  o->nvmaxnorm = &max_norm;
+  o->nvmaxnormlocal = &max_norm;
+  o->nvmin = &min;
+  o->nvminlocal = &min;
+  o->nvlinearcombination = &linear_combination;
+  o->nvscaleaddmulti = &scale_add_multi;
+}
+
+// Dense SUNMatrix: column-major data of rows x cols, as SUNDenseMatrix lays it out.
+inline sunindextype elements(SUNMatrix a) { return SM_LDATA_D(a); }
+
+int mat_zero(SUNMatrix a) {
+  realtype* d = SM_DATA_D(a);
+  for (sunindextype k = 0, n = elements(a); k < n; ++k) d[k] = 0.0;
+  return SUNMAT_SUCCESS;
+}
+
+int mat_copy(SUNMatrix a, SUNMatrix b) {  // b <- a
+  if (SM_ROWS_D(a) != SM_ROWS_D(b) || SM_COLUMNS_D(a) != SM_COLUMNS_D(b))
+    return SUNMAT_ILL_INPUT;
+  const realtype* src = SM_DATA_D(a);
+  realtype* dst = SM_DATA_D(b);
+  for (sunindextype k = 0, n = elements(a); k < n; ++k) dst[k] = src[k];
+  return SUNMAT_SUCCESS;
+}
+
+int mat_scale_add_i(realtype c, SUNMatrix a) {  // a <- c a + I: the product, then + 1 on the diagonal
+  realtype* d = SM_DATA_D(a);
+  const sunindextype rows = SM_ROWS_D(a);
+  for (sunindextype k = 0, n = elements(a); k < n; ++k) d[k] *= c;
+  for (sunindextype j = 0, cols = SM_COLUMNS_D(a); j < cols && j < rows; ++j) d[j * rows + j] += 1.0;
+  return SUNMAT_SUCCESS;
+}
+
+void install(SUNMatrix a);
+
+SUNMatrix mat_clone(SUNMatrix a) {  // CVODE's saved Jacobian is a clone: give it these kernels
+  SUNMatrix b = SUNDenseMatrix(SM_ROWS_D(a), SM_COLUMNS_D(a), a->sunctx);
+  if (b) install(b);
+  return b;
+}
+
+void install(SUNMatrix a) {
+  a->ops->zero = &mat_zero;
+  a->ops->copy = &mat_copy;
+  a->ops->scaleaddi = &mat_scale_add_i;
+  a->ops->clone = &mat_clone;
+}
+
+}  // namespace fast
+
 SUNLinearSolver make_linear_solver(LinearSolverKind kind, N_Vector y, SUNMatrix a, SUNContext ctx,
                                    int n) {
   if (kind == LinearSolverKind::kSundialsDense) return SUNLinSol_Dense(y, a, ctx);
@@ -163,6 +398,10 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, const std::vector<double>& x0, 
   impl_->y.reset(N_VMake_Serial(n, x_.data(), ctx));
   impl_->abstol.reset(N_VMake_Serial(n, abs_tol_.data(), ctx));
   if (!impl_->y || !impl_->abstol) throw SolverError("N_VMake_Serial", -20, "CV_MEM_FAIL", t0, x0);
+  if (opt.compiled_kernels) {  // before CVodeInit and CVodeSVtolerances clone them
+    fast::install(impl_->y.get());
+    fast::install(impl_->abstol.get());
+  }
   impl_->mem.reset(CVodeCreate(CV_BDF, ctx));
   if (!impl_->mem) throw SolverError("CVodeCreate", -20, "CV_MEM_FAIL", t0, x0);
   void* mem = impl_->mem.get();
@@ -171,6 +410,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, const std::vector<double>& x0, 
   check(CVodeSetUserData(mem, &sys_), "CVodeSetUserData");
   impl_->mat.reset(SUNDenseMatrix(n, n, ctx));
   if (!impl_->mat) throw SolverError("SUNDenseMatrix", -20, "CV_MEM_FAIL", t0, x0);
+  if (opt.compiled_kernels) fast::install(impl_->mat.get());
   impl_->ls.reset(make_linear_solver(opt.linear_solver, impl_->y.get(), impl_->mat.get(), ctx,
                                      static_cast<int>(n)));
   if (!impl_->ls) throw SolverError("SUNLinSol_Dense", -20, "CV_MEM_FAIL", t0, x0);

@@ -33,6 +33,10 @@ struct CvodeOptions {
   bool stab_lim_det = false;     ///< BDF stability limit detection
   double dgmax_lsetup = 0.3;     ///< relative gamma change that triggers a linear-solver setup
   LinearSolverKind linear_solver = LinearSolverKind::kEigenDense;  ///< both dense direct LU
+  // Compiled replacements for the serial N_Vector and dense SUNMatrix kernels (the Debian
+  // library is built at -O0), bit-identical to the library's; false keeps the library's own.
+  // Read at construction only.
+  bool compiled_kernels = true;
 };
 
 struct CvodeStats {
