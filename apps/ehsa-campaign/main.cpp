@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
                   "random walk of the growth rate (1/h per sqrt(h))");
   run->add_option("--meas-rel", cc.measurement_sd_relative,
                   "measurement noise growth with the indicator (default: from the sweep)");
-  run->add_flag("--adapt", cc.adapt_process_noise, "innovation-based process-noise adaptation");
+  run->add_flag("--adapt,!--no-adapt", cc.adapt_process_noise,
+                "innovation-based process-noise adaptation (default on)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

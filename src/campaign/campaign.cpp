@@ -34,14 +34,16 @@ eval::RulPrediction prediction_from(const engine::PhmEngine& e, double t_h) {
   eval::RulPrediction p;
   p.time = t_h;
   const double median = f.rul().median_s;
-  // A median beyond the horizon is scored at the horizon (a lower bound on it).
+  // A median beyond the horizon is no point estimate (score_history leaves it out of RA); the
+  // horizon is stored as its lower bound.
   p.rul = std::isfinite(median) ? median : f.rul().horizon_s;
   p.distribution = eval::RulDistribution::pmf(edges, masses, f.rul().mass_beyond_horizon);
   return p;
 }
 
 HistoryMetrics score_history(const HistoryResult& h, const std::vector<eval::RulPrediction>& preds,
-                             double k1_failure, const MetricsConfig& m) {
+                             const std::vector<bool>& has_point, double k1_failure,
+                             const MetricsConfig& m) {
   HistoryMetrics out;
   std::vector<double> times, size;
   std::vector<bool> alarm;
@@ -75,11 +77,20 @@ HistoryMetrics score_history(const HistoryResult& h, const std::vector<eval::Rul
   out.alpha_lambda_evaluated = al.evaluated;
   out.alpha_lambda_pass = al.passed;
   if (al.evaluated) out.rul_error_at_lambda_h = preds[al.index].rul - (eol - preds[al.index].time);
-  const auto ra = eval::relative_accuracy_at_lambda(preds, eol, m.lambda);
+  // RA, CRA and convergence need a point RUL: predictions whose median lies beyond the horizon
+  // have none and are left out of them (they still count, by their distribution, for PH and
+  // alpha-lambda, where the mass beyond the horizon lies outside every band).
+  std::vector<eval::RulPrediction> points;
+  for (std::size_t i = 0; i < preds.size(); ++i)
+    if (has_point[i]) points.push_back(preds[i]);
+  out.point_predictions = static_cast<int>(points.size());
+  if (points.size() < 2) return out;
+  const double t_p = preds.front().time;
+  const auto ra = eval::relative_accuracy_at_lambda(points, eol, m.lambda, t_p);
   out.ra_at_lambda = ra.evaluated ? ra.ra : 0.0;
-  out.cra = eval::cumulative_relative_accuracy(preds, eol, m.lambda);
+  out.cra = eval::cumulative_relative_accuracy(points, eol, m.lambda, t_p);
   std::vector<double> t, err;
-  for (const auto& p : preds) {
+  for (const auto& p : points) {
     t.push_back(p.time);
     err.push_back(std::fabs(p.rul - (eol - p.time)));
   }
@@ -102,6 +113,7 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
   if (engine->init(cfg) != core::Status::kOk)
     throw std::logic_error("campaign engine configuration refused by the engine");
   std::vector<eval::RulPrediction> preds;
+  std::vector<bool> has_point;  // the median lies within the horizon
   try {
     plant::EhsaParams params = base;
     plant::EhsaPlant plant(params, seed);
@@ -135,16 +147,20 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
       rec.true_rul_h = life.eol_h - f.usage_h;
       rec.report = report;
       out.flights.push_back(rec);
-      if (report.rul_valid && report.feature_new && report.rul_reference_usage_h == f.usage_h &&
-          engine->filter().prediction_done())
+      // A prediction made from this flight's feature (continue_prediction() clears feature_new,
+      // so the reference time, not that flag, says which feature the RUL belongs to).
+      if (report.rul_valid && report.rul_reference_usage_h == f.usage_h &&
+          engine->filter().prediction_done()) {
         preds.push_back(prediction_from(*engine, f.usage_h));
+        has_point.push_back(std::isfinite(engine->filter().rul().median_s));
+      }
     }
     out.plant_samples = plant.stats().samples;
   } catch (const std::exception& e) {
     out.failed = true;
     out.failure_message = e.what();
   }
-  out.metrics = score_history(out, preds, c.failure.k1_m3_s_pa(), c.metrics);
+  out.metrics = score_history(out, preds, has_point, c.failure.k1_m3_s_pa(), c.metrics);
   return out;
 }
 
@@ -337,7 +353,7 @@ std::vector<std::string> write_campaign(const CampaignResult& r, const CampaignC
      << ", \"lambda\": " << num(m.lambda) << ", \"beta\": " << num(m.beta)
      << ", \"horizon_alpha\": " << num(m.horizon_alpha)
      << ", \"horizon_variant\": \"constant band r* +/- alpha t_EoL, first entry\""
-     << ", \"rul_point\": \"median (horizon when beyond)\"},\n";
+     << ", \"rul_point\": \"median; predictions with the median beyond the horizon are left out of RA, CRA and convergence\"},\n";
   js << "  \"detector\": {\"baseline\": " << c.life.baseline_flights
      << ", \"confidence_level\": " << num(c.detector_confidence)
      << ", \"persistence\": \"" << c.persistence_k << " of " << c.persistence_n << "\"},\n";
@@ -373,6 +389,7 @@ std::vector<std::string> write_campaign(const CampaignResult& r, const CampaignC
        << (hm.detected ? num(hm.leak_fraction_at_detection) : "null")
        << ", \"false_alarm\": " << boolean(hm.false_alarm)
        << ", \"missed\": " << boolean(hm.missed) << ", \"predictions\": " << hm.predictions
+       << ", \"point_predictions\": " << hm.point_predictions
        << ", \"prognostic_horizon_h\": " << (hm.horizon_found ? num(hm.prognostic_horizon_h) : "null")
        << ", \"alpha_lambda_pass\": "
        << (hm.alpha_lambda_evaluated ? boolean(hm.alpha_lambda_pass) : "null")

@@ -270,6 +270,7 @@ Status PhmEngine::process_feature(double usage_h, double feature) noexcept {
   } else if (prognosis_active_ && !first_feature) {
     s = filter_.update(indicator, dt_h);
     if (s == Status::kDegenerate) report_.status |= kHealthFilterDegenerate;
+    else if (s != Status::kOk) report_.status |= kHealthFilterRejected;
     if (s == Status::kOk) {
       prediction_pending_ = filter_.start_prediction(prediction_) == Status::kOk;
       report_.rul_reference_usage_h = usage_h;

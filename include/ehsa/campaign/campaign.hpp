@@ -43,11 +43,14 @@ struct CampaignConfig {
   std::size_t persistence_n = 3;
   std::size_t particles = 1000;
   // Particle-filter tuning (indicator units per sqrt(h), 1/h per sqrt(h)); NaN relative noise =
-  // derived from the threshold sweep (see campaign_engine_config).
-  double indicator_noise_sd_per_sqrt_h = 5e-4;
+  // derived from the threshold sweep (see campaign_engine_config). Chosen on 6 histories of
+  // seed 1 (ehsa-campaign run --histories 6 --healthy 0 with --x-noise/--rate-noise/--adapt):
+  // an indicator noise of 5e-4 lets the particle set collapse onto one trajectory (RA at
+  // lambda 60 %), 1e-2 with innovation adaptation keeps it alive (69 %); 2e-2 is too loose.
+  double indicator_noise_sd_per_sqrt_h = 1e-2;
   double growth_noise_sd_per_sqrt_h = 1e-4;
   double measurement_sd_relative = std::numeric_limits<double>::quiet_NaN();
-  bool adapt_process_noise = false;
+  bool adapt_process_noise = true;
 };
 
 struct FlightRecord {
@@ -66,6 +69,7 @@ struct HistoryMetrics {
   bool false_alarm = false;                 ///< alarm before onset (or at all, healthy)
   bool missed = false;                      ///< degraded and never detected before EoL
   int predictions = 0;
+  int point_predictions = 0;                ///< predictions whose median is within the horizon
   bool horizon_found = false;
   double prognostic_horizon_h = 0.0;
   bool alpha_lambda_evaluated = false;

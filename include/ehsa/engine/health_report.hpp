@@ -19,6 +19,7 @@ enum HealthBits : std::uint32_t {
   kHealthFilterDegenerate = 1u << 6,   ///< every particle weight underflowed: update skipped
   kHealthPredictionPending = 1u << 7,  ///< a RUL prediction is being computed in slices
   kHealthBitIncomplete = 1u << 8,      ///< a BIT run ended without enough data for a feature
+  kHealthFilterRejected = 1u << 9,     ///< the particle filter refused the update (see step())
 };
 
 struct HealthReport {
