@@ -128,6 +128,47 @@ std::vector<std::string> engine_lines(std::uint64_t history_seed, std::uint64_t 
   return lines;
 }
 
+// Lines of a frame-driven run: BIT runs through step() (conditioning low-pass, derivatives,
+// the pressure-gain regression), the same triangle spool sweep as test_engine.cpp's
+// append_bit with Rng noise on dP; the report every 250th frame and at the end of each run.
+std::vector<std::string> frame_lines() {
+  auto engine = std::make_unique<PhmEngine>();
+  std::vector<std::string> lines;
+  if (engine->init(ehsa::eval::synthetic_engine_config(7)) != ehsa::core::Status::kOk) {
+    ADD_FAILURE() << "init failed";
+    return lines;
+  }
+  Rng rng(11, 2);
+  HealthReport r;
+  std::uint64_t time_us = 0;
+  std::size_t k = 0;
+  for (std::uint16_t bit = 1; bit <= 6; ++bit) {
+    const double gain_pa_m = 2.0e11 * (1.0 - 0.02 * bit);
+    const int n = 2000;
+    for (int i = 0; i <= n; ++i, ++k) {
+      ehsa::core::SensorFrame f;
+      f.time_us = (time_us += 1000);
+      f.usage_h = 2.0 * bit;
+      f.pos_m = 0.01;
+      if (i < n) {  // the last frame is idle: the BIT ends when the phase leaves kBit
+        const double phase = static_cast<double>(i) / n;
+        const double tri = phase < 0.5 ? 4 * phase - 1 : 3 - 4 * phase;
+        f.phase = ehsa::core::Phase::kBit;
+        f.bit_id = bit;
+        f.spool_m = 40e-6 * tri;
+        f.dp_pa = gain_pa_m * f.spool_m + 2e4 * rng.normal();
+      }
+      const auto s = engine->step(f, r);
+      if (i % 250 == 0 || i == n) {
+        lines.push_back(join("frame " + std::to_string(k) +
+                                 " step_status=" + std::to_string(static_cast<int>(s)),
+                             report_fields(r)));
+      }
+    }
+  }
+  return lines;
+}
+
 std::vector<std::string> rng_lines() {
   std::vector<std::string> lines;
   const std::uint64_t seeds[][2] = {{1, 0}, {7, 0x5e11}, {0xdeadbeefULL, 3}};
@@ -220,4 +261,13 @@ TEST(DeterminismVectorsTest, EngineReportsOnTheSyntheticHistoryMatchTheRecordedB
   for (const auto& l : lines) any_rul = any_rul || l.find(" rul_valid=1") != std::string::npos;
   EXPECT_TRUE(any_rul) << "the run never produced a RUL: the vectors would not cover prognosis";
   compare_or_record("determinism_engine_h3_f7.txt", kHeader, lines);
+}
+
+// The frame path: everything before the feature (filters, derivatives, regression) in bits.
+TEST(DeterminismVectorsTest, EngineReportsOnBitFramesMatchTheRecordedBits) {
+  const auto lines = frame_lines();
+  std::size_t features = 0;
+  for (const auto& l : lines) features += l.find(" feature_new=1") != std::string::npos;
+  EXPECT_EQ(features, 6u) << "every BIT run must complete a feature, or the vectors miss it";
+  compare_or_record("determinism_frames.txt", kHeader, lines);
 }
