@@ -14,6 +14,8 @@
 #include <type_traits>
 #include <string>
 
+#include "ehsa/plant/dense_lu.hpp"
+
 namespace ehsa::plant {
 
 namespace {
@@ -339,10 +341,61 @@ void install(SUNMatrix a) {
 
 }  // namespace fast
 
+static_assert(DenseLu<15>::kPanel == EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH,
+              "DenseLu reproduces Eigen's triangular-solve panels: keep the widths equal");
+
+// The same SUNLinearSolver on DenseLu<N>, Eigen's factorisation and solves reproduced with
+// compile-time loop bounds (bit-identical, see dense_lu.hpp).
+template <int N>
+struct FixedDenseLs {
+  DenseLu<N> lu;
+  long last_flag = 0;
+
+  static FixedDenseLs& self(SUNLinearSolver s) { return *static_cast<FixedDenseLs*>(s->content); }
+  static SUNLinearSolver_Type gettype(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+  static SUNLinearSolver_ID getid(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+  static int initialize(SUNLinearSolver) { return SUNLS_SUCCESS; }
+  static int setup(SUNLinearSolver s, SUNMatrix a) {
+    auto& me = self(s);
+    const int flag = me.lu.factor(SUNDenseMatrix_Data(a)) ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+    me.last_flag = flag;
+    return flag;
+  }
+  static int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+    auto& me = self(s);
+    me.lu.solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
+    return static_cast<int>(me.last_flag = SUNLS_SUCCESS);
+  }
+  static sunindextype lastflag(SUNLinearSolver s) { return self(s).last_flag; }
+  static int free(SUNLinearSolver s) {
+    if (!s) return 0;
+    delete static_cast<FixedDenseLs*>(s->content);
+    s->content = nullptr;
+    SUNLinSolFreeEmpty(s);
+    return 0;
+  }
+  static SUNLinearSolver create(SUNContext ctx) {
+    SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
+    if (!s) return nullptr;
+    s->ops->gettype = &gettype;
+    s->ops->getid = &getid;
+    s->ops->initialize = &initialize;
+    s->ops->setup = &setup;
+    s->ops->solve = &solve;
+    s->ops->lastflag = &lastflag;
+    s->ops->free = &free;
+    s->content = new FixedDenseLs();
+    return s;
+  }
+};
+
 SUNLinearSolver make_linear_solver(LinearSolverKind kind, N_Vector y, SUNMatrix a, SUNContext ctx,
-                                   int n) {
+                                   int n, bool compiled) {
   if (kind == LinearSolverKind::kSundialsDense) return SUNLinSol_Dense(y, a, ctx);
-  if (n == 15) return EigenDenseLs<15>::create(ctx, n);
+  if (n == 15) {
+    if (compiled) return FixedDenseLs<15>::create(ctx);
+    return EigenDenseLs<15>::create(ctx, n);
+  }
   return EigenDenseLs<Eigen::Dynamic>::create(ctx, n);
 }
 
@@ -412,7 +465,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, const std::vector<double>& x0, 
   if (!impl_->mat) throw SolverError("SUNDenseMatrix", -20, "CV_MEM_FAIL", t0, x0);
   if (opt.compiled_kernels) fast::install(impl_->mat.get());
   impl_->ls.reset(make_linear_solver(opt.linear_solver, impl_->y.get(), impl_->mat.get(), ctx,
-                                     static_cast<int>(n)));
+                                     static_cast<int>(n), opt.compiled_kernels));
   if (!impl_->ls) throw SolverError("SUNLinSol_Dense", -20, "CV_MEM_FAIL", t0, x0);
   check_ls(CVodeSetLinearSolver(mem, impl_->ls.get(), impl_->mat.get()), "CVodeSetLinearSolver");
   if (sys_.has_jacobian()) check_ls(CVodeSetJacFn(mem, &Impl::jac), "CVodeSetJacFn");

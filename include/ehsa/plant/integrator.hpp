@@ -34,8 +34,9 @@ struct CvodeOptions {
   double dgmax_lsetup = 0.3;     ///< relative gamma change that triggers a linear-solver setup
   LinearSolverKind linear_solver = LinearSolverKind::kEigenDense;  ///< both dense direct LU
   // Compiled replacements for the serial N_Vector and dense SUNMatrix kernels (the Debian
-  // library is built at -O0), bit-identical to the library's; false keeps the library's own.
-  // Read at construction only.
+  // library is built at -O0) and, for kEigenDense at 15 states, DenseLu<15> in place of Eigen's
+  // PartialPivLU: all bit-identical to what they replace; false keeps the library's kernels and
+  // Eigen. Read at construction only.
   bool compiled_kernels = true;
 };
 

@@ -1,0 +1,156 @@
+#pragma once
+// Fixed-size dense LU with partial pivoting for CVODE's Newton matrix M = I - gamma J, written
+// to perform exactly the IEEE operations of Eigen 3.4's PartialPivLU<Matrix<double, N, N>>
+// (unblocked_lu for N <= 16, then the permuted unit-lower and upper triangular_solve_vector
+// with their 8-wide panels and the column-major matrix-vector product between panels), in the
+// same order, so the plant's trajectory does not change by a bit when it replaces Eigen; the
+// test DenseLuTest.MatchesEigenPartialPivLuBitForBit checks it. Eigen's general code spends most
+// of its time on dynamic blocking and dispatch at N = 15 (3 LU + 1.7 solve kinstructions per
+// sample, callgrind); these loops have compile-time bounds.
+//
+// Column-major storage a[col * N + row], as SUNDIALS' dense matrix.
+#include <cmath>
+
+// Fully unrolled at N = 15: every trip count becomes a constant (the loops below are the
+// specification; unrolling changes no operation or its order).
+#define EHSA_DENSE_LU_UNROLL _Pragma("GCC unroll 16")
+
+namespace ehsa::plant {
+
+template <int N>
+class DenseLu {
+ public:
+  static_assert(N > 0 && N <= 16, "Eigen blocks above 16: the unblocked order would differ");
+  static constexpr int kPanel = 8;  // Eigen's EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH (checked in integrator.cpp)
+
+  // Factors a copy of m (column-major). Returns false if a pivot is exactly zero or not finite
+  // (a singular iteration matrix: CVODE retries with a smaller step).
+  bool factor(const double* m) {
+    EHSA_DENSE_LU_UNROLL
+    for (int k = 0; k < N * N; ++k) lu_[k] = m[k];
+    EHSA_DENSE_LU_UNROLL
+    for (int k = 0; k < N - 1; ++k) {
+      // Pivot: the first row with the largest |a_ik| (Eigen's maxCoeff keeps the first maximum).
+      int p = k;
+      double biggest = std::fabs(at(k, k));
+      EHSA_DENSE_LU_UNROLL
+      for (int i = k + 1; i < N; ++i) {
+        const double s = std::fabs(at(i, k));
+        if (s > biggest) {
+          biggest = s;
+          p = i;
+        }
+      }
+      piv_[k] = p;
+      if (biggest != 0.0) {
+        if (p != k)
+          EHSA_DENSE_LU_UNROLL
+          for (int j = 0; j < N; ++j) {
+            const double t = at(k, j);
+            at(k, j) = at(p, j);
+            at(p, j) = t;
+          }
+        const double d = at(k, k);
+        EHSA_DENSE_LU_UNROLL
+        for (int i = k + 1; i < N; ++i) at(i, k) /= d;  // a division, as Eigen's /=
+      }
+      // Rank-1 update of the trailing block, column by column: a_ij -= u_kj * l_ik.
+      EHSA_DENSE_LU_UNROLL
+      for (int j = k + 1; j < N; ++j) {
+        const double u = at(k, j);
+        EHSA_DENSE_LU_UNROLL
+        for (int i = k + 1; i < N; ++i) at(i, j) -= u * at(i, k);
+      }
+    }
+    piv_[N - 1] = N - 1;
+    EHSA_DENSE_LU_UNROLL
+    for (int i = 0; i < N; ++i) {
+      const double d = at(i, i);
+      if (d == 0.0 || !std::isfinite(d)) return false;
+    }
+    return true;
+  }
+
+  // x = M^-1 b (x may alias b).
+  void solve(const double* b, double* x) const {
+    double v[N];
+    EHSA_DENSE_LU_UNROLL
+    for (int i = 0; i < N; ++i) v[i] = b[i];
+    EHSA_DENSE_LU_UNROLL
+    for (int k = 0; k < N; ++k) {  // row transpositions in order = Eigen's permutation P b
+      const int p = piv_[k];
+      if (p != k) {
+        const double t = v[k];
+        v[k] = v[p];
+        v[p] = t;
+      }
+    }
+    lower_unit(v);
+    upper(v);
+    EHSA_DENSE_LU_UNROLL
+    for (int i = 0; i < N; ++i) x[i] = v[i];
+  }
+
+  const double* lu() const { return lu_; }
+  const int* pivots() const { return piv_; }
+
+ private:
+  double& at(int row, int col) { return lu_[col * N + row]; }
+  double at(int row, int col) const { return lu_[col * N + row]; }
+
+  // Panels of kPanel rows: substitution inside the panel (skipped for an exactly zero entry, as
+  // Eigen does), then the rows below get  r_i + (-(sum_j L_ij v_j))  with the sum accumulated
+  // from 0 in column order (Eigen's column-major gemv with alpha = -1).
+  void lower_unit(double* v) const {
+    EHSA_DENSE_LU_UNROLL
+    for (int pi = 0; pi < N; pi += kPanel) {
+      const int width = N - pi < kPanel ? N - pi : kPanel;
+      const int end = pi + width;
+      EHSA_DENSE_LU_UNROLL
+      for (int k = 0; k < width; ++k) {
+        const int i = pi + k;
+        if (v[i] != 0.0)
+          EHSA_DENSE_LU_UNROLL
+          for (int s = i + 1; s < end; ++s) v[s] -= v[i] * at(s, i);
+      }
+      EHSA_DENSE_LU_UNROLL
+      for (int r = end; r < N; ++r) {
+        double c = 0.0;
+        EHSA_DENSE_LU_UNROLL
+        for (int j = pi; j < end; ++j) c += at(r, j) * v[j];
+        v[r] += -c;
+      }
+    }
+  }
+
+  void upper(double* v) const {
+    EHSA_DENSE_LU_UNROLL
+    for (int pi = N; pi > 0; pi -= kPanel) {
+      const int width = pi < kPanel ? pi : kPanel;
+      const int start = pi - width;
+      EHSA_DENSE_LU_UNROLL
+      for (int k = 0; k < width; ++k) {
+        const int i = pi - k - 1;
+        if (v[i] != 0.0) {
+          v[i] /= at(i, i);
+          EHSA_DENSE_LU_UNROLL
+          for (int s = start; s < i; ++s) v[s] -= v[i] * at(s, i);
+        }
+      }
+      EHSA_DENSE_LU_UNROLL
+      for (int r = 0; r < start; ++r) {
+        double c = 0.0;
+        EHSA_DENSE_LU_UNROLL
+        for (int j = start; j < pi; ++j) c += at(r, j) * v[j];
+        v[r] += -c;
+      }
+    }
+  }
+
+  double lu_[N * N] = {};
+  int piv_[N] = {};
+};
+
+}  // namespace ehsa::plant
+
+#undef EHSA_DENSE_LU_UNROLL
