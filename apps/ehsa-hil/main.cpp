@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "ehsa/campaign/failure.hpp"
 #include "ehsa/hil/life.hpp"
 #include "ehsa/hil/loop.hpp"
 #include "ehsa/hil/udp_socket.hpp"
@@ -137,13 +138,33 @@ int run(int argc, char** argv) {
       source = std::make_unique<ehsa::hil::LifeSource>(p, life);
     }
     std::unique_ptr<ehsa::engine::PhmEngine> engine;
+    double ec_threshold_lower = 0.0, ec_threshold_upper = 0.0;
     if (rc.mode != ehsa::hil::Mode::kRig) {
+      // The failure threshold: the physical failure definition (leakage k1 at failure) mapped
+      // into feature space once by the model (ehsa/campaign/failure.hpp), at this life's oil
+      // temperature and supply: the mean feature of 16 BITs and its standard error. A value
+      // given with --failure-feature replaces it with a crisp threshold.
+      ehsa::engine::FailureThreshold threshold;
       if (failure_feature == 0.0) {
-        failure_feature = ehsa::hil::calibrate_feature(p, life, life.k1_failure_m3_s_pa);
+        ehsa::campaign::FailureDefinition def;
+        def.leak_flow_limit_m3_s = life.k1_failure_m3_s_pa * def.rated_dp_pa;
+        ehsa::campaign::EnvironmentRange env;
+        env.oil_temp_min_k = env.oil_temp_max_k = life.oil_temp_k;
+        env.supply_nominal_pa = life.supply_pa;
+        const ehsa::campaign::FeatureThreshold mapped =
+            ehsa::campaign::map_failure_to_feature(p, life.bit, def, env, 16, seed, 1);
+        threshold = mapped.threshold;
+        failure_feature = threshold.mean;
+      } else {
+        threshold.units = ehsa::engine::ThresholdUnits::kFeature;
+        threshold.mean = threshold.lower = threshold.upper = failure_feature;
       }
       engine = std::make_unique<ehsa::engine::PhmEngine>();
-      const ehsa::core::Status s =
-          engine->init(ehsa::hil::hil_engine_config(life, failure_feature, seed));
+      ehsa::engine::EngineConfig ec = ehsa::hil::hil_engine_config(life, failure_feature, seed);
+      ec.failure = threshold;
+      ec_threshold_lower = threshold.lower;
+      ec_threshold_upper = threshold.upper;
+      const ehsa::core::Status s = engine->init(ec);
       if (s != ehsa::core::Status::kOk) {
         return fail(kExitUsage, std::string("engine configuration refused: ") +
                                     ehsa::core::to_string(s));
@@ -157,8 +178,9 @@ int run(int argc, char** argv) {
                   life.k1_healthy_m3_s_pa, life.k1_end_m3_s_pa, life.k1_failure_m3_s_pa);
     }
     if (engine && !quiet) {
-      std::printf("ehsa-hil: failure threshold %.6e (feature of one BIT at the failure leakage)\n",
-                  failure_feature);
+      std::printf("ehsa-hil: failure threshold %.6e m/Pa [%.6e, %.6e] (BIT feature at the "
+                  "failure leakage, mapped by the model)\n",
+                  failure_feature, ec_threshold_lower, ec_threshold_upper);
     }
     const ehsa::hil::RunResult result = ehsa::hil::run(rc, source.get(), engine.get());
     ehsa::hil::print_summary(stdout, rc, result, source.get());

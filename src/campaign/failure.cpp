@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -58,8 +59,16 @@ FeatureThreshold map_failure_to_feature(const plant::EhsaParams& base, const Bit
     if (std::isfinite(p.failed)) failed.push_back(p.failed);
     if (std::isfinite(p.healthy)) healthy.push_back(p.healthy);
   }
-  if (failed.size() < 3 || healthy.size() < 3)
-    throw std::runtime_error("map_failure_to_feature: the BIT gave too few features");
+  if (failed.size() < 3 || healthy.size() < 3) {
+    // A configuration problem (holds too short to settle, an oil range under the cold
+    // lockout), not a fault of the run.
+    throw std::invalid_argument(
+        "map_failure_to_feature: the BIT produced no pressure-gain feature in " +
+        std::to_string(pts.size() - std::min(failed.size(), healthy.size())) + " of " +
+        std::to_string(pts.size()) + " runs (holds too short to settle? BitConfig.level_s = " +
+        std::to_string(bit.level_s) + " s; oil below the cold lockout of " +
+        std::to_string(bit.min_oil_temp_k) + " K?)");
+  }
   FeatureThreshold out;
   out.samples = static_cast<int>(failed.size());
   stats(failed, out.failure_mean, out.failure_sd);

@@ -28,7 +28,8 @@ struct LifeConfig {
   double flight_h = 5.0;               ///< usage per flight (flight hours)
   double k1_healthy_m3_s_pa = 4e-15;   ///< PHYSICS.md healthy leakage coefficient
   double k1_end_m3_s_pa = 4e-13;       ///< at the last flight; exponential growth in between
-  double k1_failure_m3_s_pa = 2e-13;   ///< failure definition (PHYSICS.md: failed 2e-13..4e-13)
+  double k1_failure_m3_s_pa = 5.0e-6 / 20.7e6;  ///< failure: 0.30 l/min at 20.7 MPa
+                                                ///< (campaign::FailureDefinition)
   campaign::BitConfig bit{};           ///< the leakage BIT run after every flight
   double idle_s = 0.02;                ///< idle frames after each BIT (s): closes the feature
   double oil_temp_k = 313.15;          ///< oil temperature during the BITs (K)
