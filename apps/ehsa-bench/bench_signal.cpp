@@ -28,7 +28,9 @@ std::vector<double> lvdt_like_samples(std::size_t n) {
 }
 
 void BM_SignalChain(benchmark::State& state) {
-  const std::size_t block = static_cast<std::size_t>(state.range(0));
+  // One fixed block of 1000 samples (1 s at 1 kHz) per iteration, so the name is just
+  // BM_SignalChain and its figure compares over time; items/s gives the per-sample cost.
+  constexpr std::size_t block = 1000;
   const std::vector<double> x = lvdt_like_samples(block);
   ehsa::signal::LowPass2 lp;
   ehsa::signal::Derivative speed;
@@ -55,7 +57,7 @@ void BM_SignalChain(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
                           static_cast<std::int64_t>(block));
 }
-BENCHMARK(BM_SignalChain)->Arg(1000)->Arg(10000);
+BENCHMARK(BM_SignalChain);
 
 // One detector update per feature value (features arrive once per BIT/flight, so this is not a
 // per-sample cost; measured to show it is O(1) with a full window).
