@@ -1,0 +1,183 @@
+// Minimal bare-metal image for a Cortex-M7 (cmake/toolchains/cortex-m7.cmake): the PHM engine
+// in the reference configuration (N = 1000 particles, eval::synthetic_engine_config(7)) in
+// static storage, driven by an engine step loop:
+//   1. six BIT runs of 2001 frames through PhmEngine::step (conditioning, pressure gain),
+//   2. re-init, then the synthetic feature history (history seed 3) through step_feature with
+//      each pending RUL prediction run to completion (PF update plus prediction slices),
+//      until the first kPredictions RUL predictions are done.
+// Every report line printed through semihosting has exactly the format of
+// tests/golden/determinism_{frames,engine_h3_f7}.txt (recorded on x86-64 with glibc), so
+// .ci/embedded compares the target's bits with the host's (newlib's libm instead of glibc's).
+// No heap, no stdio, no exceptions: the link map is checked for malloc/free/new/delete and the
+// unwinder by .ci/embedded.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+#include "ehsa/core/rng.hpp"
+#include "ehsa/engine/phm_engine.hpp"
+// Only the header's configuration and closed forms (synthetic_engine_config,
+// SyntheticHistoryConfig, synthetic_eol_h); its std::vector generator is not used here.
+#include "ehsa/eval/synthetic_history.hpp"
+#include "semihosting.h"
+
+namespace {
+
+using ehsa::engine::HealthReport;
+using ehsa::engine::PhmEngine;
+
+// A trivially destructible engine needs no atexit registration (nothing of the C library's
+// exit machinery is linked); this is what lets it live in .bss.
+static_assert(std::is_trivially_destructible_v<PhmEngine>, "engine must not need atexit");
+PhmEngine g_engine;
+
+constexpr int kPredictions = 5;  // RUL predictions to complete before exiting (qemu run time)
+
+// Line buffer and formatting without stdio (newlib's printf family may allocate).
+char g_line[1024];
+std::size_t g_len = 0;
+
+void put(const char* s) {
+  while (*s != '\0' && g_len + 1 < sizeof g_line) g_line[g_len++] = *s++;
+}
+void put_u(std::uint64_t v) {
+  char buf[24];
+  int n = 0;
+  do {
+    buf[n++] = static_cast<char>('0' + v % 10);
+    v /= 10;
+  } while (v != 0);
+  while (n > 0 && g_len + 1 < sizeof g_line) g_line[g_len++] = buf[--n];
+}
+void put_hex(double x) {
+  std::uint64_t b = 0;
+  std::memcpy(&b, &x, sizeof b);
+  for (int k = 15; k >= 0; --k) {
+    const unsigned d = static_cast<unsigned>((b >> (4 * k)) & 0xFu);
+    if (g_len + 1 < sizeof g_line) g_line[g_len++] = static_cast<char>(d < 10 ? '0' + d : 'a' + d - 10);
+  }
+}
+void field_u(const char* name, std::uint64_t v) {
+  put(" ");
+  put(name);
+  put("=");
+  put_u(v);
+}
+void field_r(const char* name, double x) {
+  put(" ");
+  put(name);
+  put("=");
+  put_hex(x);
+}
+void flush() {
+  g_line[g_len++] = '\n';
+  g_line[g_len] = '\0';
+  ehsa_semihost_write0(g_line);
+  g_len = 0;
+}
+
+// Same fields, order and names as report_fields() in tests/engine/test_determinism_vectors.cpp.
+void put_report(const HealthReport& r) {
+  field_u("time_us", r.time_us);
+  field_r("usage_h", r.usage_h);
+  field_u("status", r.status);
+  field_u("frames_rejected", r.frames_rejected);
+  field_u("feature_new", r.feature_new ? 1 : 0);
+  field_r("feature", r.feature);
+  field_r("indicator", r.indicator);
+  field_u("feature_count", r.feature_count);
+  field_u("detector_state", static_cast<std::uint64_t>(r.detector_state));
+  field_r("confidence", r.confidence);
+  field_u("alarm", r.alarm ? 1 : 0);
+  field_r("alarm_usage_h", r.alarm_usage_h);
+  field_u("prognosis_active", r.prognosis_active ? 1 : 0);
+  field_r("fault_mean", r.fault_mean);
+  field_r("fault_lower", r.fault_lower);
+  field_r("fault_upper", r.fault_upper);
+  field_r("growth_rate_mean", r.growth_rate_mean);
+  field_u("rul_valid", r.rul_valid ? 1 : 0);
+  field_r("rul_mean_h", r.rul_mean_h);
+  field_r("rul_median_h", r.rul_median_h);
+  field_r("rul_lower_h", r.rul_lower_h);
+  field_r("rul_upper_h", r.rul_upper_h);
+  field_r("rul_beyond_horizon", r.rul_beyond_horizon);
+  field_r("rul_reference_usage_h", r.rul_reference_usage_h);
+}
+
+// The BIT runs of frame_lines() in test_determinism_vectors.cpp.
+bool run_frames(HealthReport& r) {
+  if (g_engine.init(ehsa::eval::synthetic_engine_config(7)) != ehsa::core::Status::kOk) return false;
+  ehsa::core::Rng rng(11, 2);
+  std::uint64_t time_us = 0;
+  std::size_t k = 0;
+  for (std::uint16_t bit = 1; bit <= 6; ++bit) {
+    const double gain_pa_m = 2.0e11 * (1.0 - 0.02 * bit);
+    const int n = 2000;
+    for (int i = 0; i <= n; ++i, ++k) {
+      ehsa::core::SensorFrame f;
+      f.time_us = (time_us += 1000);
+      f.usage_h = 2.0 * bit;
+      f.pos_m = 0.01;
+      if (i < n) {
+        const double phase = static_cast<double>(i) / n;
+        const double tri = phase < 0.5 ? 4 * phase - 1 : 3 - 4 * phase;
+        f.phase = ehsa::core::Phase::kBit;
+        f.bit_id = bit;
+        f.spool_m = 40e-6 * tri;
+        f.dp_pa = gain_pa_m * f.spool_m + 2e4 * rng.normal();
+      }
+      const auto s = g_engine.step(f, r);
+      if (i % 250 == 0 || i == n) {
+        put("frame ");
+        put_u(k);
+        field_u("step_status", static_cast<std::uint64_t>(s));
+        put_report(r);
+        flush();
+      }
+    }
+  }
+  return true;
+}
+
+// The feature history of make_synthetic_history() (same arithmetic, one point at a time), run
+// as engine_lines(3, 7) runs it.
+bool run_features(HealthReport& r) {
+  if (g_engine.init(ehsa::eval::synthetic_engine_config(7)) != ehsa::core::Status::kOk) return false;
+  ehsa::eval::SyntheticHistoryConfig c;
+  c.seed = 3;
+  ehsa::core::Rng rng(c.seed, 0x5e11);
+  const double onset_h = c.healthy_flights * c.hours_per_flight;
+  const double eol_h = ehsa::eval::synthetic_eol_h(c);
+  int predictions = 0;
+  for (int k = 1; predictions < kPredictions; ++k) {
+    const double t = k * c.hours_per_flight;
+    if (t >= eol_h) break;
+    const double d =
+        t <= onset_h ? 0.0 : c.initial_indicator * std::exp(c.growth_per_h * (t - onset_h));
+    const double feature =
+        c.healthy_feature * (1.0 - d) * (1.0 + c.noise_relative_sd * rng.normal());
+    const auto s = g_engine.step_feature(t, feature, r);
+    for (int i = 0; i < 10000 && (r.status & ehsa::engine::kHealthPredictionPending); ++i) {
+      (void)g_engine.continue_prediction(r);
+    }
+    if (r.rul_valid && r.rul_reference_usage_h == t) ++predictions;
+    put("out ");
+    put_u(static_cast<std::uint64_t>(k - 1));
+    field_u("step_status", static_cast<std::uint64_t>(s));
+    put_report(r);
+    flush();
+  }
+  return predictions == kPredictions;
+}
+
+}  // namespace
+
+int main() {
+  HealthReport r{};
+  ehsa_semihost_write0("ehsa-baremetal: start\n");
+  if (!run_frames(r)) return 1;
+  if (!run_features(r)) return 1;
+  ehsa_semihost_write0("ehsa-baremetal: done\n");
+  return 0;
+}
