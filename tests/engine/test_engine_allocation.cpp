@@ -35,7 +35,11 @@ TEST(PhmEngineAllocationTest, StepsUpdatesAndPredictionsAllocateNothing) {
     }
   }
   auto engine = std::make_unique<eng::PhmEngine>();
-  ASSERT_EQ(engine->init(ehsa::test::synthetic_engine_config()), Status::kOk);
+  // The BIT frames below give dP = 2e11 x_s; fitted as dP on x_s their feature is 2e11, the
+  // synthetic history's healthy level, so both kinds of feature form one consistent history.
+  auto config = ehsa::test::synthetic_engine_config();
+  config.feature.regression = ehsa::features::GainRegression::kPressureOnSpool;
+  ASSERT_EQ(engine->init(config), Status::kOk);
   eng::HealthReport r;
 
   std::size_t steps = 0, pf_updates = 0, predictions = 0;
