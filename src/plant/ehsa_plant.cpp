@@ -16,12 +16,17 @@ namespace ehsa::plant {
 
 namespace {
 
-void check_input(const char* name, double v, double lo, double hi, const char* unit) {
-  if (!std::isfinite(v) || v < lo || v > hi)
-    throw ParameterError(std::string("input.") + name, v,
+[[noreturn]] void reject_input(const char* name, double v, double lo, double hi, const char* unit) {
+  throw ParameterError(std::string("input.") + name, v,
                          std::string(std::isfinite(v) ? "" : "finiteness, ") + "range [" +
                              ParameterError::format(lo) + ", " + ParameterError::format(hi) +
                              "] " + unit);
+}
+
+// Inline accept test (8 inputs every sample); the message is built only on rejection. With
+// finite limits, !(lo <= v <= hi) is exactly "not finite or out of range".
+inline void check_input(const char* name, double v, double lo, double hi, const char* unit) {
+  if (!(v >= lo && v <= hi)) reject_input(name, v, lo, hi, unit);
 }
 
 void check_inputs(const PlantInputs& in, const EhsaParams& p) {

@@ -124,6 +124,12 @@ namespace fast {
 inline sunindextype len(N_Vector v) { return NV_LENGTH_S(v); }
 inline realtype* dat(N_Vector v) { return NV_DATA_S(v); }
 
+// body(i) for i = 0 .. n-1, in order.
+template <class Body>
+inline void each(sunindextype n, Body body) {
+  for (sunindextype i = 0; i < n; ++i) body(i);
+}
+
 void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
   const sunindextype n = len(x);
   realtype* xd = dat(x);
@@ -132,74 +138,74 @@ void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
   // Dispatch in the library's order: the first matching case decides the arithmetic.
   if (b == 1.0 && z == y) {  // y <- a x + y
     if (a == 1.0) {
-      for (sunindextype i = 0; i < n; ++i) yd[i] += xd[i];
+      each(n, [&](sunindextype i) { yd[i] += xd[i]; });
     } else if (a == -1.0) {
-      for (sunindextype i = 0; i < n; ++i) yd[i] -= xd[i];
+      each(n, [&](sunindextype i) { yd[i] -= xd[i]; });
     } else {
-      for (sunindextype i = 0; i < n; ++i) yd[i] += a * xd[i];
+      each(n, [&](sunindextype i) { yd[i] += a * xd[i]; });
     }
     return;
   }
   if (a == 1.0 && z == x) {  // x <- b y + x
     if (b == -1.0) {
-      for (sunindextype i = 0; i < n; ++i) xd[i] -= yd[i];
+      each(n, [&](sunindextype i) { xd[i] -= yd[i]; });
     } else {
-      for (sunindextype i = 0; i < n; ++i) xd[i] += b * yd[i];
+      each(n, [&](sunindextype i) { xd[i] += b * yd[i]; });
     }
     return;
   }
   if (a == 1.0 && b == 1.0) {
-    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + yd[i];
+    each(n, [&](sunindextype i) { zd[i] = xd[i] + yd[i]; });
     return;
   }
   if ((a == 1.0 && b == -1.0) || (a == -1.0 && b == 1.0)) {
     const realtype* p = a == 1.0 ? xd : yd;  // the +1 term
     const realtype* m = a == 1.0 ? yd : xd;  // the -1 term
-    for (sunindextype i = 0; i < n; ++i) zd[i] = p[i] - m[i];
+    each(n, [&](sunindextype i) { zd[i] = p[i] - m[i]; });
     return;
   }
   if (a == 1.0 || b == 1.0) {  // c v + w with w the unit term
     const realtype c = a == 1.0 ? b : a;
     const realtype* v = a == 1.0 ? yd : xd;
     const realtype* w = a == 1.0 ? xd : yd;
-    for (sunindextype i = 0; i < n; ++i) zd[i] = c * v[i] + w[i];
+    each(n, [&](sunindextype i) { zd[i] = c * v[i] + w[i]; });
     return;
   }
   if (a == -1.0 || b == -1.0) {  // c v - w with w the -1 term
     const realtype c = a == -1.0 ? b : a;
     const realtype* v = a == -1.0 ? yd : xd;
     const realtype* w = a == -1.0 ? xd : yd;
-    for (sunindextype i = 0; i < n; ++i) zd[i] = c * v[i] - w[i];
+    each(n, [&](sunindextype i) { zd[i] = c * v[i] - w[i]; });
     return;
   }
   if (a == b) {
-    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
+    each(n, [&](sunindextype i) { zd[i] = a * (xd[i] + yd[i]); });
     return;
   }
   if (a == -b) {
-    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] - yd[i]);
+    each(n, [&](sunindextype i) { zd[i] = a * (xd[i] - yd[i]); });
     return;
   }
-  for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+  each(n, [&](sunindextype i) { zd[i] = a * xd[i] + b * yd[i]; });
 }
 
 void constant(realtype c, N_Vector z) {
   realtype* zd = dat(z);
-  for (sunindextype i = 0, n = len(z); i < n; ++i) zd[i] = c;
+  each(len(z), [&](sunindextype i) { zd[i] = c; });
 }
 
 void prod(N_Vector x, N_Vector y, N_Vector z) {
   const realtype* xd = dat(x);
   const realtype* yd = dat(y);
   realtype* zd = dat(z);
-  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] * yd[i];
+  each(len(x), [&](sunindextype i) { zd[i] = xd[i] * yd[i]; });
 }
 
 void div(N_Vector x, N_Vector y, N_Vector z) {
   const realtype* xd = dat(x);
   const realtype* yd = dat(y);
   realtype* zd = dat(z);
-  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] / yd[i];
+  each(len(x), [&](sunindextype i) { zd[i] = xd[i] / yd[i]; });
 }
 
 void scale(realtype c, N_Vector x, N_Vector z) {
@@ -207,42 +213,42 @@ void scale(realtype c, N_Vector x, N_Vector z) {
   realtype* xd = dat(x);
   realtype* zd = dat(z);
   if (z == x) {
-    for (sunindextype i = 0; i < n; ++i) xd[i] *= c;
+    each(n, [&](sunindextype i) { xd[i] *= c; });
   } else if (c == 1.0) {
-    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i];
+    each(n, [&](sunindextype i) { zd[i] = xd[i]; });
   } else if (c == -1.0) {
-    for (sunindextype i = 0; i < n; ++i) zd[i] = -xd[i];
+    each(n, [&](sunindextype i) { zd[i] = -xd[i]; });
   } else {
-    for (sunindextype i = 0; i < n; ++i) zd[i] = c * xd[i];
+    each(n, [&](sunindextype i) { zd[i] = c * xd[i]; });
   }
 }
 
 void abs(N_Vector x, N_Vector z) {
   const realtype* xd = dat(x);
   realtype* zd = dat(z);
-  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = std::fabs(xd[i]);
+  each(len(x), [&](sunindextype i) { zd[i] = std::fabs(xd[i]); });
 }
 
 void inv(N_Vector x, N_Vector z) {
   const realtype* xd = dat(x);
   realtype* zd = dat(z);
-  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = 1.0 / xd[i];
+  each(len(x), [&](sunindextype i) { zd[i] = 1.0 / xd[i]; });
 }
 
 void add_const(N_Vector x, realtype b, N_Vector z) {
   const realtype* xd = dat(x);
   realtype* zd = dat(z);
-  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] + b;
+  each(len(x), [&](sunindextype i) { zd[i] = xd[i] + b; });
 }
 
 realtype wsqr_sum(N_Vector x, N_Vector w) {
   const realtype* xd = dat(x);
   const realtype* wd = dat(w);
   realtype sum = 0.0;
-  for (sunindextype i = 0, n = len(x); i < n; ++i) {
+  each(len(x), [&](sunindextype i) {
     const realtype p = xd[i] * wd[i];
     sum += p * p;  // sequential: the library's summation order
-  }
+  });
   return sum;
 }
 

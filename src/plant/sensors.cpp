@@ -1,6 +1,7 @@
 #include "ehsa/plant/sensors.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace ehsa::plant {
 
@@ -55,7 +56,10 @@ double SecondOrderLowPass::update(double input) {
 
 AdcReading read_channel(const ChannelParams& c, double true_value, ehsa::core::Rng& rng) {
   const double noisy = true_value + c.noise_sd * rng.normal();
-  const double levels = std::ldexp(1.0, c.adc_bits);
+  // 2^bits exactly, as ldexp gives it; the shift avoids two libm calls per channel and sample.
+  const double levels = c.adc_bits >= 0 && c.adc_bits < 63
+                            ? static_cast<double>(std::uint64_t{1} << c.adc_bits)
+                            : std::ldexp(1.0, c.adc_bits);
   const double lsb = (c.range_max - c.range_min) / levels;
   double code = std::floor((noisy - c.range_min) / lsb + 0.5);
   bool in_range = true;

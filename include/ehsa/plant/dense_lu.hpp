@@ -11,8 +11,8 @@
 // Column-major storage a[col * N + row], as SUNDIALS' dense matrix.
 #include <cmath>
 
-// Fully unrolled at N = 15: every trip count becomes a constant (the loops below are the
-// specification; unrolling changes no operation or its order).
+// The triangular solves are fully unrolled at N = 15 (unrolling changes no operation or its
+// order; it makes every trip count a constant).
 #define EHSA_DENSE_LU_UNROLL _Pragma("GCC unroll 16")
 
 namespace ehsa::plant {
@@ -26,44 +26,9 @@ class DenseLu {
   // Factors a copy of m (column-major). Returns false if a pivot is exactly zero or not finite
   // (a singular iteration matrix: CVODE retries with a smaller step).
   bool factor(const double* m) {
-    EHSA_DENSE_LU_UNROLL
     for (int k = 0; k < N * N; ++k) lu_[k] = m[k];
-    EHSA_DENSE_LU_UNROLL
-    for (int k = 0; k < N - 1; ++k) {
-      // Pivot: the first row with the largest |a_ik| (Eigen's maxCoeff keeps the first maximum).
-      int p = k;
-      double biggest = std::fabs(at(k, k));
-      EHSA_DENSE_LU_UNROLL
-      for (int i = k + 1; i < N; ++i) {
-        const double s = std::fabs(at(i, k));
-        if (s > biggest) {
-          biggest = s;
-          p = i;
-        }
-      }
-      piv_[k] = p;
-      if (biggest != 0.0) {
-        if (p != k)
-          EHSA_DENSE_LU_UNROLL
-          for (int j = 0; j < N; ++j) {
-            const double t = at(k, j);
-            at(k, j) = at(p, j);
-            at(p, j) = t;
-          }
-        const double d = at(k, k);
-        EHSA_DENSE_LU_UNROLL
-        for (int i = k + 1; i < N; ++i) at(i, k) /= d;  // a division, as Eigen's /=
-      }
-      // Rank-1 update of the trailing block, column by column: a_ij -= u_kj * l_ik.
-      EHSA_DENSE_LU_UNROLL
-      for (int j = k + 1; j < N; ++j) {
-        const double u = at(k, j);
-        EHSA_DENSE_LU_UNROLL
-        for (int i = k + 1; i < N; ++i) at(i, j) -= u * at(i, k);
-      }
-    }
+    eliminate<0>();
     piv_[N - 1] = N - 1;
-    EHSA_DENSE_LU_UNROLL
     for (int i = 0; i < N; ++i) {
       const double d = at(i, i);
       if (d == 0.0 || !std::isfinite(d)) return false;
@@ -97,6 +62,41 @@ class DenseLu {
  private:
   double& at(int row, int col) { return lu_[col * N + row]; }
   double at(int row, int col) const { return lu_[col * N + row]; }
+
+  // Elimination step K, one instantiation per step so every loop bound is a constant (half
+  // the instructions of the same loops with run-time bounds).
+  template <int K>
+  void eliminate() {
+    if constexpr (K < N - 1) {
+      // Pivot: the first row with the largest |a_iK| (Eigen's maxCoeff keeps the first maximum).
+      int p = K;
+      double biggest = std::fabs(at(K, K));
+      for (int i = K + 1; i < N; ++i) {
+        const double s = std::fabs(at(i, K));
+        if (s > biggest) {
+          biggest = s;
+          p = i;
+        }
+      }
+      piv_[K] = p;
+      if (biggest != 0.0) {
+        if (p != K)
+          for (int j = 0; j < N; ++j) {
+            const double t = at(K, j);
+            at(K, j) = at(p, j);
+            at(p, j) = t;
+          }
+        const double d = at(K, K);
+        for (int i = K + 1; i < N; ++i) at(i, K) /= d;  // a division, as Eigen's /=
+      }
+      // Rank-1 update of the trailing block, column by column: a_ij -= u_Kj * l_iK.
+      for (int j = K + 1; j < N; ++j) {
+        const double u = at(K, j);
+        for (int i = K + 1; i < N; ++i) at(i, j) -= u * at(i, K);
+      }
+      eliminate<K + 1>();
+    }
+  }
 
   // Panels of kPanel rows: substitution inside the panel (skipped for an exactly zero entry, as
   // Eigen does), then the rows below get  r_i + (-(sum_j L_ij v_j))  with the sum accumulated
