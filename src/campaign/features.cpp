@@ -143,6 +143,8 @@ CandidateScore score_candidate(const std::string& name, const std::vector<double
     s.prognosability = span > 0.0 ? std::exp(-sd_fail / span) : 0.0;
   }
   s.score = std::fabs(s.spearman) * s.monotonicity * s.prognosability;
+  s.healthy_mean = mean.front();
+  s.span = mean.back() - mean.front();
   return s;
 }
 

@@ -1,6 +1,7 @@
 #include "ehsa/campaign/selection.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -59,6 +60,42 @@ SelectionResult run_selection(const plant::EhsaParams& base, const BitConfig& bi
     for (const auto& p : out.points) v.push_back(p.features.values[f]);
     out.ranking.push_back(score_candidate(candidate_names()[f], fault, v));
   }
+  // Isolation against conditions that are not leakage, at the healthy leakage and the first
+  // repeats' environments: a weaker magnet and a null bias (PHYSICS.md null bias/shift).
+  const int n_conf = std::min(c.repeats, 4);
+  std::vector<FeatureVector> confounded;
+  for (int kind = 0; kind < 2; ++kind) {
+    for (int r = 0; r < n_conf; ++r) {
+      const SelectionPoint& p = out.points[static_cast<std::size_t>(r)];
+      plant::EhsaParams params = base;
+      if (kind == 0) params.servovalve.magnet_strength = 0.8 * base.servovalve.magnet_strength;
+      else params.servovalve.null_bias_a = base.servovalve.null_bias_a + 2.0e-3;
+      const BitRun run = run_bit_on_fresh_plant(params, c.k1_healthy_m3_s_pa, p.oil_temp_k,
+                                                p.supply_pa, bit,
+                                                c.seed * 1000003ULL + static_cast<std::uint64_t>(r));
+      FeatureVector fv = compute_candidates(run.bit);
+      fv.values.back() = run.engine_feature;
+      confounded.push_back(fv);
+    }
+  }
+  for (std::size_t f = 0; f < out.ranking.size(); ++f) {
+    CandidateScore& sc = out.ranking[f];
+    double worst = 0.0;
+    for (int kind = 0; kind < 2; ++kind) {
+      double m = 0.0;
+      for (int r = 0; r < n_conf; ++r)
+        m += confounded[static_cast<std::size_t>(kind * n_conf + r)].values[f];
+      m /= n_conf;
+      // Paired against the same environments at the same seeds without the confounder.
+      double m0 = 0.0;
+      for (int r = 0; r < n_conf; ++r) m0 += out.points[static_cast<std::size_t>(r)].features.values[f];
+      m0 /= n_conf;
+      worst = std::max(worst, sc.span != 0.0 ? std::fabs(m - m0) / std::fabs(sc.span)
+                                             : std::numeric_limits<double>::infinity());
+    }
+    sc.confusion = std::isfinite(worst) ? worst : std::numeric_limits<double>::quiet_NaN();
+    sc.score *= std::isfinite(worst) ? std::max(0.0, 1.0 - worst) : 0.0;
+  }
   std::stable_sort(out.ranking.begin(), out.ranking.end(),
                    [](const CandidateScore& a, const CandidateScore& b) { return a.score > b.score; });
   return out;
@@ -67,14 +104,14 @@ SelectionResult run_selection(const plant::EhsaParams& base, const BitConfig& bi
 std::string format_ranking(const std::vector<CandidateScore>& ranking) {
   std::string s;
   char line[256];
-  std::snprintf(line, sizeof line, "%-4s %-18s %9s %9s %9s %9s %7s\n", "rank", "feature",
-                "spearman", "monotone", "snr_db", "prognos", "score");
+  std::snprintf(line, sizeof line, "%-4s %-20s %9s %9s %9s %9s %9s %7s\n", "rank", "feature",
+                "spearman", "monotone", "snr_db", "prognos", "confusion", "score");
   s += line;
   int k = 1;
   for (const auto& r : ranking) {
-    std::snprintf(line, sizeof line, "%-4d %-18s %9.3f %9.3f %9.1f %9.3f %7.3f\n", k++,
+    std::snprintf(line, sizeof line, "%-4d %-20s %9.3f %9.3f %9.1f %9.3f %9.3f %7.3f\n", k++,
                   r.name.c_str(), r.spearman, r.monotonicity, r.snr_db, r.prognosability,
-                  r.score);
+                  r.confusion, r.score);
     s += line;
   }
   return s;

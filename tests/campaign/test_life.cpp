@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "ehsa/campaign/features.hpp"
 #include "ehsa/campaign/life.hpp"
+#include <vector>
 
 using ehsa::campaign::FailureDefinition;
 using ehsa::campaign::LifeConfig;
@@ -70,4 +72,20 @@ TEST(LifeHistoryTest, ExponentialProfileIsGeometricBetweenOnsetAndEndOfLife) {
   h.shape = ehsa::campaign::GrowthShape::kPowerLaw;
   h.power_exponent = 2.0;
   EXPECT_NEAR(ehsa::campaign::leakage_at(h, 200.0, k0, kf), k0 + 0.25 * (kf - k0), 1e-25);
+}
+
+TEST(FeatureScoreTest, RanksAMonotonicQuietFeatureAboveANoisyOne) {
+  // Three levels, three repeats: a clean linear feature and one buried in noise.
+  const std::vector<double> fault{1, 1, 1, 2, 2, 2, 3, 3, 3};
+  const std::vector<double> clean{1.0, 1.01, 0.99, 2.0, 2.01, 1.99, 3.0, 3.01, 2.99};
+  const std::vector<double> noisy{1.0, 2.5, 0.2, 2.6, 0.4, 1.9, 1.2, 3.0, 2.4};
+  const auto a = ehsa::campaign::score_candidate("clean", fault, clean);
+  const auto b = ehsa::campaign::score_candidate("noisy", fault, noisy);
+  EXPECT_GT(a.spearman, 0.9);
+  EXPECT_EQ(a.monotonicity, 1.0);
+  // Coble prognosability: sd at failure 0.01 over a span of 2.
+  EXPECT_NEAR(a.prognosability, std::exp(-0.01 / 2.0), 1e-9);
+  // SNR: span 2 over the pooled within-level sd 0.01: 20 log10(200) = 46 dB.
+  EXPECT_NEAR(a.snr_db, 20.0 * std::log10(2.0 / 0.01), 1e-6);
+  EXPECT_GT(a.score, b.score);
 }

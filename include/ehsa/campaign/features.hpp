@@ -38,7 +38,14 @@ struct CandidateScore {
   double monotonicity = 0.0;    ///< |#increasing - #decreasing| / (levels - 1) of level means
   double snr_db = 0.0;          ///< 20 log10(|mean(failure) - mean(healthy)| / pooled sd)
   double prognosability = 0.0;  ///< Coble: exp(-sd(at failure) / |mean(failure) - mean(healthy)|)
-  double score = 0.0;           ///< |spearman| * monotonicity * prognosability, for the ranking
+  // Isolation: the largest shift a healthy actuator's feature takes under a confounding
+  // condition that is not leakage (a 20 % weaker torque-motor magnet; a +2 mA null bias, which
+  // PHYSICS.md warns a feature must not mistake for leakage), as a fraction of the
+  // healthy-to-failure span. NaN when not measured.
+  double confusion = 0.0;
+  double score = 0.0;  ///< |spearman| * monotonicity * prognosability * max(0, 1 - confusion)
+  double healthy_mean = 0.0;  ///< mean at the healthy level (for the confusion)
+  double span = 0.0;          ///< mean(failure) - mean(healthy)
 };
 
 // levels: the distinct fault sizes of the sweep (ascending); fault[i] must be one of them.
