@@ -5,7 +5,17 @@
 // BM_PlantReferenceEhsaQuiet: the same with sensor noise off, the floor set by the model's
 // own dynamics. BM_CvodeFloorTrivial15: the same CVODE wrapper and settings (BDF2, 1e-3, stop
 // time every 1 ms) on a trivial 15-state linear system: the cost of CVODE itself at one step per
-// sample, which bounds the real-time factor any 15-state CVODE plant can reach on the machine.
+// sample, which bounds the real-time factor any 15-state CVODE plant can reach on the machine;
+// BM_CvodeFloorTrivial15LibraryKernels the same with SUNDIALS' own serial vector and dense
+// matrix kernels (CvodeOptions::compiled_kernels = false): Debian builds them at -O0, and the
+// difference is what the compiled kernels in integrator.cpp save (bit-identical results).
+//
+// Measured 2026-12-14 on the shared 2-core machine (load 3-4), CPU time per sample, before ->
+// after the compiled kernels, DenseLu<15> and the cheaper sensor path (same binary flags):
+//   BM_PlantReferenceEhsa       2.8-3.1 us (318-355x)  ->  1.08-1.27 us (787-927x)
+//   BM_CvodeFloorTrivial15      1.76-1.82 us            ->  0.65 us
+// callgrind (valgrind --tool=callgrind, instruction counts repeatable under load): 25.6k ->
+// 11.6k instructions per sample of the reference plant.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -65,12 +75,13 @@ class Trivial15 final : public ehsa::plant::OdeSystem {
   bool has_jacobian() const override { return true; }
 };
 
-void BM_CvodeFloorTrivial15(benchmark::State& state) {
+void cvode_floor(benchmark::State& state, bool compiled_kernels) {
   Trivial15 sys;
   ehsa::plant::CvodeOptions o;
   o.rel_tol = 1e-3;
   o.abs_tol.assign(15, 1e-5);
   o.max_order = 2;
+  o.compiled_kernels = compiled_kernels;
   ehsa::plant::CvodeIntegrator integ(sys, std::vector<double>(15, 1.0), 0.0, o);
   long k = 0;
   for (auto _ : state) integ.advance_to(static_cast<double>(++k) * 1e-3);
@@ -78,6 +89,10 @@ void BM_CvodeFloorTrivial15(benchmark::State& state) {
   state.counters["rt_factor"] = benchmark::Counter(n * 1e-3, benchmark::Counter::kIsRate);
   state.counters["steps_per_sample"] = static_cast<double>(integ.stats().steps) / n;
 }
+void BM_CvodeFloorTrivial15(benchmark::State& state) { cvode_floor(state, true); }
 BENCHMARK(BM_CvodeFloorTrivial15)->MinTime(2.0);
+
+void BM_CvodeFloorTrivial15LibraryKernels(benchmark::State& state) { cvode_floor(state, false); }
+BENCHMARK(BM_CvodeFloorTrivial15LibraryKernels)->MinTime(2.0);
 
 }  // namespace
