@@ -161,7 +161,7 @@ TEST(EhsaPlantSpeedTest, StepAllocatesNothingAfterTheFirstSample) {
   in.on_ground = false;
   in.airspeed_m_s = 110.0;
   in.altitude_m = 300.0;
-  for (int k = 0; k < 10; ++k) (void)plant.step(in);  // CVODE sizes its linear solver lazily
+  (void)plant.step(in);  // the first sample: CVODE initialises its linear solver in its first call
   double acc = 0.0;
   ehsa::test::AllocScope scope;
   for (int k = 0; k < 2000; ++k) {
