@@ -363,13 +363,13 @@ struct FixedDenseLs {
   static int initialize(SUNLinearSolver) { return SUNLS_SUCCESS; }
   static int setup(SUNLinearSolver s, SUNMatrix a) {
     auto& me = self(s);
-    const int flag = me.lu.factor(SUNDenseMatrix_Data(a)) ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+    const int flag = me.lu.factor(SM_DATA_D(a)) ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
     me.last_flag = flag;
     return flag;
   }
   static int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
     auto& me = self(s);
-    me.lu.solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
+    me.lu.solve(NV_DATA_S(b), NV_DATA_S(x));
     return static_cast<int>(me.last_flag = SUNLS_SUCCESS);
   }
   static sunindextype lastflag(SUNLinearSolver s) { return self(s).last_flag; }
@@ -417,14 +417,17 @@ struct CvodeIntegrator::Impl {
   std::unique_ptr<void, CvodeMemDeleter> mem;
   std::string last_message;  // CVODE's own text for the last error, appended to SolverError
 
+  // Every vector CVODE hands back is the serial state vector or one of its clones, and the
+  // matrix our dense one or its clone: read their data directly (SUNDIALS' accessor functions
+  // are -O0 calls, twice per right-hand side).
   static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
     auto* sys = static_cast<OdeSystem*>(user);
-    return sys->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : 1;
+    return sys->rhs(t, NV_DATA_S(y), NV_DATA_S(ydot)) ? 0 : 1;
   }
   static int jac(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix j, void* user, N_Vector,
                  N_Vector, N_Vector) {
     auto* sys = static_cast<OdeSystem*>(user);
-    return sys->jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(j)) ? 0 : 1;
+    return sys->jacobian(t, NV_DATA_S(y), SM_DATA_D(j)) ? 0 : 1;
   }
   static void err_handler(int /*code*/, const char* module, const char* function, char* msg,
                           void* data) {
