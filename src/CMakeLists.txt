@@ -2,7 +2,10 @@
 # no RTTI, no I/O, no clock, no logging. Every module folder adds its sources with target_sources.
 add_library(ehsa_core STATIC)
 add_library(ehsa::core ALIAS ehsa_core)
-set_target_properties(ehsa_core PROPERTIES OUTPUT_NAME ehsa_core POSITION_INDEPENDENT_CODE ON)
+set_target_properties(ehsa_core PROPERTIES OUTPUT_NAME ehsa_core)
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")  # bare metal: no PIC
+  set_target_properties(ehsa_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 target_compile_features(ehsa_core PUBLIC cxx_std_17)
 target_include_directories(ehsa_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -22,8 +25,9 @@ foreach(module core signal features detect prognosis engine link)
   endif()
 endforeach()
 
-# ehsa::eval: host-only evaluation metrics (Saxena et al. 2008, detection metrics). May allocate.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/eval/CMakeLists.txt)
+# ehsa::eval: host-only evaluation metrics (Saxena et al. 2008, detection metrics). May allocate
+# and throw, so it is not built for bare-metal targets.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/eval/CMakeLists.txt AND NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
   add_subdirectory(eval)
 endif()
 

@@ -8,7 +8,6 @@ namespace ehsa::engine {
 using core::Status;
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Two-sided 90 % interval of a normal: the fault estimate's band.
 constexpr double kZ90 = 1.6448536269514722;
 // Floor of the data-driven measurement noise (indicator units): a baseline of identical
@@ -343,7 +342,11 @@ void PhmEngine::advance_prediction() noexcept {
   report_.rul_median_h = r.median_s;
   report_.rul_lower_h = r.interval_lower_s;
   report_.rul_upper_h = r.interval_upper_s;
-  report_.rul_beyond_horizon = r.mass_beyond_horizon;
+  // Normalised by the total mass: a sum of normalised weights can round 1-3 ulp above 1 (found
+  // by the engine fuzzer with 32 particles); beyond / (within + beyond) cannot exceed 1 under
+  // IEEE rounding (the rounded sum of non-negative terms is at least each term).
+  const double total = r.mass_within_horizon + r.mass_beyond_horizon;
+  report_.rul_beyond_horizon = total > 0.0 ? r.mass_beyond_horizon / total : 0.0;
 }
 
 void PhmEngine::publish_filter() noexcept {

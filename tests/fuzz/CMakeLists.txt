@@ -64,16 +64,5 @@ endif()
 add_executable(fuzz_make_seeds make_seeds.cpp)
 target_link_libraries(fuzz_make_seeds PRIVATE ehsa::core)
 
-# Reproducers of fuzz findings in other modules (gtest, no fuzzer runtime; label "repro", not
-# run by .ci/fuzz): they fail until the finding is fixed.
-find_package(GTest QUIET)
-if(GTest_FOUND AND TARGET ehsa_eval)
-  add_executable(repro_rul_beyond_horizon repro_rul_beyond_horizon.cpp)
-  target_link_libraries(repro_rul_beyond_horizon PRIVATE ehsa::core ehsa::eval GTest::gtest
-                        GTest::gtest_main)
-  ehsa_target_defaults(repro_rul_beyond_horizon)
-  add_test(NAME repro.RulBeyondHorizonIsAProbabilityWithFewParticles
-           COMMAND repro_rul_beyond_horizon)
-  set_tests_properties(repro.RulBeyondHorizonIsAProbabilityWithFewParticles
-                       PROPERTIES LABELS repro)
-endif()
+# Reproducers of fuzz findings become regular tests of their module once fixed
+# (tests/engine/test_rul_probability.cpp).

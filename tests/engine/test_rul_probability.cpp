@@ -1,14 +1,6 @@
-// Reproducer of a fuzz finding (fuzz_engine_step, first run): HealthReport::rul_beyond_horizon,
-// documented as a probability, comes out above 1 by 1-3 ulp. It is the sum of the normalised
-// particle weights still alive at the horizon (particle_filter.hpp, continue_prediction:
-// `beyond += alive_mass_[i]`), and a sum of n weights that add up to 1 can round above 1.
-// Found with 32 particles; reproduced here through the public API on the synthetic history
-// (seed 2, 32 particles: 1 + 2.2e-16 at 270 h). Proposed fix (src/engine/phm_engine.cpp,
-// where the report is published): report the beyond-horizon share of the total mass,
-//   report_.rul_beyond_horizon = r.mass_beyond_horizon / (r.mass_within_horizon + r.mass_beyond_horizon);
-// which is <= 1 exactly (fl(x + y) >= x for y >= 0, and x / fl(x + y) <= 1 rounds to <= 1)
-// and is the same normalisation the quantiles already use (rul_summary.cpp: targets * total).
-// This test fails until that is fixed; it is not part of the fuzz label (.ci/fuzz).
+// Regression test for a fuzz finding (tests/fuzz, fuzz_engine_step): HealthReport::rul_beyond_horizon,
+// documented as a probability, came out 1-3 ulp above 1 with few particles (a sum of normalised
+// weights). Fixed in src/engine/phm_engine.cpp by normalising with the total mass.
 #include <gtest/gtest.h>
 
 #include <memory>
