@@ -15,6 +15,7 @@
   } while (0)
 
 static _Alignas(64) unsigned char storage[1 << 20];
+static _Alignas(64) unsigned char spare[1 << 20]; /* for the refused creations */
 
 /* Deterministic noise in [-1, 1] (a 64-bit LCG): no libc rand(). */
 static double noise(unsigned long long* s) {
@@ -59,6 +60,33 @@ int main(void) {
   CHECK(r.alarm_usage_h > 240.0, "no alarm before the fault starts");
   CHECK(r.rul_valid == 1, "rul valid");
   CHECK(r.rul_lower_h <= r.rul_median_h, "interval ordered");
+  /* Error paths: every bad argument is refused with a code, nothing crashes. */
+  CHECK(ehsa_engine_step(NULL, NULL, &r) == EHSA_INVALID_ARGUMENT, "null engine");
+  CHECK(ehsa_engine_step_feature(NULL, 1.0, 1.0, &r) == EHSA_INVALID_ARGUMENT, "null engine");
+  CHECK(ehsa_engine_continue_prediction(engine, NULL) == EHSA_INVALID_ARGUMENT, "null report");
+  CHECK(ehsa_engine_default_config(NULL) == EHSA_INVALID_ARGUMENT, "null config");
+  CHECK(ehsa_engine_create(NULL, 0, &cfg, &engine) == EHSA_INVALID_ARGUMENT, "null storage");
+  {
+    static _Alignas(64) unsigned char small[64];
+    ehsa_engine* other = NULL;
+    ehsa_engine_config bad = cfg;
+    CHECK(ehsa_engine_create(small, sizeof small, &cfg, &other) == EHSA_CAPACITY_EXCEEDED,
+          "storage too small");
+    CHECK(ehsa_engine_create(spare + 1, sizeof spare - 1, &cfg, &other) ==
+              EHSA_INVALID_ARGUMENT, "misaligned storage");
+    bad.direction = 7;
+    CHECK(ehsa_engine_create(spare, sizeof spare, &bad, &other) == EHSA_INVALID_ARGUMENT &&
+              other == NULL, "bad direction");
+  }
+  CHECK(ehsa_status_string(-1)[0] == 'u', "unknown status text");
+  {
+    ehsa_sensor_frame f = {0};
+    f.time_us = 1;
+    f.dp_pa = NAN;
+    f.valid = 0x1FFu;
+    CHECK(ehsa_engine_step(engine, &f, &r) == EHSA_NOT_FINITE, "NaN frame refused");
+    CHECK(r.frames_rejected == 1, "and counted");
+  }
   printf("c api: ok (alarm at %.0f h, RUL median %.0f h at %.0f h)\n", r.alarm_usage_h,
          r.rul_median_h, r.usage_h);
   ehsa_engine_destroy(engine);
