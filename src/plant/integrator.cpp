@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <type_traits>
 #include <string>
 
@@ -116,7 +117,7 @@ struct EigenDenseLs {
 // the IEEE operations of the library routine it replaces, in the same order, including the
 // special cases of N_VLinearSum (c (x + y) is not c x + c y) and the sequential order of the
 // weighted sum of squares (the compiler may not reassociate: no -ffast-math), so results are
-// bit-identical; FastKernelsReproduceTheLibraryBitForBit (tests/plant) checks it. The fused
+// bit-identical; CvodeKernelsTest (tests/plant/test_plant_speed.cpp) checks it. The fused
 // operations reproduce SUNDIALS' generic fallbacks (one scale then linear sums), which is what
 // CVODE computes when the serial vector's fused operations are disabled, as they are by default.
 namespace fast {
@@ -130,63 +131,78 @@ inline void each(sunindextype n, Body body) {
   for (sunindextype i = 0; i < n; ++i) body(i);
 }
 
-void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
-  const sunindextype n = len(x);
-  realtype* xd = dat(x);
-  realtype* yd = dat(y);
-  realtype* zd = dat(z);
+// At the plant's 15 states the loops below run as 7 explicit two-lane vector operations and
+// one scalar (GCC vector extension: each lane is the same IEEE operation as the scalar code;
+// the vectors only alias exactly, z == x or z == y, which load-then-store per pair handles).
+// The auto-vectorised run-time-length loops spent as much on alias checks, peeling and
+// epilogues as on the arithmetic.
+typedef double V2 __attribute__((vector_size(16)));
+template <int Fixed, class Body>
+inline void each_n(sunindextype n, Body body) {
+  if constexpr (Fixed > 0) {
+    for (int i = 0; i + 2 <= Fixed; i += 2) body(V2{}, i);
+    if constexpr (Fixed % 2 == 1) body(0.0, Fixed - 1);
+  } else {
+    for (sunindextype i = 0; i < n; ++i) body(0.0, i);
+  }
+}
+template <class T>
+inline T ld(const double* p) {  // T = double or V2; unaligned
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <class T>
+inline void st(double* p, T v) {
+  std::memcpy(p, &v, sizeof v);
+}
+// EACH(dst, expr): dst[i] = expr for every i, where L(p) reads p[i] (lane-wise).
+#define EACH(expr_dst, expr) \
+  each_n<Fixed>(n, [&](auto tag, sunindextype i) { using T = decltype(tag); st<T>(expr_dst + i, expr); })
+#define L(p) ld<T>(p + i)
+template <int Fixed>
+void linear_sum_n(realtype a, realtype* xd, realtype b, realtype* yd, realtype* zd, bool zy, bool zx, sunindextype n) {
   // Dispatch in the library's order: the first matching case decides the arithmetic.
-  if (b == 1.0 && z == y) {  // y <- a x + y
-    if (a == 1.0) {
-      each(n, [&](sunindextype i) { yd[i] += xd[i]; });
-    } else if (a == -1.0) {
-      each(n, [&](sunindextype i) { yd[i] -= xd[i]; });
-    } else {
-      each(n, [&](sunindextype i) { yd[i] += a * xd[i]; });
-    }
+  if (b == 1.0 && zy) {  // y <- a x + y
+    if (a == 1.0) EACH(yd, L(yd) + L(xd));
+    else if (a == -1.0) EACH(yd, L(yd) - L(xd));
+    else EACH(yd, L(yd) + a * L(xd));
     return;
   }
-  if (a == 1.0 && z == x) {  // x <- b y + x
-    if (b == -1.0) {
-      each(n, [&](sunindextype i) { xd[i] -= yd[i]; });
-    } else {
-      each(n, [&](sunindextype i) { xd[i] += b * yd[i]; });
-    }
+  if (a == 1.0 && zx) {  // x <- b y + x
+    if (b == -1.0) EACH(xd, L(xd) - L(yd));
+    else EACH(xd, L(xd) + b * L(yd));
     return;
   }
-  if (a == 1.0 && b == 1.0) {
-    each(n, [&](sunindextype i) { zd[i] = xd[i] + yd[i]; });
-    return;
-  }
+  if (a == 1.0 && b == 1.0) { EACH(zd, L(xd) + L(yd)); return; }
   if ((a == 1.0 && b == -1.0) || (a == -1.0 && b == 1.0)) {
     const realtype* p = a == 1.0 ? xd : yd;  // the +1 term
     const realtype* m = a == 1.0 ? yd : xd;  // the -1 term
-    each(n, [&](sunindextype i) { zd[i] = p[i] - m[i]; });
+    EACH(zd, L(p) - L(m));
     return;
   }
-  if (a == 1.0 || b == 1.0) {  // c v + w with w the unit term
+  if (a == 1.0 || b == 1.0) {
     const realtype c = a == 1.0 ? b : a;
     const realtype* v = a == 1.0 ? yd : xd;
     const realtype* w = a == 1.0 ? xd : yd;
-    each(n, [&](sunindextype i) { zd[i] = c * v[i] + w[i]; });
+    EACH(zd, c * L(v) + L(w));  // c v + w, w the unit term
     return;
   }
-  if (a == -1.0 || b == -1.0) {  // c v - w with w the -1 term
+  if (a == -1.0 || b == -1.0) {
     const realtype c = a == -1.0 ? b : a;
     const realtype* v = a == -1.0 ? yd : xd;
     const realtype* w = a == -1.0 ? xd : yd;
-    each(n, [&](sunindextype i) { zd[i] = c * v[i] - w[i]; });
+    EACH(zd, c * L(v) - L(w));  // c v - w, w the -1 term
     return;
   }
-  if (a == b) {
-    each(n, [&](sunindextype i) { zd[i] = a * (xd[i] + yd[i]); });
-    return;
-  }
-  if (a == -b) {
-    each(n, [&](sunindextype i) { zd[i] = a * (xd[i] - yd[i]); });
-    return;
-  }
-  each(n, [&](sunindextype i) { zd[i] = a * xd[i] + b * yd[i]; });
+  if (a == b) { EACH(zd, a * (L(xd) + L(yd))); return; }
+  if (a == -b) { EACH(zd, a * (L(xd) - L(yd))); return; }
+  EACH(zd, a * L(xd) + b * L(yd));
+}
+void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
+  const sunindextype n = len(x);
+  if (n == 15) linear_sum_n<15>(a, dat(x), b, dat(y), dat(z), z == y, z == x, n);
+  else linear_sum_n<0>(a, dat(x), b, dat(y), dat(z), z == y, z == x, n);
 }
 
 void constant(realtype c, N_Vector z) {
@@ -208,20 +224,22 @@ void div(N_Vector x, N_Vector y, N_Vector z) {
   each(len(x), [&](sunindextype i) { zd[i] = xd[i] / yd[i]; });
 }
 
+template <int Fixed>
+void scale_n(realtype c, realtype* xd, realtype* zd, bool zx, sunindextype n) {
+  if (zx) EACH(xd, L(xd) * c);
+  else if (c == 1.0) EACH(zd, L(xd));
+  else if (c == -1.0) EACH(zd, -L(xd));
+  else EACH(zd, c * L(xd));
+}
+
 void scale(realtype c, N_Vector x, N_Vector z) {
   const sunindextype n = len(x);
-  realtype* xd = dat(x);
-  realtype* zd = dat(z);
-  if (z == x) {
-    each(n, [&](sunindextype i) { xd[i] *= c; });
-  } else if (c == 1.0) {
-    each(n, [&](sunindextype i) { zd[i] = xd[i]; });
-  } else if (c == -1.0) {
-    each(n, [&](sunindextype i) { zd[i] = -xd[i]; });
-  } else {
-    each(n, [&](sunindextype i) { zd[i] = c * xd[i]; });
-  }
+  if (n == 15) scale_n<15>(c, dat(x), dat(z), z == x, n);
+  else scale_n<0>(c, dat(x), dat(z), z == x, n);
 }
+
+#undef L
+#undef EACH
 
 void abs(N_Vector x, N_Vector z) {
   const realtype* xd = dat(x);
@@ -241,15 +259,26 @@ void add_const(N_Vector x, realtype b, N_Vector z) {
   each(len(x), [&](sunindextype i) { zd[i] = xd[i] + b; });
 }
 
-realtype wsqr_sum(N_Vector x, N_Vector w) {
-  const realtype* xd = dat(x);
-  const realtype* wd = dat(w);
+inline void add_in_order(realtype& sum, realtype v) { sum += v; }
+inline void add_in_order(realtype& sum, V2 v) {
+  sum += v[0];
+  sum += v[1];
+}
+
+template <int Fixed>
+realtype wsqr_sum_n(const realtype* xd, const realtype* wd, sunindextype n) {
   realtype sum = 0.0;
-  each(len(x), [&](sunindextype i) {
-    const realtype p = xd[i] * wd[i];
-    sum += p * p;  // sequential: the library's summation order
+  each_n<Fixed>(n, [&](auto tag, sunindextype i) {
+    using T = decltype(tag);
+    const T p = ld<T>(xd + i) * ld<T>(wd + i);
+    add_in_order(sum, p * p);  // squares lane-wise, their sum sequential: the library's order
   });
   return sum;
+}
+
+realtype wsqr_sum(N_Vector x, N_Vector w) {
+  const sunindextype n = len(x);
+  return n == 15 ? wsqr_sum_n<15>(dat(x), dat(w), n) : wsqr_sum_n<0>(dat(x), dat(w), n);
 }
 
 realtype wrms_norm(N_Vector x, N_Vector w) {
