@@ -10,12 +10,13 @@
 // matrix kernels (CvodeOptions::compiled_kernels = false): Debian builds them at -O0, and the
 // difference is what the compiled kernels in integrator.cpp save (bit-identical results).
 //
-// Measured 2026-12-14 on the shared 2-core machine (load 3-4), CPU time per sample, before ->
-// after the compiled kernels, DenseLu<15> and the cheaper sensor path (same binary flags):
-//   BM_PlantReferenceEhsa       2.8-3.1 us (318-355x)  ->  1.08-1.27 us (787-927x)
-//   BM_CvodeFloorTrivial15      1.76-1.82 us            ->  0.65 us
-// callgrind (valgrind --tool=callgrind, instruction counts repeatable under load): 25.6k ->
-// 11.6k instructions per sample of the reference plant.
+// Measured 2026-12-14 on the shared 2-core machine (load 2-4), CPU time per sample, before ->
+// after the compiled kernels, DenseLu<15> and the cheaper sensor path (same flags, A/B runs
+// interleaved):
+//   BM_PlantReferenceEhsa       2.5-3.0 us (335-405x)  ->  1.1-1.25 us (810-900x)
+//   BM_CvodeFloorTrivial15      1.7-1.8 us (library)    ->  0.58-0.65 us
+// callgrind (valgrind --tool=callgrind, instruction counts repeatable under load): 25.4k ->
+// 10.9k instructions per sample of the reference plant.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
