@@ -10,6 +10,7 @@
 //
 // Column-major storage a[col * N + row], as SUNDIALS' dense matrix.
 #include <cmath>
+#include <cstring>
 
 // The triangular solves are fully unrolled at N = 15 (unrolling changes no operation or its
 // order; it makes every trip count a constant).
@@ -113,13 +114,7 @@ class DenseLu {
           EHSA_DENSE_LU_UNROLL
           for (int s = i + 1; s < end; ++s) v[s] -= v[i] * at(s, i);
       }
-      EHSA_DENSE_LU_UNROLL
-      for (int r = end; r < N; ++r) {
-        double c = 0.0;
-        EHSA_DENSE_LU_UNROLL
-        for (int j = pi; j < end; ++j) c += at(r, j) * v[j];
-        v[r] += -c;
-      }
+      sub_product(end, N, pi, end, v);
     }
   }
 
@@ -137,13 +132,35 @@ class DenseLu {
           for (int s = start; s < i; ++s) v[s] -= v[i] * at(s, i);
         }
       }
+      sub_product(0, start, start, pi, v);
+    }
+  }
+
+  // v[r] += -(sum_j a(r, j) v[j]) for rows [r0, r1), columns [j0, j1): each row's sum from 0 in
+  // column order, as Eigen's column-major gemv with alpha = -1; two rows at a time in a
+  // two-lane vector (GCC vector extension, lane-wise the same operations).
+  void sub_product(int r0, int r1, int j0, int j1, double* v) const {
+    typedef double V2 __attribute__((vector_size(16)));
+    int r = r0;
+    EHSA_DENSE_LU_UNROLL
+    for (; r + 2 <= r1; r += 2) {
+      V2 c = {0.0, 0.0};
       EHSA_DENSE_LU_UNROLL
-      for (int r = 0; r < start; ++r) {
-        double c = 0.0;
-        EHSA_DENSE_LU_UNROLL
-        for (int j = start; j < pi; ++j) c += at(r, j) * v[j];
-        v[r] += -c;
+      for (int j = j0; j < j1; ++j) {
+        V2 a;
+        std::memcpy(&a, &lu_[j * N + r], sizeof a);
+        c += a * v[j];
       }
+      V2 x;
+      std::memcpy(&x, v + r, sizeof x);
+      x += -c;
+      std::memcpy(v + r, &x, sizeof x);
+    }
+    if (r < r1) {
+      double c = 0.0;
+      EHSA_DENSE_LU_UNROLL
+      for (int j = j0; j < j1; ++j) c += at(r, j) * v[j];
+      v[r] += -c;
     }
   }
 
