@@ -1,6 +1,6 @@
 # Project-wide numeric and warning policy.
 # -ffp-contract=off: no fused multiply-add contraction, so results do not depend on whether the
-# target has FMA (determinism across machines). -ffast-math is never used.
+# target has FMA (determinism across machines). No fast-math flag is ever used.
 add_library(ehsa_build_flags INTERFACE)
 add_library(ehsa::build_flags ALIAS ehsa_build_flags)
 target_compile_options(ehsa_build_flags INTERFACE
