@@ -133,13 +133,7 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
                                       last = fr;
                                       any = true;
                                     });
-      if (any) {
-        last.time_us += 1000;
-        last.phase = core::Phase::kIdle;  // the BIT ends: the engine completes the feature
-        (void)engine->step(last, report);
-        while (report.status & engine::kHealthPredictionPending)
-          (void)engine->continue_prediction(report);
-      }
+      if (any) close_bit(*engine, last, plant.sample_period_s(), report);
       FlightRecord rec;
       rec.flight = f;
       rec.bit_ran = bit.ran;

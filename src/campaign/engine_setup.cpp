@@ -1,6 +1,7 @@
 #include "ehsa/campaign/engine_setup.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -24,6 +25,15 @@ engine::EngineConfig bit_engine_config(const BitConfig& bit) {
   c.bit_settle_s = bit.approach_s + bit.dwell_s;  // nothing before pressure control counts
   c.detector.direction = detect::Direction::kRising;  // spool per pressure rises with leakage
   return c;
+}
+
+void close_bit(engine::PhmEngine& engine, core::SensorFrame last, double sample_period_s,
+               engine::HealthReport& report) {
+  last.time_us += static_cast<std::uint64_t>(std::llround(sample_period_s * 1e6));
+  last.phase = core::Phase::kIdle;
+  (void)engine.step(last, report);
+  // Bounded: every call advances the prediction by the configured budget.
+  while (report.status & engine::kHealthPredictionPending) (void)engine.continue_prediction(report);
 }
 
 BitRun run_bit_on_fresh_plant(const plant::EhsaParams& base, double k1_m3_s_pa,
@@ -50,9 +60,7 @@ BitRun run_bit_on_fresh_plant(const plant::EhsaParams& base, double k1_m3_s_pa,
                       (void)engine->step(f, report);
                       last = f;
                     });
-  last.time_us += 1000;
-  last.phase = core::Phase::kIdle;  // closes the BIT run: the engine finishes the feature
-  (void)engine->step(last, report);
+  close_bit(*engine, last, plant.sample_period_s(), report);
   out.engine_feature =
       report.feature_new ? report.feature : std::numeric_limits<double>::quiet_NaN();
   return out;
