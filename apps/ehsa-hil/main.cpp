@@ -139,6 +139,8 @@ int run(int argc, char** argv) {
     }
     std::unique_ptr<ehsa::engine::PhmEngine> engine;
     double ec_threshold_lower = 0.0, ec_threshold_upper = 0.0;
+    double temperature_exponent = 0.0;
+    bool threshold_in_indicator = false;
     if (rc.mode != ehsa::hil::Mode::kRig) {
       // The failure threshold: the physical failure definition (leakage k1 at failure) mapped
       // into feature space once by the model (ehsa/campaign/failure.hpp), at this life's oil
@@ -154,6 +156,7 @@ int run(int argc, char** argv) {
         const ehsa::campaign::FeatureThreshold mapped =
             ehsa::campaign::map_failure_to_feature(p, life.bit, def, env, 16, seed, 1);
         threshold = mapped.threshold;
+        temperature_exponent = mapped.temperature_exponent;
         failure_feature = threshold.mean;
       } else {
         threshold.units = ehsa::engine::ThresholdUnits::kFeature;
@@ -162,6 +165,8 @@ int run(int argc, char** argv) {
       engine = std::make_unique<ehsa::engine::PhmEngine>();
       ehsa::engine::EngineConfig ec = ehsa::hil::hil_engine_config(life, failure_feature, seed);
       ec.failure = threshold;
+      ec.temperature_exponent = temperature_exponent;
+      threshold_in_indicator = threshold.units == ehsa::engine::ThresholdUnits::kIndicator;
       ec_threshold_lower = threshold.lower;
       ec_threshold_upper = threshold.upper;
       const ehsa::core::Status s = engine->init(ec);
@@ -178,9 +183,10 @@ int run(int argc, char** argv) {
                   life.k1_healthy_m3_s_pa, life.k1_end_m3_s_pa, life.k1_failure_m3_s_pa);
     }
     if (engine && !quiet) {
-      std::printf("ehsa-hil: failure threshold %.6e m/Pa [%.6e, %.6e] (BIT feature at the "
+      std::printf("ehsa-hil: failure threshold %.6g %s [%.6g, %.6g] (BIT feature at the "
                   "failure leakage, mapped by the model)\n",
-                  failure_feature, ec_threshold_lower, ec_threshold_upper);
+                  failure_feature, threshold_in_indicator ? "(fault indicator)" : "m/Pa",
+                  ec_threshold_lower, ec_threshold_upper);
     }
     const ehsa::hil::RunResult result = ehsa::hil::run(rc, source.get(), engine.get());
     ehsa::hil::print_summary(stdout, rc, result, source.get());

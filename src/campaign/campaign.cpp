@@ -250,11 +250,11 @@ engine::EngineConfig campaign_engine_config(const CampaignConfig& c, const Featu
   // The feature's scatter grows with the fault (its temperature sensitivity does): the same
   // model sweep that maps the threshold gives the growth, as sd at failure over the indicator
   // at failure, both relative to the healthy mean.
-  const double fail_indicator = t.failure_mean / t.healthy_mean - 1.0;
+  e.temperature_exponent = t.temperature_exponent;
   e.measurement_sd_relative =
       std::isfinite(c.measurement_sd_relative) ? c.measurement_sd_relative
-      : fail_indicator > 0.0 ? (t.failure_sd / t.healthy_mean) / fail_indicator
-                             : 0.0;
+      : t.failure_indicator_mean > 0.0 ? t.failure_indicator_sd / t.failure_indicator_mean
+                                       : 0.0;
   e.filter.adaptation.enabled = c.adapt_process_noise;
   e.growth_form = prognosis::GrowthForm::kExponential;
   e.growth_rate_prior_mean = 0.0;
@@ -336,7 +336,12 @@ std::vector<std::string> write_campaign(const CampaignResult& r, const CampaignC
      << ", \"leak_flow_limit_m3_s\": " << num(c.failure.leak_flow_limit_m3_s)
      << ", \"rated_dp_pa\": " << num(c.failure.rated_dp_pa)
      << ", \"k1_m3_s_pa\": " << num(c.failure.k1_m3_s_pa()) << "},\n";
-  js << "  \"feature_threshold\": {\"feature\": \"engine_spool_per_pressure_m_pa\", \"mean\": "
+  js << "  \"feature_threshold\": {\"feature\": \"engine_spool_per_pressure_m_pa\", "
+     << "\"units\": \"" << (r.threshold.threshold.units == engine::ThresholdUnits::kIndicator
+                                ? "indicator (temperature-compensated)" : "feature") << "\", "
+     << "\"temperature_exponent\": " << num(r.threshold.temperature_exponent)
+     << ", \"failure_indicator_sd\": " << num(r.threshold.failure_indicator_sd)
+     << ", \"mean\": "
      << num(r.threshold.threshold.mean) << ", \"sd\": " << num(r.threshold.threshold.sd)
      << ", \"lower\": " << num(r.threshold.threshold.lower)
      << ", \"upper\": " << num(r.threshold.threshold.upper)

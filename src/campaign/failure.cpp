@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -9,6 +10,7 @@
 
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/core/rng.hpp"
+#include "ehsa/features/viscosity.hpp"
 
 namespace ehsa::campaign {
 
@@ -73,16 +75,46 @@ FeatureThreshold map_failure_to_feature(const plant::EhsaParams& base, const Bit
   out.samples = static_cast<int>(failed.size());
   stats(failed, out.failure_mean, out.failure_sd);
   stats(healthy, out.healthy_mean, out.healthy_sd);
+  // Temperature compensation of the indicator at failure: ind(T) (nu40/nu(T))^p, with p
+  // chosen on this sweep to minimise the relative scatter (no range, no compensation).
+  std::vector<double> ind, ratio;
+  for (const auto& p : pts) {
+    if (!std::isfinite(p.failed)) continue;
+    ind.push_back(p.failed / out.healthy_mean - 1.0);
+    ratio.push_back(features::viscosity_ratio_to_40c(p.temp_k));
+  }
+  auto rel_sd = [&](double p, double& mean, double& sd) {
+    std::vector<double> v;
+    for (std::size_t i = 0; i < ind.size(); ++i) v.push_back(ind[i] * std::pow(ratio[i], p));
+    stats(v, mean, sd);
+    return mean > 0.0 ? sd / mean : std::numeric_limits<double>::infinity();
+  };
+  double best_p = 0.0, mean_c = 0.0, sd_c = 0.0;
+  double best = rel_sd(0.0, mean_c, sd_c);
+  if (range.oil_temp_max_k - range.oil_temp_min_k >= 1.0) {
+    for (int k = 1; k <= 30; ++k) {
+      double m = 0.0, sdv = 0.0;
+      const double r = rel_sd(0.05 * k, m, sdv);
+      if (r < best) {
+        best = r;
+        best_p = 0.05 * k;
+      }
+    }
+  }
+  (void)rel_sd(best_p, mean_c, sd_c);
+  out.temperature_exponent = best_p;
+  out.failure_indicator_mean = mean_c;
+  out.failure_indicator_sd = sd_c;
   // The filter's state is the noise-free fault indicator; the BIT-to-BIT scatter at the failure
   // leakage (oil temperature, supply, sensor noise) is measurement noise, which the filter's
   // measurement model carries. What is uncertain about the failure level of the state is the
-  // mean feature at failure over the environment: its standard error from this sweep.
-  const double se = out.failure_sd / std::sqrt(static_cast<double>(failed.size()));
-  out.threshold.units = engine::ThresholdUnits::kFeature;
-  out.threshold.mean = out.failure_mean;
+  // mean indicator at failure over the environment: its standard error from this sweep.
+  const double se = sd_c / std::sqrt(static_cast<double>(ind.size()));
+  out.threshold.units = engine::ThresholdUnits::kIndicator;
+  out.threshold.mean = mean_c;
   out.threshold.sd = se;
-  out.threshold.lower = out.failure_mean - 3.0 * se;
-  out.threshold.upper = out.failure_mean + 3.0 * se;
+  out.threshold.lower = mean_c - 3.0 * se;
+  out.threshold.upper = mean_c + 3.0 * se;
   return out;
 }
 

@@ -43,6 +43,10 @@ Status PhmEngine::check(const EngineConfig& c) const noexcept {
   s = signal::validate_cutoff(c.speed_bandwidth_hz, c.sample_hz);
   if (s != Status::kOk) return s;
   if (!(std::isfinite(c.bit_settle_s) && c.bit_settle_s >= 0.0)) return Status::kInvalidArgument;
+  if (!(c.temperature_exponent >= 0.0 && c.temperature_exponent <= 3.0))
+    return Status::kInvalidArgument;
+  if (!std::isfinite(features::viscosity_ratio_to_40c(313.15 + 30.0, c.viscosity)))
+    return Status::kInvalidArgument;
   if (!(std::isfinite(c.max_time_gap_factor) && c.max_time_gap_factor > 1.0))
     return Status::kInvalidArgument;
   features::PressureGainFeature probe_feature;
@@ -104,6 +108,8 @@ void PhmEngine::reset_state() noexcept {
   bit_id_ = 0;
   bit_samples_ = 0;
   bit_usage_h_ = 0.0;
+  bit_temp_sum_k_ = 0.0;
+  bit_temp_n_ = 0;
   last_feature_usage_h_ = 0.0;
   have_feature_time_ = false;
   baseline_mean_ = 0.0;
@@ -163,6 +169,11 @@ Status PhmEngine::step(const core::SensorFrame& frame, HealthReport& report) noe
     (void)lp_spool_.update(frame.spool_m);
     (void)speed_.update(frame.pos_m);
     (void)dp_rate_.update(lp_dp_.value());
+    if ((frame.valid & core::channel_bit(core::kChOilTemp)) && std::isfinite(frame.oil_temp_k) &&
+        frame.oil_temp_k > 0.0) {
+      bit_temp_sum_k_ += frame.oil_temp_k;
+      ++bit_temp_n_;
+    }
     if (++bit_samples_ > settle_samples_) {
       result = feature_.add(lp_spool_.value(), lp_dp_.value(), speed_.value(), dp_rate_.value());
     }
@@ -178,6 +189,8 @@ void PhmEngine::begin_bit(const core::SensorFrame& f) noexcept {
   bit_id_ = f.bit_id;
   bit_samples_ = 0;
   bit_usage_h_ = f.usage_h;
+  bit_temp_sum_k_ = 0.0;
+  bit_temp_n_ = 0;
   lp_dp_.reset(f.dp_pa);
   lp_spool_.reset(f.spool_m);
   speed_.reset(f.pos_m, 0.0);
@@ -192,14 +205,17 @@ void PhmEngine::end_bit() noexcept {
     report_.status |= kHealthBitIncomplete;
     return;
   }
-  (void)process_feature(bit_usage_h_, gain);
+  const double temp_k = bit_temp_n_ > 0 ? bit_temp_sum_k_ / static_cast<double>(bit_temp_n_)
+                                         : std::numeric_limits<double>::quiet_NaN();
+  (void)process_feature(bit_usage_h_, gain, temp_k);
 }
 
-Status PhmEngine::step_feature(double usage_h, double feature, HealthReport& report) noexcept {
+Status PhmEngine::step_feature(double usage_h, double feature, HealthReport& report,
+                               double oil_temp_k) noexcept {
   if (!initialized_) return Status::kNotInitialized;
   report_.status = 0;
   report_.feature_new = false;
-  const Status s = process_feature(usage_h, feature);
+  const Status s = process_feature(usage_h, feature, oil_temp_k);
   advance_prediction();
   report = report_;
   return s;
@@ -225,7 +241,13 @@ double PhmEngine::to_indicator(double feature) const noexcept {
   return r;
 }
 
-Status PhmEngine::process_feature(double usage_h, double feature) noexcept {
+double PhmEngine::compensation(double oil_temp_k) const noexcept {
+  if (!(config_.temperature_exponent > 0.0) || !std::isfinite(oil_temp_k)) return 1.0;
+  const double r = features::viscosity_ratio_to_40c(oil_temp_k, config_.viscosity);
+  return std::isfinite(r) && r > 0.0 ? std::pow(r, config_.temperature_exponent) : 1.0;
+}
+
+Status PhmEngine::process_feature(double usage_h, double feature, double oil_temp_k) noexcept {
   if (!std::isfinite(feature) || !std::isfinite(usage_h)) {
     report_.status |= kHealthFeatureRejected;
     return Status::kNotFinite;
@@ -249,7 +271,8 @@ Status PhmEngine::process_feature(double usage_h, double feature) noexcept {
     baseline_mean_ = det.baseline_mean;
     baseline_sd_ = det.baseline_sd;
   }
-  const double indicator = baseline_ready_ ? to_indicator(feature) : 0.0;
+  const double indicator =
+      baseline_ready_ ? to_indicator(feature) * compensation(oil_temp_k) : 0.0;
 
   report_.feature_new = true;
   report_.feature = feature;

@@ -103,8 +103,17 @@ TEST_F(CampaignEndToEndTest, RaisesNoAlarmInTheHealthyHistories) {
 TEST_F(CampaignEndToEndTest, ThresholdLiesBetweenHealthyAndFailedFeature) {
   const auto& t = result_->threshold;
   EXPECT_GT(t.failure_mean, t.healthy_mean + 5.0 * t.healthy_sd);
-  EXPECT_LT(t.threshold.lower, t.failure_mean);
-  EXPECT_GT(t.threshold.upper, t.failure_mean);
+  // The threshold is the temperature-compensated indicator at failure: the relative feature
+  // change, near (failure / healthy - 1), bracketed by its standard error.
+  ASSERT_EQ(t.threshold.units, ehsa::engine::ThresholdUnits::kIndicator);
+  EXPECT_NEAR(t.threshold.mean, t.failure_mean / t.healthy_mean - 1.0,
+              0.3 * (t.failure_mean / t.healthy_mean - 1.0));
+  EXPECT_LT(t.threshold.lower, t.threshold.mean);
+  EXPECT_GT(t.threshold.upper, t.threshold.mean);
+  // The compensation removes part of the temperature scatter: its exponent was chosen to.
+  EXPECT_GT(t.temperature_exponent, 0.0);
+  EXPECT_LT(t.failure_indicator_sd / t.failure_indicator_mean,
+            t.failure_sd / (t.failure_mean - t.healthy_mean));
 }
 
 TEST_F(CampaignEndToEndTest, ResultsDoNotDependOnTheNumberOfJobs) {

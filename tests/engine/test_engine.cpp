@@ -243,3 +243,27 @@ TEST_F(PhmEngineTest, SameSeedGivesBitIdenticalReportsAndADifferentSeedDiffers) 
   EXPECT_TRUE(any_rul) << "the run never reached prognosis: the test would prove nothing";
   EXPECT_TRUE(differs);
 }
+
+TEST_F(PhmEngineTest, TemperatureCompensationScalesTheIndicatorByTheViscosityRatio) {
+  EngineConfig c = ehsa::test::synthetic_engine_config();
+  c.temperature_exponent = 0.7;
+  c.detector.baseline_count = 10;
+  c.detector.window = 5;
+  c.detector.threshold_method = ehsa::detect::ThresholdMethod::kNormalFit;
+  ASSERT_EQ(engine_->init(c), Status::kOk);
+  ehsa::core::Rng rng(5);
+  double t = 0.0;
+  for (int i = 0; i < 10; ++i)
+    ASSERT_EQ(engine_->step_feature(t += 2.0, 2e11 * (1.0 + 0.001 * rng.normal()), report_),
+              Status::kOk);
+  // A falling feature 10 % below the baseline at 70 C oil: indicator 0.1 * (nu40/nu70)^0.7.
+  ASSERT_EQ(engine_->step_feature(t += 2.0, 0.9 * 2e11, report_, 343.15), Status::kOk);
+  const double raw = report_.indicator / std::pow(ehsa::features::viscosity_ratio_to_40c(343.15), 0.7);
+  EXPECT_NEAR(raw, 0.1, 0.003);  // 0.1 up to the baseline mean's own scatter (0.1 % / sqrt(10))
+  EXPECT_GT(report_.indicator, raw);  // warm oil: nu40/nu70 > 1
+  // Without a temperature the indicator is left as it is.
+  ASSERT_EQ(engine_->step_feature(t += 2.0, 0.9 * 2e11, report_), Status::kOk);
+  EXPECT_NEAR(report_.indicator, raw, 1e-12);
+  c.temperature_exponent = -1.0;
+  EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);
+}

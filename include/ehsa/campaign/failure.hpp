@@ -16,6 +16,10 @@
 // with the sweep's mean and standard error, truncated at +/- 3 standard errors); the BIT-to-BIT
 // scatter around it is measurement noise, carried by the filter's measurement model (whose
 // growth with the fault is taken from the same sweep, campaign_engine_config()).
+// Temperature. The leak term of the feature is read through the valve's near-null flow gain,
+// which depends on viscosity, so the indicator at failure falls with oil temperature; the
+// sweep identifies the exponent p of (nu40/nu(T))^p that removes most of that scatter
+// (a grid over [0, 1.5]), and the threshold is expressed in that compensated indicator.
 #include <cstdint>
 #include <string>
 
@@ -41,7 +45,12 @@ struct EnvironmentRange {
 };
 
 struct FeatureThreshold {
-  engine::FailureThreshold threshold;  ///< feature units, for EngineConfig::failure
+  // For EngineConfig::failure: in indicator units, temperature-compensated with
+  // temperature_exponent (when the sweep spans a temperature range), else in feature units.
+  engine::FailureThreshold threshold;
+  double temperature_exponent = 0.0;    ///< p of EngineConfig::temperature_exponent
+  double failure_indicator_mean = 0.0;  ///< compensated indicator at failure, mean over BITs
+  double failure_indicator_sd = 0.0;    ///< its BIT-to-BIT sd (the measurement noise there)
   double healthy_mean = 0.0;           ///< feature mean at the healthy leakage, same sweep
   double healthy_sd = 0.0;
   double failure_mean = 0.0;

@@ -13,6 +13,7 @@
 // The failure threshold is configured in feature units (the only prior knowledge, seed 000
 // sec. 1) and mapped to the indicator when the baseline completes.
 #include <cstdint>
+#include <limits>
 
 #include "ehsa/core/sensor_frame.hpp"
 #include "ehsa/core/status.hpp"
@@ -20,6 +21,7 @@
 #include "ehsa/engine/capacity.hpp"
 #include "ehsa/engine/health_report.hpp"
 #include "ehsa/features/pressure_gain.hpp"
+#include "ehsa/features/viscosity.hpp"
 #include "ehsa/prognosis/growth_model.hpp"
 #include "ehsa/prognosis/particle_filter.hpp"
 #include "ehsa/signal/derivative.hpp"
@@ -57,6 +59,14 @@ struct EngineConfig {
   double bit_settle_s = 0.2;          ///< samples ignored at the start of a BIT run (s)
   double max_time_gap_factor = 3.0;   ///< dt above this many sample periods flags a gap
   features::PressureGainConfig feature{};
+
+  // Temperature compensation of the fault indicator (prognosis): indicator * (nu40/nu(T))^p,
+  // T the mean oil temperature of the BIT run (or the one given to step_feature()). The leak
+  // term of the BIT feature is read through the valve's near-null flow gain, which is
+  // viscosity-dependent there; p is identified on the model (campaign's threshold sweep).
+  // 0 = off. The detector sees the raw feature (its healthy level barely depends on T).
+  double temperature_exponent = 0.0;  ///< p (>= 0, <= 3)
+  features::VogelFit viscosity{};     ///< oil viscosity law for nu(T)
 
   // Detection.
   detect::DetectorConfig detector{};  ///< direction: kFalling for the pressure gain
@@ -97,7 +107,9 @@ class PhmEngine {
   core::Status step(const core::SensorFrame& frame, HealthReport& report) noexcept;
 
   // A feature computed elsewhere (another extractor, a replay), at usage time usage_h.
-  core::Status step_feature(double usage_h, double feature, HealthReport& report) noexcept;
+  // oil_temp_k: for the temperature compensation (NaN: none applied to this feature).
+  core::Status step_feature(double usage_h, double feature, HealthReport& report,
+                            double oil_temp_k = std::numeric_limits<double>::quiet_NaN()) noexcept;
 
   // Advances a pending prediction without new data (e.g. in idle cycles).
   core::Status continue_prediction(HealthReport& report) noexcept;
@@ -114,7 +126,8 @@ class PhmEngine {
   bool frame_usable(const core::SensorFrame& f, std::uint32_t& bits) const noexcept;
   void begin_bit(const core::SensorFrame& f) noexcept;
   void end_bit() noexcept;
-  core::Status process_feature(double usage_h, double feature) noexcept;
+  core::Status process_feature(double usage_h, double feature, double oil_temp_k) noexcept;
+  double compensation(double oil_temp_k) const noexcept;
   core::Status start_prognosis(double indicator) noexcept;
   double to_indicator(double feature) const noexcept;
   void advance_prediction() noexcept;
@@ -141,6 +154,8 @@ class PhmEngine {
   std::uint32_t bit_samples_ = 0;
   std::uint32_t settle_samples_ = 0;
   double bit_usage_h_ = 0.0;
+  double bit_temp_sum_k_ = 0.0;
+  std::uint32_t bit_temp_n_ = 0;
   double last_feature_usage_h_ = 0.0;
   bool have_feature_time_ = false;
   double baseline_mean_ = 0.0;
