@@ -3,7 +3,7 @@
 #include "ehsa/engine/ehsa_engine.h"
 
 #include <cstdint>
-#include <new>
+#include <new>  // placement new only: the engine is built in caller-owned storage, no heap
 
 #include "ehsa/engine/phm_engine.hpp"
 
