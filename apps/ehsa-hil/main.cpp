@@ -163,9 +163,8 @@ int run(int argc, char** argv) {
         threshold.mean = threshold.lower = threshold.upper = failure_feature;
       }
       engine = std::make_unique<ehsa::engine::PhmEngine>();
-      ehsa::engine::EngineConfig ec = ehsa::hil::hil_engine_config(life, failure_feature, seed);
-      ec.failure = threshold;
-      ec.temperature_exponent = temperature_exponent;
+      const ehsa::engine::EngineConfig ec =
+          ehsa::hil::hil_engine_config(life, threshold, temperature_exponent, seed);
       threshold_in_indicator = threshold.units == ehsa::engine::ThresholdUnits::kIndicator;
       ec_threshold_lower = threshold.lower;
       ec_threshold_upper = threshold.upper;
@@ -183,10 +182,11 @@ int run(int argc, char** argv) {
                   life.k1_healthy_m3_s_pa, life.k1_end_m3_s_pa, life.k1_failure_m3_s_pa);
     }
     if (engine && !quiet) {
-      std::printf("ehsa-hil: failure threshold %.6g %s [%.6g, %.6g] (BIT feature at the "
-                  "failure leakage, mapped by the model)\n",
-                  failure_feature, threshold_in_indicator ? "(fault indicator)" : "m/Pa",
-                  ec_threshold_lower, ec_threshold_upper);
+      std::printf("ehsa-hil: failure threshold %.6g %s [%.6g, %.6g] (%s)\n", failure_feature,
+                  threshold_in_indicator ? "(fault indicator)" : "m/Pa", ec_threshold_lower,
+                  ec_threshold_upper,
+                  threshold_in_indicator ? "BIT feature at the failure leakage, mapped by the model"
+                                         : "given with --failure-feature");
     }
     const ehsa::hil::RunResult result = ehsa::hil::run(rc, source.get(), engine.get());
     ehsa::hil::print_summary(stdout, rc, result, source.get());

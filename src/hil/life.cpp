@@ -147,25 +147,9 @@ bool LifeSource::next(core::SensorFrame& out) {
   return true;
 }
 
-double calibrate_feature(const plant::EhsaParams& base, const LifeConfig& config,
-                         double k1_m3_s_pa) {
-  const campaign::BitRun run = campaign::run_bit_on_fresh_plant(
-      base, k1_m3_s_pa, config.oil_temp_k, config.supply_pa, config.bit, config.seed);
-  if (std::isfinite(run.engine_feature)) return run.engine_feature;
-  char k1_text[32];
-  std::snprintf(k1_text, sizeof k1_text, "%g", k1_m3_s_pa);
-  // A configuration problem (holds too short to settle, cold lockout), not a fault of the run:
-  // invalid_argument, exit code 2.
-  throw std::invalid_argument(std::string("calibration BIT at k1 = ") + k1_text +
-                              " m^3/(s Pa) produced no pressure-gain feature (" +
-                              (run.bit.ran ? "holds too short to settle? level_s = " +
-                                                 std::to_string(config.bit.level_s) + " s"
-                                           : run.bit.skipped) +
-                              ")");
-}
-
-engine::EngineConfig hil_engine_config(const LifeConfig& life, double failure_feature,
-                                       std::uint64_t seed) {
+engine::EngineConfig hil_engine_config(const LifeConfig& life,
+                                       const engine::FailureThreshold& failure,
+                                       double temperature_exponent, std::uint64_t seed) {
   engine::EngineConfig c = campaign::bit_engine_config(life.bit);
   c.detector.baseline_count = life.healthy_flights < 2 ? 2 : life.healthy_flights;
   c.detector.window = 10;
@@ -174,9 +158,8 @@ engine::EngineConfig hil_engine_config(const LifeConfig& life, double failure_fe
   if (c.detector.baseline_count < 19) {
     c.detector.threshold_method = detect::ThresholdMethod::kNormalFit;
   }
-  c.failure.units = engine::ThresholdUnits::kFeature;
-  c.failure.mean = c.failure.lower = c.failure.upper = failure_feature;
-  c.failure.sd = 0.0;
+  c.failure = failure;
+  c.temperature_exponent = temperature_exponent;
   c.growth_rate_prior_mean = 0.0;
   c.growth_rate_prior_sd = 0.05;
   c.indicator_noise_sd_per_sqrt_h = 1e-3;

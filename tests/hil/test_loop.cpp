@@ -79,7 +79,10 @@ ehsa::hil::RunResult local_run(std::uint64_t seed, std::uint64_t* expected_frame
   if (expected_frames != nullptr) *expected_frames = src.total_frames();
   auto engine = std::make_unique<ehsa::engine::PhmEngine>();
   // Any positive threshold: the test is about reproducibility, not detection.
-  const ehsa::core::Status s = engine->init(ehsa::hil::hil_engine_config(life, 1e12, seed));
+  ehsa::engine::FailureThreshold failure;  // crisp, in feature units
+  failure.mean = failure.lower = failure.upper = 1e12;
+  const ehsa::core::Status s =
+      engine->init(ehsa::hil::hil_engine_config(life, failure, 0.0, seed));
   EXPECT_EQ(s, ehsa::core::Status::kOk) << ehsa::core::to_string(s);
   ehsa::hil::RunConfig rc;
   rc.print_health = false;

@@ -4,11 +4,10 @@
 // seed 000 eq. (1) growing from flight to flight. The BIT is the campaign's leakage BIT
 // (ehsa/campaign/bit.hpp: pressure-controlled holds against the extend stop) and the engine
 // is configured for it by ehsa/campaign/engine_setup.hpp; what this file adds is the flight
-// schedule and the frame stream. STAND-IN until the campaign's life histories and physically
-// mapped failure threshold are committed: FlightPlan/make_life (the leakage schedule) and
-// calibrate_feature (the threshold as the feature one BIT measures at the failure leakage)
-// are what would be replaced; the HIL loop only needs "next sensor frame" and "truth for a
-// usage time", which stay.
+// schedule and the frame stream. The failure threshold comes from the campaign's physical
+// failure definition (campaign::map_failure_to_feature, done by the app). FlightPlan/make_life
+// is a fixed schedule at one oil temperature, simpler than the campaign's random life
+// histories; the HIL loop only needs "next sensor frame" and "truth for a usage time".
 #include <cstdint>
 #include <future>
 #include <memory>
@@ -93,15 +92,11 @@ class LifeSource {
   std::uint64_t produced_ = 0;
 };
 
-// Feature value the engine extracts from one BIT on a fresh plant at leakage k1: how the
-// failure definition in k1 becomes a threshold in feature units. Throws std::invalid_argument
-// when the BIT yields no feature (configuration too short, cold lockout).
-double calibrate_feature(const plant::EhsaParams& base, const LifeConfig& config,
-                         double k1_m3_s_pa);
-
 // Engine configuration of the HIL run: the campaign's BIT configuration of the engine, a
-// detector baseline of the healthy flights and a crisp failure threshold at failure_feature.
-engine::EngineConfig hil_engine_config(const LifeConfig& life, double failure_feature,
-                                       std::uint64_t seed);
+// detector baseline of the healthy flights, and the given failure threshold and temperature
+// compensation exponent (engine::EngineConfig::temperature_exponent).
+engine::EngineConfig hil_engine_config(const LifeConfig& life,
+                                       const engine::FailureThreshold& failure,
+                                       double temperature_exponent, std::uint64_t seed);
 
 }  // namespace ehsa::hil
