@@ -28,7 +28,9 @@ set_tests_properties(hil.LoopbackRigAndExternalReproduceTheLocalReportsBitExactl
 function(ehsa_hil_e2e name code)
   cmake_parse_arguments(ARG "" "STDERR;STDOUT" "ARGS" ${ARGN})
   list(JOIN ARG_ARGS "|" _args)
-  set(_defs -DEXE=$<TARGET_FILE:ehsa-hil> "-DARGS=${_args}" -DEXPECT_CODE=${code})
+  # An expected failure must be a clear message, never the app's "internal error" path.
+  set(_defs -DEXE=$<TARGET_FILE:ehsa-hil> "-DARGS=${_args}" -DEXPECT_CODE=${code}
+            "-DFORBID_STDERR=internal error")
   if(ARG_STDERR)
     list(APPEND _defs "-DEXPECT_STDERR=${ARG_STDERR}")
   endif()
@@ -36,7 +38,7 @@ function(ehsa_hil_e2e name code)
     list(APPEND _defs "-DEXPECT_STDOUT=${ARG_STDOUT}")
   endif()
   add_test(NAME ehsa_hil_e2e.${name}
-           COMMAND ${CMAKE_COMMAND} ${_defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
+           COMMAND ${CMAKE_COMMAND} ${_defs} -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
   set_tests_properties(ehsa_hil_e2e.${name} PROPERTIES LABELS "hil;e2e" TIMEOUT 150)
 endfunction()
 

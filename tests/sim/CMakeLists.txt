@@ -55,7 +55,7 @@ function(ehsa_sim_e2e name code)
     list(APPEND _defs "-DFORBID_FILE=${ARG_NO_FILE}")
   endif()
   add_test(NAME ehsa_sim_e2e.${name}
-           COMMAND ${CMAKE_COMMAND} ${_defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
+           COMMAND ${CMAKE_COMMAND} ${_defs} -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
   set_tests_properties(ehsa_sim_e2e.${name} PROPERTIES LABELS "sim;e2e")
 endfunction()
 

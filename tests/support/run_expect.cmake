@@ -1,4 +1,5 @@
-# Runs an executable and checks its exit code and output: the end-to-end tests of ehsa-sim.
+# Runs an executable and checks its exit code and output: the end-to-end tests of the apps
+# (ehsa-sim, ehsa-hil). The run is bounded (120 s) so a hang fails instead of stalling ctest.
 #   cmake -DEXE=<file> -DARGS=<a|b|c> -DEXPECT_CODE=<n> [-DEXPECT_STDERR=<regex>]
 #         [-DEXPECT_STDOUT=<regex>] [-DFORBID_STDERR=<regex>] [-DEXPECT_FILE=<path>]
 #         [-DFORBID_FILE=<path>] -P run_expect.cmake
@@ -7,7 +8,7 @@ string(REPLACE "|" ";" _args "${ARGS}")
 if(DEFINED FORBID_FILE)
   file(REMOVE "${FORBID_FILE}")
 endif()
-execute_process(COMMAND "${EXE}" ${_args}
+execute_process(COMMAND "${EXE}" ${_args} TIMEOUT 120
                 RESULT_VARIABLE _code OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
 set(_ctx "command: ${EXE} ${_args}\nexit: ${_code}\nstdout:\n${_out}\nstderr:\n${_err}")
 if(NOT "${_code}" STREQUAL "${EXPECT_CODE}")
