@@ -49,5 +49,36 @@ TEST(DetMathTest, ExpDetHandlesTheEdgesLikeLibm) {
   EXPECT_EQ(exp_det(-740.0), std::exp(-740.0));  // subnormal result: deferred to libm
 }
 
+TEST(DetMathTest, ExpInRangeIsExpDetWithoutTheRangeCheck) {
+  core::Rng rng(3);
+  for (int k = 0; k < 100000; ++k) {
+    const double t = -708.0 + 1416.0 * rng.uniform();
+    ASSERT_EQ(exp_in_range(t), exp_det(t)) << t;
+  }
+  EXPECT_EQ(exp_in_range(-708.0), exp_det(-708.0));
+  EXPECT_EQ(exp_in_range(708.0), exp_det(708.0));
+  EXPECT_EQ(exp_in_range(0.0), 1.0);
+}
+
+// The documented order: lane i mod 4, then (s0 + s1) + (s2 + s3). Values chosen so that the
+// order shows: 1 + 2^-53 rounds back to 1 in a serial sum, but the lanes add the small
+// values first among themselves.
+TEST(DetMathTest, OrderedSumsFollowTheDocumentedLaneOrder) {
+  const double e = 0x1.0p-53;
+  const double v[7] = {1.0, e, e, e, 0.5, e, e};
+  const double s0 = 1.0 + 0.5, s1 = e + e, s2 = e + e, s3 = e;
+  EXPECT_EQ(sum_ordered(v, 7), (s0 + s1) + (s2 + s3));
+  double serial = 0.0;
+  for (double x : v) serial += x;
+  EXPECT_NE(sum_ordered(v, 7), serial);  // the premise: the order matters for these values
+  const double q0 = 1.0 + 0.25, q1 = e * e + e * e, q2 = e * e + e * e, q3 = e * e;
+  EXPECT_EQ(sum_squares_ordered(v, 7), (q0 + q1) + (q2 + q3));
+  for (std::size_t n = 0; n <= 7; ++n) {  // every tail length against a direct lane sum
+    double lane[4] = {0.0, 0.0, 0.0, 0.0};
+    for (std::size_t i = 0; i < n; ++i) lane[i % 4] += v[i];
+    EXPECT_EQ(sum_ordered(v, n), (lane[0] + lane[1]) + (lane[2] + lane[3])) << n;
+  }
+}
+
 }  // namespace
 }  // namespace ehsa::prognosis
