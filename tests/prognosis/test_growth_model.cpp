@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
 
 #include "ehsa/core/rng.hpp"
 #include "ehsa/prognosis/growth_model.hpp"
@@ -137,6 +140,41 @@ TEST(GrowthModelTest, RelativeMeasurementNoiseWidensTheLikelihoodWithTheFault) {
             m.log_likelihood(State{0.5, 0.0}, 3.0));
   c.measurement_sd_relative = -0.1;
   EXPECT_EQ(m.configure(c), ehsa::core::Status::kInvalidArgument);
+}
+
+// The particle filter's batched path must be the per-particle path, bit for bit: same
+// draws in the same order, same arithmetic. Rates are spread so that some |a dt| leave the
+// polynomial range of exp_small (the fix-up pass), and one state is NaN; each form, with
+// process noise on both states and an adaptation scale != 1.
+TEST(GrowthModelTest, BatchedPropagateIsBitIdenticalToOneTransitionPerParticle) {
+  const GrowthForm forms[] = {GrowthForm::kExponential, GrowthForm::kPowerLaw,
+                              GrowthForm::kLinear};
+  for (GrowthForm form : forms) {
+    GrowthModelConfig c = noiseless(form);
+    c.power_exponent = 1.7;
+    c.x_noise_sd_per_sqrt_time = 0.01;
+    c.a_noise_sd_per_sqrt_time = 0.003;
+    GrowthModel m;
+    ASSERT_EQ(m.configure(c), Status::kOk);
+    ASSERT_EQ(m.set_noise_scale(1.75), Status::kOk);
+    constexpr std::size_t kN = 203;  // odd: no vector-width multiple
+    std::vector<State> src(kN), batched(kN), single(kN);
+    std::vector<double> scratch(kN);
+    Rng init(11);
+    for (std::size_t i = 0; i < kN; ++i)
+      src[i] = State{init.normal(0.5, 0.3), init.normal(0.0, i % 17 == 0 ? 2.0 : 0.05)};
+    src[7][GrowthModel::kA] = std::numeric_limits<double>::quiet_NaN();
+    const double dt = 0.5;
+    Rng a(5), b(5);
+    m.propagate(src.data(), batched.data(), kN, dt, a, scratch.data());
+    for (std::size_t i = 0; i < kN; ++i) single[i] = m.transition(src[i], dt, b);
+    for (std::size_t i = 0; i < kN; ++i)
+      for (std::size_t d = 0; d < 2; ++d)
+        ASSERT_EQ(std::memcmp(&batched[i][d], &single[i][d], sizeof(double)), 0)
+            << "form " << static_cast<int>(form) << " particle " << i << " state " << d << ": "
+            << batched[i][d] << " vs " << single[i][d];
+    EXPECT_EQ(a.next_u64(), b.next_u64());  // the same number of draws
+  }
 }
 
 }  // namespace

@@ -91,6 +91,57 @@ class GrowthModel {
     return State{x_next, a_next};
   }
 
+  // n transitions at once (the particle filter's update): the same draws in the same order
+  // and the same arithmetic as n calls of transition(), so the states are bit-identical, but
+  // arranged so the arithmetic vectorises. Pass 1 draws the 2n normals (serial: the generator)
+  // and parks them in dst; pass 2 computes the deterministic growth into scratch (n doubles);
+  // pass 3 adds the noise. dst must not overlap src or scratch.
+  void propagate(const State* src, State* dst, std::size_t n, double dt, core::Rng& rng,
+                 double* scratch) const noexcept {
+    // exp_small without its branch: the polynomial for every particle (a garbage value, never
+    // a trap, where |a dt| is beyond its range), then exp_small itself for those particles
+    // (NaN included). Pass 1 finds them: it is serial anyway (the generator), and the compare
+    // hides under its latency.
+    unsigned large = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      large |= static_cast<unsigned>(!(std::fabs(src[i][kA] * dt) <= kExpSmallLimit));
+      dst[i][kX] = ziggurat_normal(rng);
+      dst[i][kA] = ziggurat_normal(rng);
+    }
+    switch (config_.form) {
+      case GrowthForm::kExponential: {
+        for (std::size_t i = 0; i < n; ++i)
+          scratch[i] = src[i][kX] * exp_reduced(src[i][kA] * dt);
+        if (large != 0) {
+          for (std::size_t i = 0; i < n; ++i) {
+            const double z = src[i][kA] * dt;
+            if (!(std::fabs(z) <= kExpSmallLimit)) scratch[i] = src[i][kX] * exp_small(z);
+          }
+        }
+        break;
+      }
+      case GrowthForm::kLinear:
+        for (std::size_t i = 0; i < n; ++i) scratch[i] = src[i][kX] + src[i][kA] * dt;
+        break;
+      case GrowthForm::kPowerLaw:
+        for (std::size_t i = 0; i < n; ++i)
+          scratch[i] = power_law_step(src[i][kX], src[i][kA], dt);
+        break;
+    }
+    const double sqrt_dt = std::sqrt(dt);
+    // Grouped as in transition(): (q_x sqrt(dt)) n_1 and ((s q_a) sqrt(dt)) n_2.
+    const double x_gain = x_noise_ * sqrt_dt;
+    const double a_gain = noise_scale_ * a_noise_ * sqrt_dt;
+    for (std::size_t i = 0; i < n; ++i) {
+      double x_next = scratch[i] + x_gain * dst[i][kX];
+      const double a_next = src[i][kA] + a_gain * dst[i][kA];
+      if (x_next > kXLimit) x_next = kXLimit;
+      if (x_next < -kXLimit) x_next = -kXLimit;
+      dst[i][kX] = x_next;
+      dst[i][kA] = a_next;
+    }
+  }
+
   // log p(y | x) up to a constant (the constant cancels in the weight normalisation).
   // With r1 = 0 the -log r term is the same for every particle and is left out.
   double log_likelihood(const State& s, double measurement) const noexcept {
