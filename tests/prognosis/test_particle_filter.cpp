@@ -161,6 +161,33 @@ TEST(ParticleFilterLogDomainTest, NormalisesWeightsWhenEveryLikelihoodUnderflows
   EXPECT_NEAR(sum, 1.0, 1e-15);
 }
 
+// The linear weights are floored: below exp(-708) of the largest they are exactly 0 (so the
+// vectorised exponential never needs libm), while the log-weights keep their exact value and
+// the ESS is computed from the linear ones.
+TEST(ParticleFilterLogDomainTest, WeightsBelowTheFloorAreZeroButTheirLogWeightsStayExact) {
+  auto pf = std::make_unique<ParticleFilter<TableModel, 8>>();
+  FilterConfig fc;
+  fc.particle_count = 5;
+  fc.policy = ResamplingPolicy::kWhenEssBelow;
+  fc.ess_threshold = 0.0;
+  ASSERT_EQ(pf->init(TableModel{}, fc), Status::kOk);
+  std::array<double, 2> xs[5];
+  for (int i = 0; i < 5; ++i) xs[i] = {0.0, 0.0};
+  const double lw[5] = {0.0, -707.0, -709.0, kNegInf, -10.0};
+  ASSERT_EQ(pf->set_particles(xs, lw, 5), Status::kOk);
+  const double sum = 1.0 + std::exp(-707.0) + std::exp(-10.0);  // the kept weights
+  EXPECT_DOUBLE_EQ(pf->weight(0), 1.0 / sum);
+  EXPECT_GT(pf->weight(1), 0.0);  // just above the floor: kept
+  EXPECT_DOUBLE_EQ(pf->weight(1) * sum, std::exp(-707.0));
+  EXPECT_EQ(pf->weight(2), 0.0);  // just below: floored
+  EXPECT_EQ(pf->weight(3), 0.0);
+  EXPECT_DOUBLE_EQ(pf->weight(4), std::exp(-10.0) / sum);
+  EXPECT_DOUBLE_EQ(pf->log_weight(2), -709.0 - std::log(sum));
+  EXPECT_EQ(pf->log_weight(3), kNegInf);
+  const double w0 = 1.0 / sum, w4 = std::exp(-10.0) / sum;
+  EXPECT_DOUBLE_EQ(pf->ess(), 1.0 / (w0 * w0 + w4 * w4));
+}
+
 TEST(ParticleFilterLogDomainTest, ReportsDegenerateOnlyWhenEveryLogWeightIsMinusInfinity) {
   auto pf = std::make_unique<ParticleFilter<TableModel, 4>>();
   FilterConfig fc;

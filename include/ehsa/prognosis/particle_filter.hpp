@@ -50,6 +50,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 #include "ehsa/core/rng.hpp"
 #include "ehsa/core/status.hpp"
@@ -59,6 +61,21 @@
 #include "ehsa/prognosis/rul_summary.hpp"
 
 namespace ehsa::prognosis {
+
+namespace detail {
+// Optional batched transition of the model concept:
+//   void propagate(const State* src, State* dst, std::size_t n, double dt, core::Rng&,
+//                  double* scratch /* n doubles */) const;
+// bit-identical to n calls of transition() in order (GrowthModel has one).
+template <typename M, typename = void>
+struct HasPropagate : std::false_type {};
+template <typename M>
+struct HasPropagate<M, std::void_t<decltype(std::declval<const M&>().propagate(
+                           static_cast<const typename M::State*>(nullptr),
+                           static_cast<typename M::State*>(nullptr), std::size_t{0}, 0.0,
+                           std::declval<core::Rng&>(), static_cast<double*>(nullptr)))>>
+    : std::true_type {};
+}  // namespace detail
 
 enum class ResamplingPolicy : std::uint8_t {
   kEveryStep,     // resample after every update (plain SIR)
@@ -165,18 +182,23 @@ class ParticleFilter {
     State* src = particles_[cur_].data();
     State* dst = particles_[nxt].data();
     const double neg_inf = -std::numeric_limits<double>::infinity();
-    double m = neg_inf;
+    const double pos_inf = std::numeric_limits<double>::infinity();
     // Local copies: the stores into the particle arrays could alias the members, which
     // would force the generator state and model parameters through memory every particle.
     core::Rng rng = rng_;
     const Model model = model_;
-    for (std::size_t i = 0; i < n_; ++i) {
-      dst[i] = model.transition(src[i], dt, rng);
-      double lw = log_w_[i] + model.log_likelihood(dst[i], measurement);
-      if (!(lw > neg_inf)) lw = neg_inf;  // NaN likelihoods count as impossible
-      tmp_[i] = lw;
-      if (lw > m) m = lw;
+    if constexpr (detail::HasPropagate<Model>::value) {
+      model.propagate(src, dst, n_, dt, rng, tmp_.data());
+    } else {
+      for (std::size_t i = 0; i < n_; ++i) dst[i] = model.transition(src[i], dt, rng);
     }
+    for (std::size_t i = 0; i < n_; ++i) {
+      double lw = log_w_[i] + model.log_likelihood(dst[i], measurement);
+      // NaN (and a model's +inf) likelihoods count as impossible.
+      if (!(lw > neg_inf && lw < pos_inf)) lw = neg_inf;
+      tmp_[i] = lw;
+    }
+    const double m = max_of(tmp_.data(), n_);
     rng_ = rng;
     if (m == neg_inf) {
       ++degenerate_count_;
@@ -192,10 +214,10 @@ class ParticleFilter {
       }
     }
     cur_ = nxt;
-    normalise_from_tmp(m);
+    const bool always = config_.policy == ResamplingPolicy::kEveryStep;
+    normalise_from_tmp(m, !always);  // resample_now() resets the log-weights and the ESS
 
-    resampled_last_ = config_.policy == ResamplingPolicy::kEveryStep ||
-                      ess_ < config_.ess_threshold * static_cast<double>(n_);
+    resampled_last_ = always || ess_ < config_.ess_threshold * static_cast<double>(n_);
     if (resampled_last_) resample_now();
 
     if (config_.adaptation.enabled) adapt(measurement, mean_y, mean_y2);
@@ -356,25 +378,43 @@ class ParticleFilter {
   }
 
   // tmp_ holds unnormalised log-weights with maximum m (finite): log-sum-exp normalisation.
-  // One exp per particle (exp_det: no libm call, platform-independent bits); the log of the
-  // sum once.
-  void normalise_from_tmp(double m) noexcept {
-    double s = 0.0;
+  // One exp per particle (exp_in_range: no libm call, platform-independent bits) in a
+  // branch-free loop that vectorises; the log of the sum once; sums in sum_ordered's fixed
+  // order. A weight below exp(-708) of the largest one (-inf included) is set to 0 in w_
+  // (it could not be drawn by any resampler at n <= 1e300 anyway); log_w_ keeps its exact
+  // value. The clamp is at a run-time value (m - 708): at a literal the compiler would fold
+  // the clamped lanes' exponential into a constant and a branch, and not vectorise.
+  // with_log_weights = false (a resampling follows, which resets log_w_, w_ and ess_): w_ is
+  // left unnormalised (the resamplers scale by the sum) and the log-weights and ESS skipped.
+  void normalise_from_tmp(double m, bool with_log_weights = true) noexcept {
+    const double floor = m - 708.0;
     for (std::size_t i = 0; i < n_; ++i) {
-      const double e = exp_det(tmp_[i] - m);
-      w_[i] = e;
-      s += e;
+      const double c = tmp_[i] >= floor ? tmp_[i] : floor;
+      const double keep = tmp_[i] >= floor ? 1.0 : 0.0;
+      w_[i] = exp_in_range(c - m) * keep;
     }
-    // s >= 1: the maximum contributes exp(0).
+    if (!with_log_weights) return;
+    const double s = sum_ordered(w_.data(), n_);  // >= 1: the maximum contributes exp(0)
     const double log_s = std::log(s);
     const double inv_s = 1.0 / s;
-    double s2 = 0.0;
     for (std::size_t i = 0; i < n_; ++i) {
-      log_w_[i] = tmp_[i] - m - log_s;
       w_[i] *= inv_s;
-      s2 += w_[i] * w_[i];
+      log_w_[i] = tmp_[i] - m - log_s;
     }
-    ess_ = 1.0 / s2;
+    ess_ = 1.0 / sum_squares_ordered(w_.data(), n_);
+  }
+
+  // Largest of v[0..n) (no NaN there), by two interleaved compare chains: the maximum does not
+  // depend on the order.
+  static double max_of(const double* v, std::size_t n) noexcept {
+    double m0 = -std::numeric_limits<double>::infinity(), m1 = m0;
+    std::size_t i = 0;
+    for (; i + 2 <= n; i += 2) {
+      m0 = v[i] > m0 ? v[i] : m0;
+      m1 = v[i + 1] > m1 ? v[i + 1] : m1;
+    }
+    if (i < n) m0 = v[i] > m0 ? v[i] : m0;
+    return m0 > m1 ? m0 : m1;
   }
 
   void resample_now() noexcept {
