@@ -1,5 +1,7 @@
 #include "ehsa/prognosis/resampling.hpp"
 
+#include "ehsa/prognosis/det_math.hpp"
+
 #include <cmath>
 
 namespace ehsa::prognosis {
@@ -28,19 +30,7 @@ class CumulativeWalk {
   double c_;
 };
 
-// Four partial sums: breaks the serial add chain (4 cycles per element) into four.
-double sum(const double* w, std::size_t n) noexcept {
-  double s[4] = {0.0, 0.0, 0.0, 0.0};
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    s[0] += w[i];
-    s[1] += w[i + 1];
-    s[2] += w[i + 2];
-    s[3] += w[i + 3];
-  }
-  for (; i < n; ++i) s[0] += w[i];
-  return (s[0] + s[1]) + (s[2] + s[3]);
-}
+double sum(const double* w, std::size_t n) noexcept { return sum_ordered(w, n); }
 
 // Systematic resampling without a data-dependent inner loop: particle i owns the points
 // k with C_{i-1} <= (k + u0) step < C_i, i.e. k in [m(C_{i-1}), m(C_i)) with
@@ -48,29 +38,87 @@ double sum(const double* w, std::size_t n) noexcept {
 // index at its first point; a running maximum fills the rest (indices are non-decreasing in
 // k). A zero-weight particle has m(C_i) = m(C_{i-1}) exactly and writes nothing; points left
 // over by rounding at the end take the last particle that owns a point.
-void systematic(const double* w, std::size_t n, double total, double u0,
-                std::size_t* out) noexcept {
-  const double inv_step = static_cast<double>(n) / total;
-  for (std::size_t k = 0; k < n; ++k) out[k] = 0;
-  double c = 0.0;
-  std::size_t prev = 0;  // m(C_{-1}) = m(0) = 0 since u0 >= 0
-  for (std::size_t i = 0; i < n; ++i) {
-    c += w[i];
-    const double t = c * inv_step - u0;
+//
+// The cumulative sums C_i are formed in four contiguous blocks, each from its own offset,
+// so four add chains run side by side instead of one: C_i = O_b + P_i with P_i the running
+// sum inside block b, and O_{b+1} = O_b + P_(last of b) computed by the same operation, so the
+// last C of a block equals the next block's offset exactly: C stays non-decreasing across
+// the boundaries (rounding is monotone) and every point has exactly one owner.
+class SystematicOwner {
+ public:
+  SystematicOwner(double inv_step, double u0, std::size_t n) noexcept
+      : inv_step_(inv_step), u0_(u0), n_(n) {}
+  // m(c): the number of points below c.
+  std::size_t points_below(double c) const noexcept {
+    const double t = c * inv_step_ - u0_;
     const double tc = t > 0.0 ? t : 0.0;
     std::size_t m = static_cast<std::size_t>(tc);
     m += static_cast<double>(m) < tc ? 1 : 0;
-    m = m < n ? m : n;
-    const std::size_t slot = prev < n ? prev : n - 1;
+    return m < n_ ? m : n_;
+  }
+  // Particle i with cumulative weight c, the previous particle's m in prev (updated).
+  void own(std::size_t i, double c, std::size_t& prev, std::size_t* out) const noexcept {
+    const std::size_t m = points_below(c);
+    const std::size_t slot = prev < n_ ? prev : n_ - 1;
     // Written as a mask so the compiler cannot turn it into a (badly predicted) branch.
     const std::size_t keep_new = static_cast<std::size_t>(0) - static_cast<std::size_t>(m > prev);
     out[slot] = (i & keep_new) | (out[slot] & ~keep_new);
     prev = m;
   }
-  std::size_t run = out[0];
+
+ private:
+  double inv_step_;
+  double u0_;
+  std::size_t n_;
+};
+
+void systematic(const double* w, std::size_t n, double total, double u0,
+                std::size_t* out) noexcept {
+  const SystematicOwner owner(static_cast<double>(n) / total, u0, n);
+  for (std::size_t k = 0; k < n; ++k) out[k] = 0;
+  constexpr std::size_t kBlocks = 4;
+  const std::size_t len = n / kBlocks;  // blocks 0..2; block 3 also takes the n % 4 rest
+  if (len == 0) {
+    double c = 0.0;
+    std::size_t prev = 0;  // m(C_{-1}) = m(0) = 0 since u0 >= 0
+    for (std::size_t i = 0; i < n; ++i) {
+      c += w[i];
+      owner.own(i, c, prev, out);
+    }
+  } else {
+    const std::size_t last_len = n - (kBlocks - 1) * len;
+    // Block sums, in the order the main pass forms its running sums.
+    double block_sum[kBlocks] = {0.0, 0.0, 0.0, 0.0};
+    for (std::size_t j = 0; j < len; ++j)
+      for (std::size_t b = 0; b < kBlocks; ++b) block_sum[b] += w[b * len + j];
+    for (std::size_t j = len; j < last_len; ++j) block_sum[kBlocks - 1] += w[(kBlocks - 1) * len + j];
+    double offset[kBlocks];
+    std::size_t prev[kBlocks];
+    offset[0] = 0.0;
+    prev[0] = 0;
+    for (std::size_t b = 1; b < kBlocks; ++b) {
+      offset[b] = offset[b - 1] + block_sum[b - 1];
+      prev[b] = owner.points_below(offset[b]);
+    }
+    double run[kBlocks] = {0.0, 0.0, 0.0, 0.0};
+    for (std::size_t j = 0; j < len; ++j) {
+      for (std::size_t b = 0; b < kBlocks; ++b) {
+        const std::size_t i = b * len + j;
+        run[b] += w[i];
+        // The block's last C is O_b + block_sum[b] = O_{b+1}, the same rounding.
+        owner.own(i, offset[b] + run[b], prev[b], out);
+      }
+    }
+    for (std::size_t j = len; j < last_len; ++j) {
+      const std::size_t i = (kBlocks - 1) * len + j;
+      run[kBlocks - 1] += w[i];
+      owner.own(i, offset[kBlocks - 1] + run[kBlocks - 1], prev[kBlocks - 1], out);
+    }
+  }
+  std::size_t run_max = out[0];
   for (std::size_t k = 1; k < n; ++k) {
-    run = out[k] > run ? out[k] : run;
-    out[k] = run;
+    run_max = out[k] > run_max ? out[k] : run_max;
+    out[k] = run_max;
   }
 }
 

@@ -61,6 +61,42 @@ TEST(ResamplingTest, SystematicGivesParticleZeroItsShareFloorOrCeil) {
   }
 }
 
+// The cumulative sums run in four blocks side by side; a block boundary must neither lose nor
+// duplicate a point. Every n from 1 to 41 (the serial path below 4, every tail length),
+// unnormalised weights (sum 3.7) with zeros at block edges: n indices, non-decreasing, each
+// particle floor or ceil of its share, no zero-weight pick.
+TEST(ResamplingTest, SystematicBlocksHandOverEveryPointExactlyOnce) {
+  for (std::size_t n = 1; n <= 41; ++n) {
+    for (std::uint64_t seed = 0; seed < 50; ++seed) {
+      Rng rng(1000 + seed);
+      std::vector<double> w(n);
+      for (std::size_t i = 0; i < n; ++i) w[i] = rng.uniform() < 0.2 ? 0.0 : rng.uniform();
+      w[n / 4] = 0.0;  // the first particle of block 1 (or particle 0 for n < 4)
+      w[n - 1] += 0.01;  // a positive total
+      double total = 0.0;
+      for (double x : w) total += x;
+      for (double& x : w) x *= 3.7 / total;
+      std::vector<std::size_t> idx(n);
+      ASSERT_EQ(resample(ResamplingScheme::kSystematic, w.data(), n, rng, idx.data(), nullptr),
+                Status::kOk);
+      const std::vector<std::size_t> c = counts_of(idx, n);
+      std::size_t sum = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        // Shares computed in double: 1e-9 absorbs their rounding (n <= 41).
+        const double share = w[i] / 3.7 * static_cast<double>(n);
+        ASSERT_GE(static_cast<double>(c[i]), std::floor(share - 1e-9)) << n << " " << i;
+        ASSERT_LE(static_cast<double>(c[i]), std::ceil(share + 1e-9)) << n << " " << i;
+        if (w[i] == 0.0) {
+          ASSERT_EQ(c[i], 0u) << n << " " << i;
+        }
+        sum += c[i];
+      }
+      ASSERT_EQ(sum, n);
+      for (std::size_t k = 1; k < n; ++k) ASSERT_LE(idx[k - 1], idx[k]) << n;
+    }
+  }
+}
+
 TEST(ResamplingTest, ResidualKeepsAtLeastTheIntegerPartOfEveryShare) {
   const std::size_t n = 64;
   Rng gen(3);
