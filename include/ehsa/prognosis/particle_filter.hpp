@@ -11,6 +11,8 @@
 //   bool configured() const;
 //   State sample_initial(core::Rng&) const;
 //   State transition(const State&, double dt, core::Rng&) const;   // with process noise
+//   optional: void propagate(const State* src, State* dst, size_t n, double dt, core::Rng&,
+//             double* scratch) const;  // n transitions at once, bit-identical to them
 //   double log_likelihood(const State&, double measurement) const; // up to a constant
 //   double predicted_measurement(const State&) const;
 //   double measurement_variance(double predicted) const;  // r^2 at a predicted measurement
@@ -20,7 +22,14 @@
 // Weights: log-domain, normalised by log-sum-exp after every update (eq. (18) in logs:
 // log w_t = log w_{t-1} + log p(y_t | x_t) - log sum), so likelihoods far below the double
 // range (e.g. all about exp(-1e4)) still give a proper weight set. Only when every log-weight
-// is -inf does update() report kDegenerate (and keep the previous particle set).
+// is -inf does update() report kDegenerate (and keep the previous particle set). Linear
+// weights below exp(-708) of the largest are 0 (log_weight() keeps the exact value).
+//
+// Speed: the update runs in passes over the particle arrays so that the arithmetic vectorises
+// (the model's optional batched propagate(), a branch-free exponential, sums in
+// sum_ordered's fixed four-lane order); the order of every floating-point operation is fixed
+// in the source, so the bits are the same on every IEEE-754 target (x86-64 with SSE2 lanes,
+// aarch64, the Cortex-M7's scalar FPU: tests/golden/determinism_*.txt).
 //
 // Innovation-based adaptation (outer loop, optional): nu^2 = (y - E[y])^2 / (Var[x] + r^2)
 // from the prior (propagated, not yet re-weighted) particle set; its exponential moving
