@@ -39,9 +39,11 @@ GrowthModel synthetic_model() {
 }
 
 // Filter initialised with N particles and run to mid-life (t = 46, step 92 of 185).
-void run_to_mid_life(std::size_t n, ehsa::core::Rng& noise) {
+void run_to_mid_life(std::size_t n, ehsa::core::Rng& noise,
+                     ResamplingPolicy policy = ResamplingPolicy::kEveryStep) {
   FilterConfig fc;
   fc.particle_count = n;
+  fc.policy = policy;
   fc.seed = 42;
   if (g_filter.init(synthetic_model(), fc) != Status::kOk) std::abort();
   for (std::size_t k = 1; k <= 92; ++k)
@@ -64,6 +66,26 @@ void BM_ParticleFilterUpdate(benchmark::State& state) {
       static_cast<double>(sizeof(ParticleFilter<GrowthModel, 1000, 512>));
 }
 BENCHMARK(BM_ParticleFilterUpdate)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+// The engine's policy (resample when ESS < N/2, multiply the weights otherwise).
+void BM_ParticleFilterUpdateEss(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  ehsa::core::Rng noise(7);
+  run_to_mid_life(n, noise, ResamplingPolicy::kWhenEssBelow);
+  std::size_t k = 92;
+  std::size_t resampled = 0, updates = 0;
+  for (auto _ : state) {
+    const Status s = g_filter.update(truth(k) + noise.normal(0.0, kSigma), kDt);
+    benchmark::DoNotOptimize(s);
+    resampled += g_filter.resampled_last() ? 1 : 0;
+    ++updates;
+    k = k < 100 ? k + 1 : 92;
+  }
+  state.counters["particles"] = static_cast<double>(n);
+  state.counters["resampled_share"] =
+      updates > 0 ? static_cast<double>(resampled) / static_cast<double>(updates) : 0.0;
+}
+BENCHMARK(BM_ParticleFilterUpdateEss)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 void BM_RulPrediction(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));

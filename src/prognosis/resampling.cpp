@@ -3,6 +3,7 @@
 #include "ehsa/prognosis/det_math.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace ehsa::prognosis {
 namespace {
@@ -51,10 +52,15 @@ class SystematicOwner {
   // m(c): the number of points below c.
   std::size_t points_below(double c) const noexcept {
     const double t = c * inv_step_ - u0_;
-    const double tc = t > 0.0 ? t : 0.0;
-    std::size_t m = static_cast<std::size_t>(tc);
-    m += static_cast<double>(m) < tc ? 1 : 0;
-    return m < n_ ? m : n_;
+    // Clamped below at 0 and above at n + 1 (NaN-free: c and the step are finite), so the
+    // conversions can go through int64 (one instruction each way on x86-64; unsigned 64-bit
+    // conversions take a compare and a branch).
+    const double upper = static_cast<double>(n_) + 1.0;
+    const double tc = t > 0.0 ? (t < upper ? t : upper) : 0.0;
+    const std::int64_t f = static_cast<std::int64_t>(tc);
+    const std::int64_t m = f + (static_cast<double>(f) < tc ? 1 : 0);  // ceil(tc)
+    const std::size_t mu = static_cast<std::size_t>(m);
+    return mu < n_ ? mu : n_;
   }
   // Particle i with cumulative weight c, the previous particle's m in prev (updated).
   void own(std::size_t i, double c, std::size_t& prev, std::size_t* out) const noexcept {

@@ -102,12 +102,16 @@ class GrowthModel {
     // a trap, where |a dt| is beyond its range), then exp_small itself for those particles
     // (NaN included). Pass 1 finds them: it is serial anyway (the generator), and the compare
     // hides under its latency.
+    // A local copy of the generator: through the reference its state would go to memory and
+    // back on every draw (the stores to dst may alias it), lengthening the serial chain.
+    core::Rng local = rng;
     unsigned large = 0;
     for (std::size_t i = 0; i < n; ++i) {
       large |= static_cast<unsigned>(!(std::fabs(src[i][kA] * dt) <= kExpSmallLimit));
-      dst[i][kX] = ziggurat_normal(rng);
-      dst[i][kA] = ziggurat_normal(rng);
+      dst[i][kX] = ziggurat_normal(local);
+      dst[i][kA] = ziggurat_normal(local);
     }
+    rng = local;
     switch (config_.form) {
       case GrowthForm::kExponential: {
         for (std::size_t i = 0; i < n; ++i)

@@ -33,7 +33,12 @@ inline double ziggurat_normal(core::Rng& rng) noexcept {
   const double u = static_cast<double>(bits >> 11) * 0x1.0p-52 - 1.0;
   const int layer = static_cast<int>(bits & 0x7F);
   if (std::fabs(u) < kZigguratTable.ratio[layer]) return u * kZigguratTable.x[layer];
-  return detail::ziggurat_slow_path(rng, layer, u);
+  // The out-of-line slow path gets a copy: were the caller's generator passed by reference,
+  // its address would escape and its state would live in memory on the fast path too.
+  core::Rng spill = rng;
+  const double v = detail::ziggurat_slow_path(spill, layer, u);
+  rng = spill;
+  return v;
 }
 
 }  // namespace ehsa::prognosis
