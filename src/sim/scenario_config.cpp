@@ -235,6 +235,12 @@ ScenarioSpec load_one(const YAML::Node& node, const std::string& file,
 
 }  // namespace
 
+FieldTable scenario_field_table(ScenarioSpec& s, ScenarioType type) {
+  return scenario_table(s, type);
+}
+
+FieldTable segment_field_table(BitSegment& g, SegmentKind kind) { return segment_table(g, kind); }
+
 void apply_scenario_override(ScenarioSpec& s, std::string_view assignment) {
   std::string key(assignment.substr(0, assignment.find('=')));
   key.erase(0, key.find_first_not_of(" \t"));

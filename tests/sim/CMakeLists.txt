@@ -6,6 +6,9 @@ endif()
 ehsa_add_gtest(test_sim_params_config SOURCES test_params_config.cpp LIBS ehsa::sim LABELS sim)
 # The tests compare the embedded copies with the files in the source tree.
 target_compile_definitions(test_sim_params_config PRIVATE EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Every key of config/ehsa_reference.yaml and config/scenarios.yaml, each bad in every way.
+ehsa_add_gtest(test_sim_config_every_key SOURCES test_config_every_key.cpp LIBS ehsa::sim LABELS sim)
+target_compile_definitions(test_sim_config_every_key PRIVATE EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 ehsa_add_gtest(test_sim_run SOURCES test_run.cpp LIBS ehsa::sim LABELS sim)
 ehsa_add_gtest(test_sim_golden_run SOURCES test_golden_run.cpp LIBS ehsa::sim LABELS sim golden)

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ehsa/sim/field_table.hpp"
 #include "ehsa/sim/scenario.hpp"
 
 namespace ehsa::sim {
@@ -28,6 +29,12 @@ ScenarioSet load_builtin_scenarios();
 // "environment.oil_temp_k=253.15", "load.force_n=5000". name, type and segments cannot be set.
 // ConfigError ("--set: key: message") on failure; `s` is unchanged then.
 void apply_scenario_override(ScenarioSpec& s, std::string_view assignment);
+
+// The tables the loader checks one scenario of `type` / one BIT segment of `kind` with, bound
+// to `s` / `g` (which must outlive the table): which keys the type allows, which are required,
+// their kinds and ranges. ("segments" of a bit scenario is not a field: it is a sequence.)
+FieldTable scenario_field_table(ScenarioSpec& s, ScenarioType type);
+FieldTable segment_field_table(BitSegment& g, SegmentKind kind);
 
 // Whole file as text; ConfigError naming the file if it cannot be read.
 std::string read_text_file(const std::string& path);
