@@ -27,10 +27,42 @@ static_assert(EHSA_BUDGET_EXHAUSTED == static_cast<int>(Status::kBudgetExhausted
 static_assert(EHSA_EMPTY == static_cast<int>(Status::kEmpty), "");
 static_assert(EHSA_PHASE_BIT == static_cast<int>(ehsa::core::Phase::kBit), "");
 static_assert(EHSA_DIRECTION_FALLING == static_cast<int>(ehsa::detect::Direction::kFalling), "");
+namespace eng = ehsa::engine;
+// The C bits are plain int enumerators, the C++ ones uint32 enums: compare the values.
+constexpr bool same_bit(unsigned c_bit, std::uint32_t cpp_bit) { return c_bit == cpp_bit; }
+static_assert(same_bit(EHSA_HEALTH_FRAME_NON_FINITE, eng::kHealthFrameNonFinite), "C bits");
+static_assert(same_bit(EHSA_HEALTH_FRAME_INVALID, eng::kHealthFrameInvalid), "");
+static_assert(same_bit(EHSA_HEALTH_FRAME_TIME_BACKWARDS, eng::kHealthFrameTimeBackwards), "");
+static_assert(same_bit(EHSA_HEALTH_FRAME_TIME_GAP, eng::kHealthFrameTimeGap), "");
+static_assert(same_bit(EHSA_HEALTH_FEATURE_REJECTED, eng::kHealthFeatureRejected), "");
+static_assert(same_bit(EHSA_HEALTH_FEATURE_TIME_INVALID, eng::kHealthFeatureTimeInvalid), "");
+static_assert(same_bit(EHSA_HEALTH_FILTER_DEGENERATE, eng::kHealthFilterDegenerate), "");
+static_assert(same_bit(EHSA_HEALTH_PREDICTION_PENDING, eng::kHealthPredictionPending), "");
+static_assert(same_bit(EHSA_HEALTH_BIT_INCOMPLETE, eng::kHealthBitIncomplete), "");
+static_assert(same_bit(EHSA_HEALTH_FILTER_REJECTED, eng::kHealthFilterRejected), "");
+static_assert(same_bit(EHSA_HEALTH_FRAME_OUT_OF_RANGE, eng::kHealthFrameOutOfRange), "");
+static_assert(same_bit(EHSA_HEALTH_FRAME_JUMP, eng::kHealthFrameJump), "");
+static_assert(same_bit(EHSA_HEALTH_FRAME_STUCK, eng::kHealthFrameStuck), "");
+static_assert(same_bit(EHSA_HEALTH_FRAME_USAGE_INVALID, eng::kHealthFrameUsageInvalid), "");
+static_assert(same_bit(EHSA_HEALTH_FRAME_REANCHORED, eng::kHealthFrameReanchored), "");
+static_assert(same_bit(EHSA_HEALTH_OIL_TEMP_REJECTED, eng::kHealthOilTempRejected), "");
+static_assert(same_bit(EHSA_HEALTH_BIT_TAINTED, eng::kHealthBitTainted), "");
+static_assert(same_bit(EHSA_TAINT_REANCHORED, eng::kTaintReanchored), "C taint bits");
+static_assert(same_bit(EHSA_TAINT_STUCK, eng::kTaintStuck), "");
+static_assert(same_bit(EHSA_TAINT_TIME_GAP, eng::kTaintTimeGap), "");
+static_assert(same_bit(EHSA_TAINT_BAD_SHARE, eng::kTaintBadShare), "");
+static_assert(same_bit(EHSA_TAINT_NO_TEMPERATURE, eng::kTaintNoTemperature), "");
 
 namespace {
 
 int code(Status s) noexcept { return static_cast<int>(s); }
+
+eng::ChannelLimits to_cpp(const ehsa_channel_limits& c) noexcept {
+  return eng::ChannelLimits{c.min, c.max, c.max_step, c.max_rate_per_s, c.stuck_frames};
+}
+ehsa_channel_limits to_c(const eng::ChannelLimits& c) noexcept {
+  return ehsa_channel_limits{c.min, c.max, c.max_step, c.max_rate_per_s, c.stuck_frames};
+}
 
 bool to_cpp(const ehsa_engine_config& c, ehsa::engine::EngineConfig& out) noexcept {
   if (c.direction < EHSA_DIRECTION_RISING || c.direction > EHSA_DIRECTION_TWO_SIDED) return false;
@@ -58,6 +90,15 @@ bool to_cpp(const ehsa_engine_config& c, ehsa::engine::EngineConfig& out) noexce
   out.prediction_dt_h = c.prediction_dt_h;
   out.horizon_steps = c.horizon_steps;
   out.prediction_budget = c.prediction_budget;
+  out.max_time_gap_factor = c.max_time_gap_factor;
+  out.checks.pos = to_cpp(c.pos);
+  out.checks.spool = to_cpp(c.spool);
+  out.checks.dp = to_cpp(c.dp);
+  out.checks.oil_temp = to_cpp(c.oil_temp);
+  out.checks.usage_min_h = c.usage_min_h;
+  out.checks.reanchor_after = c.reanchor_after;
+  out.checks.bit_max_gap_s = c.bit_max_gap_s;
+  out.checks.bit_max_bad_share = c.bit_max_bad_share;
   return true;
 }
 
@@ -66,6 +107,16 @@ void to_c(const ehsa::engine::HealthReport& r, ehsa_health_report& o) noexcept {
   o.usage_h = r.usage_h;
   o.status = r.status;
   o.frames_rejected = r.frames_rejected;
+  o.rejected_invalid = r.rejected_invalid;
+  o.rejected_non_finite = r.rejected_non_finite;
+  o.rejected_time = r.rejected_time;
+  o.rejected_usage = r.rejected_usage;
+  o.rejected_range = r.rejected_range;
+  o.rejected_jump = r.rejected_jump;
+  o.rejected_stuck = r.rejected_stuck;
+  o.channels = r.channels;
+  o.bit_taint = r.bit_taint;
+  o.bits_tainted = r.bits_tainted;
   o.feature_new = r.feature_new ? 1 : 0;
   o.feature = r.feature;
   o.indicator = r.indicator;
@@ -141,6 +192,15 @@ int ehsa_engine_default_config(ehsa_engine_config* config) {
   c.prediction_dt_h = d.prediction_dt_h;
   c.horizon_steps = d.horizon_steps;
   c.prediction_budget = d.prediction_budget;
+  c.max_time_gap_factor = d.max_time_gap_factor;
+  c.pos = to_c(d.checks.pos);
+  c.spool = to_c(d.checks.spool);
+  c.dp = to_c(d.checks.dp);
+  c.oil_temp = to_c(d.checks.oil_temp);
+  c.usage_min_h = d.checks.usage_min_h;
+  c.reanchor_after = d.checks.reanchor_after;
+  c.bit_max_gap_s = d.checks.bit_max_gap_s;
+  c.bit_max_bad_share = d.checks.bit_max_bad_share;
   *config = c;
   return EHSA_OK;
 }

@@ -49,6 +49,11 @@ Status PhmEngine::check(const EngineConfig& c) const noexcept {
     return Status::kInvalidArgument;
   if (!(std::isfinite(c.max_time_gap_factor) && c.max_time_gap_factor > 1.0))
     return Status::kInvalidArgument;
+  const FrameChecks& k = c.checks;
+  if (!valid_limits(k.pos) || !valid_limits(k.spool) || !valid_limits(k.dp) ||
+      !valid_limits(k.oil_temp) || !std::isfinite(k.usage_min_h) || k.reanchor_after == 0 ||
+      !(k.bit_max_gap_s > 0.0) || !(k.bit_max_bad_share >= 0.0 && k.bit_max_bad_share <= 1.0))
+    return Status::kInvalidArgument;
   features::PressureGainFeature probe_feature;
   s = probe_feature.configure(c.feature);
   if (s != Status::kOk) return s;
@@ -93,6 +98,10 @@ Status PhmEngine::init(const EngineConfig& config) noexcept {
   (void)speed_.configure(config.speed_bandwidth_hz, config.sample_hz);
   (void)dp_rate_.configure(config.speed_bandwidth_hz, config.sample_hz);
   (void)feature_.configure(config.feature);
+  mon_pos_.configure(config.checks.pos, config.checks.reanchor_after);
+  mon_spool_.configure(config.checks.spool, config.checks.reanchor_after);
+  mon_dp_.configure(config.checks.dp, config.checks.reanchor_after);
+  mon_temp_.configure(config.checks.oil_temp, config.checks.reanchor_after);
   settle_samples_ = static_cast<std::uint32_t>(std::ceil(config.bit_settle_s * config.sample_hz));
   reset_state();
   initialized_ = true;
@@ -104,6 +113,16 @@ void PhmEngine::reset_state() noexcept {
   report_.detector_state = detector_.state();
   last_time_us_ = 0;
   have_time_ = false;
+  last_usage_h_ = 0.0;
+  have_usage_ = false;
+  usage_rejections_ = 0;
+  mon_pos_.start(0.0);
+  mon_spool_.start(0.0);
+  mon_dp_.start(0.0);
+  mon_temp_.start(0.0);
+  have_temp_ = false;
+  temp_time_us_ = 0;
+  bit_accepted_ = bit_rejected_ = bit_missing_ = 0.0;
   in_bit_ = false;
   bit_id_ = 0;
   bit_samples_ = 0;
@@ -119,69 +138,196 @@ void PhmEngine::reset_state() noexcept {
   prediction_pending_ = false;
 }
 
-bool PhmEngine::frame_usable(const core::SensorFrame& f, std::uint32_t& bits) const noexcept {
+// The checks in the order a dropped frame is counted under: validity bits, finite values,
+// clock, usage clock, range (every frame); then stuck-at and jump against the BIT run's own
+// samples (only frames that continue the run in progress).
+Status PhmEngine::screen(const core::SensorFrame& f, std::uint32_t& bits,
+                         std::uint32_t& channels, bool& reanchored) noexcept {
   if ((f.valid & kUsedChannels) != kUsedChannels) {
     bits |= kHealthFrameInvalid;
-    return false;
+    channels |= kUsedChannels & ~f.valid;
+    return Status::kInvalidArgument;
   }
   if (!std::isfinite(f.pos_m) || !std::isfinite(f.spool_m) || !std::isfinite(f.dp_pa) ||
       !std::isfinite(f.usage_h)) {
     bits |= kHealthFrameNonFinite;
-    return false;
+    return Status::kNotFinite;
   }
   if (have_time_ && f.time_us <= last_time_us_) {
     bits |= kHealthFrameTimeBackwards;
-    return false;
+    return Status::kOutOfRange;
   }
-  return true;
+  const FrameChecks& k = config_.checks;
+  if (f.usage_h < k.usage_min_h) {
+    bits |= kHealthFrameUsageInvalid;
+    return Status::kOutOfRange;
+  }
+  if (have_usage_ && f.usage_h < last_usage_h_) {
+    // A single corrupted (too large) usage value must not lock every later frame out.
+    if (usage_rejections_ < k.reanchor_after) {
+      ++usage_rejections_;
+      bits |= kHealthFrameUsageInvalid;
+      return Status::kOutOfRange;
+    }
+    reanchored = true;
+    bits |= kHealthFrameReanchored;
+  }
+  if (!mon_pos_.in_range(f.pos_m)) channels |= core::channel_bit(core::kChPos);
+  if (!mon_spool_.in_range(f.spool_m)) channels |= core::channel_bit(core::kChSpool);
+  if (!mon_dp_.in_range(f.dp_pa)) channels |= core::channel_bit(core::kChDp);
+  if (channels != 0) {
+    bits |= kHealthFrameOutOfRange;
+    return Status::kOutOfRange;
+  }
+  if (in_bit_ && f.phase == core::Phase::kBit && f.bit_id == bit_id_) {
+    const double dt_s = static_cast<double>(f.time_us - last_time_us_) * 1e-6;
+    return judge_channels(f, dt_s, bits, channels, reanchored);
+  }
+  return Status::kOk;
+}
+
+Status PhmEngine::judge_channels(const core::SensorFrame& f, double dt_s, std::uint32_t& bits,
+                                 std::uint32_t& channels, bool& reanchored) noexcept {
+  struct Item {
+    ChannelMonitor& monitor;
+    double value;
+    core::SensorChannel channel;
+  };
+  Item items[] = {{mon_pos_, f.pos_m, core::kChPos},
+                  {mon_spool_, f.spool_m, core::kChSpool},
+                  {mon_dp_, f.dp_pa, core::kChDp}};
+  std::uint32_t drop_bits = 0, drop_channels = 0, anchor_channels = 0;
+  // Every channel is judged (no early exit), so each one's run length and jump count see
+  // every frame of the run.
+  for (Item& it : items) {
+    switch (it.monitor.judge(it.value, dt_s)) {
+      case ChannelVerdict::kOk: break;
+      case ChannelVerdict::kStuck:
+        drop_bits |= kHealthFrameStuck;
+        drop_channels |= core::channel_bit(it.channel);
+        break;
+      case ChannelVerdict::kJump:
+        drop_bits |= kHealthFrameJump;
+        drop_channels |= core::channel_bit(it.channel);
+        break;
+      case ChannelVerdict::kReanchored:
+        anchor_channels |= core::channel_bit(it.channel);
+        break;
+    }
+  }
+  if (drop_bits != 0) {
+    bits |= drop_bits;
+    channels |= drop_channels;
+    return (drop_bits & kHealthFrameStuck) ? Status::kInvalidArgument : Status::kOutOfRange;
+  }
+  if (anchor_channels != 0) {
+    reanchored = true;
+    bits |= kHealthFrameReanchored;
+    channels |= anchor_channels;
+  }
+  for (Item& it : items) it.monitor.accept(it.value);
+  return Status::kOk;
+}
+
+void PhmEngine::count_rejection(std::uint32_t bits) noexcept {
+  ++report_.frames_rejected;
+  // One cause per frame: the first check that failed (screen()'s order); stuck wins over a
+  // jump on another channel of the same frame.
+  if (bits & kHealthFrameInvalid) ++report_.rejected_invalid;
+  else if (bits & kHealthFrameNonFinite) ++report_.rejected_non_finite;
+  else if (bits & kHealthFrameTimeBackwards) ++report_.rejected_time;
+  else if (bits & kHealthFrameUsageInvalid) ++report_.rejected_usage;
+  else if (bits & kHealthFrameOutOfRange) ++report_.rejected_range;
+  else if (bits & kHealthFrameStuck) ++report_.rejected_stuck;
+  else ++report_.rejected_jump;
 }
 
 Status PhmEngine::step(const core::SensorFrame& frame, HealthReport& report) noexcept {
   if (!initialized_) return Status::kNotInitialized;
   report_.status = 0;
   report_.feature_new = false;
-  std::uint32_t bits = 0;
-  if (!frame_usable(frame, bits)) {
-    ++report_.frames_rejected;
+  report_.channels = 0;
+  std::uint32_t bits = 0, channels = 0;
+  bool reanchored = false;
+  const Status verdict = screen(frame, bits, channels, reanchored);
+  if (verdict != Status::kOk) {
+    count_rejection(bits);
+    if (in_bit_) {  // a drop inside a run counts against its share of good samples
+      bit_rejected_ += 1.0;
+      if (bits & kHealthFrameStuck) report_.bit_taint |= kTaintStuck;
+    }
     report_.status = bits;
+    report_.channels = channels;
     report = report_;
-    return (bits & kHealthFrameTimeBackwards) ? Status::kOutOfRange
-           : (bits & kHealthFrameNonFinite)   ? Status::kNotFinite
-                                              : Status::kInvalidArgument;
+    return verdict;
   }
+  double dt_s = 0.0;
   if (have_time_) {
-    const double dt_s = static_cast<double>(frame.time_us - last_time_us_) * 1e-6;
+    dt_s = static_cast<double>(frame.time_us - last_time_us_) * 1e-6;
     if (dt_s * config_.sample_hz > config_.max_time_gap_factor) bits |= kHealthFrameTimeGap;
+  }
+  const bool bit_frame = frame.phase == core::Phase::kBit;
+  if (in_bit_ && bit_frame && frame.bit_id == bit_id_) {
+    const double periods = dt_s * config_.sample_hz;
+    if (periods >= 1.5) bit_missing_ += std::round(periods) - 1.0;
+    if (dt_s > config_.checks.bit_max_gap_s) report_.bit_taint |= kTaintTimeGap;
+    if (reanchored) report_.bit_taint |= kTaintReanchored;
   }
   last_time_us_ = frame.time_us;
   have_time_ = true;
+  last_usage_h_ = frame.usage_h;
+  have_usage_ = true;
+  usage_rejections_ = 0;
   report_.time_us = frame.time_us;
   report_.usage_h = frame.usage_h;
 
-  const bool bit_frame = frame.phase == core::Phase::kBit;
   if (in_bit_ && (!bit_frame || frame.bit_id != bit_id_)) end_bit();
   if (bit_frame && !in_bit_) begin_bit(frame);
 
   Status result = Status::kOk;
   if (in_bit_) {
-    // Finite by frame_usable(): these updates cannot refuse.
+    bit_accepted_ += 1.0;
+    // Finite by screen(): these updates cannot refuse.
     (void)lp_dp_.update(frame.dp_pa);
     (void)lp_spool_.update(frame.spool_m);
     (void)speed_.update(frame.pos_m);
     (void)dp_rate_.update(lp_dp_.value());
-    if ((frame.valid & core::channel_bit(core::kChOilTemp)) && std::isfinite(frame.oil_temp_k) &&
-        frame.oil_temp_k > 0.0) {
-      bit_temp_sum_k_ += frame.oil_temp_k;
-      ++bit_temp_n_;
-    }
+    add_temperature(frame, bits, channels);
     if (++bit_samples_ > settle_samples_) {
       result = feature_.add(lp_spool_.value(), lp_dp_.value(), speed_.value(), dp_rate_.value());
     }
   }
   advance_prediction();
   report_.status |= bits;
+  report_.channels = channels;
   report = report_;
   return result;
+}
+
+// The oil temperature only serves the compensation: a doubtful one leaves the run's mean, the
+// frame (spool, dP) stays. Its jump check runs against the run's last accepted temperature.
+void PhmEngine::add_temperature(const core::SensorFrame& f, std::uint32_t& bits,
+                                std::uint32_t& channels) noexcept {
+  if (!(f.valid & core::channel_bit(core::kChOilTemp))) return;  // the source has none
+  const double t_k = f.oil_temp_k;
+  bool ok = std::isfinite(t_k) && mon_temp_.in_range(t_k);
+  if (ok && !have_temp_) {
+    mon_temp_.start(t_k);
+    have_temp_ = true;
+  } else if (ok) {
+    const double dt_s = static_cast<double>(f.time_us - temp_time_us_) * 1e-6;
+    const ChannelVerdict v = mon_temp_.judge(t_k, dt_s);
+    ok = v == ChannelVerdict::kOk || v == ChannelVerdict::kReanchored;
+    if (ok) mon_temp_.accept(t_k);
+  }
+  if (!ok) {
+    bits |= kHealthOilTempRejected;
+    channels |= core::channel_bit(core::kChOilTemp);
+    return;
+  }
+  temp_time_us_ = f.time_us;
+  bit_temp_sum_k_ += t_k;
+  ++bit_temp_n_;
 }
 
 void PhmEngine::begin_bit(const core::SensorFrame& f) noexcept {
@@ -191,6 +337,12 @@ void PhmEngine::begin_bit(const core::SensorFrame& f) noexcept {
   bit_usage_h_ = f.usage_h;
   bit_temp_sum_k_ = 0.0;
   bit_temp_n_ = 0;
+  bit_accepted_ = bit_rejected_ = bit_missing_ = 0.0;
+  report_.bit_taint = 0;
+  mon_pos_.start(f.pos_m);
+  mon_spool_.start(f.spool_m);
+  mon_dp_.start(f.dp_pa);
+  have_temp_ = false;
   lp_dp_.reset(f.dp_pa);
   lp_spool_.reset(f.spool_m);
   speed_.reset(f.pos_m, 0.0);
@@ -200,6 +352,17 @@ void PhmEngine::begin_bit(const core::SensorFrame& f) noexcept {
 
 void PhmEngine::end_bit() noexcept {
   in_bit_ = false;
+  const double bad = bit_rejected_ + bit_missing_;
+  if (bad > config_.checks.bit_max_bad_share * (bad + bit_accepted_))
+    report_.bit_taint |= kTaintBadShare;
+  // With the compensation on, an uncompensated indicator is not comparable with the others.
+  if (config_.temperature_exponent > 0.0 && bit_temp_n_ == 0)
+    report_.bit_taint |= kTaintNoTemperature;
+  if (report_.bit_taint != 0) {
+    report_.status |= kHealthBitTainted;
+    ++report_.bits_tainted;
+    return;
+  }
   double gain = 0.0;
   if (feature_.finish(gain) != Status::kOk) {
     report_.status |= kHealthBitIncomplete;
@@ -215,6 +378,7 @@ Status PhmEngine::step_feature(double usage_h, double feature, HealthReport& rep
   if (!initialized_) return Status::kNotInitialized;
   report_.status = 0;
   report_.feature_new = false;
+  report_.channels = 0;
   const Status s = process_feature(usage_h, feature, oil_temp_k);
   advance_prediction();
   report = report_;
@@ -225,6 +389,7 @@ Status PhmEngine::continue_prediction(HealthReport& report) noexcept {
   if (!initialized_) return Status::kNotInitialized;
   report_.status = 0;
   report_.feature_new = false;
+  report_.channels = 0;
   advance_prediction();
   report = report_;
   return Status::kOk;

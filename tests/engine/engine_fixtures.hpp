@@ -24,7 +24,12 @@ inline void finish_prediction(engine::PhmEngine& e, engine::HealthReport& r) {
 inline bool bit_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 inline bool reports_bit_identical(const engine::HealthReport& a, const engine::HealthReport& b) {
   return a.time_us == b.time_us && bit_equal(a.usage_h, b.usage_h) && a.status == b.status &&
-         a.frames_rejected == b.frames_rejected && a.feature_new == b.feature_new &&
+         a.frames_rejected == b.frames_rejected && a.rejected_invalid == b.rejected_invalid &&
+         a.rejected_non_finite == b.rejected_non_finite && a.rejected_time == b.rejected_time &&
+         a.rejected_usage == b.rejected_usage && a.rejected_range == b.rejected_range &&
+         a.rejected_jump == b.rejected_jump && a.rejected_stuck == b.rejected_stuck &&
+         a.channels == b.channels && a.bit_taint == b.bit_taint &&
+         a.bits_tainted == b.bits_tainted && a.feature_new == b.feature_new &&
          bit_equal(a.feature, b.feature) && bit_equal(a.indicator, b.indicator) &&
          a.feature_count == b.feature_count && a.detector_state == b.detector_state &&
          bit_equal(a.confidence, b.confidence) && a.alarm == b.alarm &&

@@ -86,6 +86,26 @@ int main(void) {
     f.valid = 0x1FFu;
     CHECK(ehsa_engine_step(engine, &f, &r) == EHSA_NOT_FINITE, "NaN frame refused");
     CHECK(r.frames_rejected == 1, "and counted");
+    CHECK(r.rejected_non_finite == 1, "under its cause");
+  }
+  {
+    /* A finite dP far beyond the supply pressure: dropped by the range check, and the
+     * defaults the C side sees are the C++ ones (a range around the 20.7 MPa supply). */
+    ehsa_sensor_frame f = {0};
+    ehsa_engine_config bad = cfg;
+    ehsa_engine* other = NULL;
+    f.time_us = 2;
+    f.dp_pa = 1.0e9;
+    f.oil_temp_k = 313.15;
+    f.valid = 0x1FFu;
+    CHECK(cfg.dp.max > 2.07e7 && cfg.dp.min < -2.07e7, "dP range default");
+    CHECK(ehsa_engine_step(engine, &f, &r) == EHSA_OUT_OF_RANGE, "dP out of range refused");
+    CHECK((r.status & EHSA_HEALTH_FRAME_OUT_OF_RANGE) && r.rejected_range == 1 &&
+              r.frames_rejected == 2 && r.channels == (1u << 4),
+          "flagged, counted under its cause, channel named");
+    bad.dp.min = bad.dp.max;
+    CHECK(ehsa_engine_create(spare, sizeof spare, &bad, &other) == EHSA_INVALID_ARGUMENT,
+          "empty dP range refused");
   }
   printf("c api: ok (alarm at %.0f h, RUL median %.0f h at %.0f h)\n", r.alarm_usage_h,
          r.rul_median_h, r.usage_h);

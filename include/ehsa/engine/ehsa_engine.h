@@ -28,6 +28,35 @@ enum {
 };
 
 enum { EHSA_PHASE_IDLE = 0, EHSA_PHASE_BIT = 1, EHSA_PHASE_FLIGHT = 2 };
+
+/* ehsa_health_report.status bits: ehsa::engine::HealthBits (health_report.hpp documents each). */
+enum {
+  EHSA_HEALTH_FRAME_NON_FINITE = 1u << 0,
+  EHSA_HEALTH_FRAME_INVALID = 1u << 1,
+  EHSA_HEALTH_FRAME_TIME_BACKWARDS = 1u << 2,
+  EHSA_HEALTH_FRAME_TIME_GAP = 1u << 3,
+  EHSA_HEALTH_FEATURE_REJECTED = 1u << 4,
+  EHSA_HEALTH_FEATURE_TIME_INVALID = 1u << 5,
+  EHSA_HEALTH_FILTER_DEGENERATE = 1u << 6,
+  EHSA_HEALTH_PREDICTION_PENDING = 1u << 7,
+  EHSA_HEALTH_BIT_INCOMPLETE = 1u << 8,
+  EHSA_HEALTH_FILTER_REJECTED = 1u << 9,
+  EHSA_HEALTH_FRAME_OUT_OF_RANGE = 1u << 10,
+  EHSA_HEALTH_FRAME_JUMP = 1u << 11,
+  EHSA_HEALTH_FRAME_STUCK = 1u << 12,
+  EHSA_HEALTH_FRAME_USAGE_INVALID = 1u << 13,
+  EHSA_HEALTH_FRAME_REANCHORED = 1u << 14,
+  EHSA_HEALTH_OIL_TEMP_REJECTED = 1u << 15,
+  EHSA_HEALTH_BIT_TAINTED = 1u << 16
+};
+/* ehsa_health_report.bit_taint bits: ehsa::engine::BitTaint (frame_monitor.hpp). */
+enum {
+  EHSA_TAINT_REANCHORED = 1u << 0,
+  EHSA_TAINT_STUCK = 1u << 1,
+  EHSA_TAINT_TIME_GAP = 1u << 2,
+  EHSA_TAINT_BAD_SHARE = 1u << 3,
+  EHSA_TAINT_NO_TEMPERATURE = 1u << 4
+};
 enum { EHSA_DIRECTION_RISING = 0, EHSA_DIRECTION_FALLING = 1, EHSA_DIRECTION_TWO_SIDED = 2 };
 
 /* Mirrors ehsa::core::SensorFrame (SI units). */
@@ -52,8 +81,13 @@ typedef struct ehsa_sensor_frame {
 typedef struct ehsa_health_report {
   uint64_t time_us;
   double usage_h;
-  uint32_t status; /* ehsa::engine::HealthBits */
+  uint32_t status; /* EHSA_HEALTH_* bits */
   uint32_t frames_rejected;
+  uint32_t rejected_invalid, rejected_non_finite, rejected_time, rejected_usage;
+  uint32_t rejected_range, rejected_jump, rejected_stuck; /* frames_rejected by cause */
+  uint32_t channels;     /* channel bits behind this step's range/jump/stuck bits */
+  uint32_t bit_taint;    /* EHSA_TAINT_* of the current or last BIT run */
+  uint32_t bits_tainted; /* tainted BIT runs since init */
   int feature_new;
   double feature;
   double indicator;
@@ -68,6 +102,14 @@ typedef struct ehsa_health_report {
   double rul_mean_h, rul_median_h, rul_lower_h, rul_upper_h, rul_beyond_horizon;
   double rul_reference_usage_h;
 } ehsa_health_report;
+
+/* Mirrors ehsa::engine::ChannelLimits (channel unit: m, Pa, K). */
+typedef struct ehsa_channel_limits {
+  double min, max;        /* valid range */
+  double max_step;        /* jump: noise allowance per sample (INFINITY: off) */
+  double max_rate_per_s;  /* jump: slew rate allowance (unit/s) */
+  uint32_t stuck_frames;  /* stuck after more identical BIT samples than this (0: off) */
+} ehsa_channel_limits;
 
 /* The knobs a C integrator sets; everything else keeps default_engine_config(). */
 typedef struct ehsa_engine_config {
@@ -88,6 +130,13 @@ typedef struct ehsa_engine_config {
   double prediction_dt_h;
   uint32_t horizon_steps;
   uint32_t prediction_budget;
+  /* Input checks (ehsa::engine::FrameChecks). */
+  double max_time_gap_factor;
+  ehsa_channel_limits pos, spool, dp, oil_temp;
+  double usage_min_h;
+  uint32_t reanchor_after;
+  double bit_max_gap_s;
+  double bit_max_bad_share;
 } ehsa_engine_config;
 
 size_t ehsa_engine_storage_size(void);

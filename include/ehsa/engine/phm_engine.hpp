@@ -19,6 +19,7 @@
 #include "ehsa/core/status.hpp"
 #include "ehsa/detect/detector.hpp"
 #include "ehsa/engine/capacity.hpp"
+#include "ehsa/engine/frame_monitor.hpp"
 #include "ehsa/engine/health_report.hpp"
 #include "ehsa/features/pressure_gain.hpp"
 #include "ehsa/features/viscosity.hpp"
@@ -58,6 +59,7 @@ struct EngineConfig {
   double speed_bandwidth_hz = 5.0;    ///< rod-speed and dP-rate derivative bandwidth (Hz)
   double bit_settle_s = 0.2;          ///< samples ignored at the start of a BIT run (s)
   double max_time_gap_factor = 3.0;   ///< dt above this many sample periods flags a gap
+  FrameChecks checks{};               ///< input plausibility checks (frame_monitor.hpp)
   features::PressureGainConfig feature{};
 
   // Temperature compensation of the fault indicator (prognosis): indicator * (nu40/nu(T))^p,
@@ -103,7 +105,13 @@ class PhmEngine {
 
   // One sensor frame: conditioning, BIT feature accumulation; at the end of a BIT run the
   // feature goes to detection and prognosis; a pending prediction advances by the budget.
-  // Bad frames are dropped and flagged in report.status; the state is unchanged by them.
+  // Bad frames are dropped and flagged in report.status (health_report.hpp); they change no
+  // conditioning, feature, detector or filter state, only counters and the checks' memory
+  // (identical-run lengths, consecutive-jump counts). Returns kInvalidArgument (validity bit
+  // clear, stuck channel), kNotFinite, kOutOfRange (time backwards, usage, range, jump) for a
+  // dropped frame. A BIT run that lost its credibility (re-anchored channel, stuck channel,
+  // time gap, too many dropped or missing samples, see FrameChecks) is tainted: it yields no
+  // feature (kHealthBitTainted); the next clean run works normally.
   core::Status step(const core::SensorFrame& frame, HealthReport& report) noexcept;
 
   // A feature computed elsewhere (another extractor, a replay), at usage time usage_h.
@@ -123,7 +131,13 @@ class PhmEngine {
  private:
   core::Status check(const EngineConfig& c) const noexcept;
   void reset_state() noexcept;
-  bool frame_usable(const core::SensorFrame& f, std::uint32_t& bits) const noexcept;
+  core::Status screen(const core::SensorFrame& f, std::uint32_t& bits, std::uint32_t& channels,
+                      bool& reanchored) noexcept;
+  core::Status judge_channels(const core::SensorFrame& f, double dt_s, std::uint32_t& bits,
+                              std::uint32_t& channels, bool& reanchored) noexcept;
+  void count_rejection(std::uint32_t bits) noexcept;
+  void add_temperature(const core::SensorFrame& f, std::uint32_t& bits,
+                       std::uint32_t& channels) noexcept;
   void begin_bit(const core::SensorFrame& f) noexcept;
   void end_bit() noexcept;
   core::Status process_feature(double usage_h, double feature, double oil_temp_k) noexcept;
@@ -149,6 +163,18 @@ class PhmEngine {
   HealthReport report_{};
   std::uint64_t last_time_us_ = 0;
   bool have_time_ = false;
+  double last_usage_h_ = 0.0;          ///< usage of the last accepted frame (h)
+  bool have_usage_ = false;
+  std::uint32_t usage_rejections_ = 0; ///< consecutive frames dropped for decreasing usage
+  ChannelMonitor mon_pos_{};
+  ChannelMonitor mon_spool_{};
+  ChannelMonitor mon_dp_{};
+  ChannelMonitor mon_temp_{};
+  bool have_temp_ = false;             ///< mon_temp_ has a reference in this run
+  std::uint64_t temp_time_us_ = 0;     ///< time of that reference (us)
+  double bit_accepted_ = 0.0;          ///< frames of the run in progress: used,
+  double bit_rejected_ = 0.0;          ///< dropped,
+  double bit_missing_ = 0.0;           ///< missing (from the time stamps)
   bool in_bit_ = false;
   std::uint16_t bit_id_ = 0;
   std::uint32_t bit_samples_ = 0;

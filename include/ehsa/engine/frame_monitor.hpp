@@ -1,0 +1,160 @@
+#pragma once
+// Plausibility checks of the sensor channels the PHM engine uses (issue 5, "bad input"): valid
+// range, jump (spike) and stuck-at per channel, O(1) per sample, no allocation, no exceptions.
+//
+// Why these three. A range check catches a failed transducer or an ADC/link fault that still
+// delivers a finite number; a jump check catches single-sample spikes (EMI, a bit error in a
+// value that passed the CRC, a demodulator glitch) that a range check cannot see; a stuck check
+// catches a frozen acquisition (a sample-and-hold or a link repeating its last value), which is
+// the one failure that looks like perfect data. Real LVDT and dP samples carry noise of several
+// ADC steps (PHYSICS.md: 5-20 um rms on a 14-16 bit LVDT), so a long run of bit-identical
+// values on a channel the BIT stimulus drives cannot come from a working sensor.
+//
+// Defaults, and why they never trip on healthy data. Measured on the reference plant
+// (ehsa::campaign::run_bit, 2 consecutive BITs per plant, seeds 1-4, leakage 4e-15 and
+// 3e-13 m^3/(s Pa), oil 15-70 C, supply 20.7 MPa +/- 5 %; 328 000 frames): largest change
+// between consecutive BIT samples pos 0.17 mm, spool 41 um, dP 1.42 MPa (the release at the end
+// of the pressure holds), oil temperature 1.34 K (its 0.2 K noise); longest run of bit-identical
+// consecutive values 5 repeats (rod LVDT, 2.7 ADC steps of noise); extreme values pos
+// -0.02..25.1 mm, spool -0.32..0.20 mm, dP -3.2..17.9 MPa. The limits below leave a factor of
+// 2 (oil temperature) to 10 (stuck-at) over those figures; tests/engine/
+// test_engine_plant_bit.cpp re-checks this on plant BIT frames.
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+namespace ehsa::engine {
+
+// Plausibility limits of one channel, in the channel's unit (m, Pa, K).
+struct ChannelLimits {
+  double min = -std::numeric_limits<double>::infinity();  ///< lowest credible value
+  double max = std::numeric_limits<double>::infinity();   ///< highest credible value
+  // Jump check: |x - last accepted x| may not exceed max_step + max_rate_per_s * dt_s, dt_s
+  // the time since the last accepted sample (so the allowance grows across missing samples).
+  double max_step = std::numeric_limits<double>::infinity();  ///< noise allowance (unit); inf: off
+  double max_rate_per_s = 0.0;       ///< physical slew rate (unit/s)
+  std::uint32_t stuck_frames = 0;    ///< more bit-identical BIT samples in a row: stuck; 0: off
+};
+
+// The engine's input checks. Range checks apply to every frame; jump and stuck-at checks to the
+// frames of a BIT run, against the run's own previous samples (outside a BIT nothing is
+// accumulated, and a new run has no reference yet).
+struct FrameChecks {
+  // Rod LVDT: stroke +/-25 mm (PHYSICS.md) plus 5 mm, the rod LVDT's ADC range in
+  // config/ehsa_reference.yaml. Jump: no-load rate about 142 mm/s at rated current (PHYSICS.md),
+  // 0.5 m/s allowed, plus 0.3 mm (10 sd of a sample-to-sample difference at 20 um rms noise,
+  // PHYSICS.md's upper end). Stuck-at off: the BIT holds the rod on its stop, so a constant rod
+  // reading is the expected value there, not evidence of a fault (a source without dither, e.g.
+  // a digitally filtered LVDT or a rig replay, delivers exactly that).
+  ChannelLimits pos{-0.030, 0.030, 3.0e-4, 0.5, 0};
+  // Spool LVDT: +/-0.6 mm, the spool LVDT's ADC range (rated opening about 0.36 mm from
+  // Q_R = 15 l/min at 7 MPa). Jump: a full rated step takes about 4 ms (PHYSICS.md), 0.2 m/s
+  // allowed, plus 10 um (20 sd of its 0.5 um noise). Stuck-at after 50 identical samples (the
+  // plant's longest healthy run is 5).
+  ChannelLimits spool{-6.0e-4, 6.0e-4, 1.0e-5, 0.2, 50};
+  // Differential pressure: +/- supply (20.7 MPa) + 25 %. Jump: 5 GPa/s (3.5 x the fastest
+  // healthy BIT change) plus 0.5 MPa (25 sd of its 20 kPa noise): a spike of more than
+  // 5.5 MPa in one 1 ms sample is caught. Stuck-at as for the spool.
+  ChannelLimits dp{-25.875e6, 25.875e6, 5.0e5, 5.0e9, 50};
+  // Oil temperature (only for the compensation): MIL-PRF-5606's -54..135 C with margin,
+  // -60..160 C. Jump: 3 K (10 sd of a difference at 0.2 K noise) plus 1 K/s. A rejected oil
+  // temperature only leaves the BIT's temperature mean; the frame is kept (its spool and dP
+  // are good). Stuck-at off: over a few seconds of BIT a steady oil temperature is normal.
+  ChannelLimits oil_temp{213.15, 433.15, 3.0, 1.0, 0};
+  double usage_min_h = 0.0;           ///< usage clock: >= this and non-decreasing (h)
+  // After this many consecutive jump rejections on a channel (or decreasing usage values) the
+  // new level is accepted as the reference, so a genuine step cannot lock the engine out; the
+  // BIT run in progress is tainted.
+  std::uint32_t reanchor_after = 10;
+  // A BIT run is tainted (no feature) when two accepted frames of it are more than this apart,
+  // or when the share of its samples that were dropped or missing (inferred from the time
+  // stamps) exceeds bit_max_bad_share: the conditioning filters assume a uniform sample grid.
+  double bit_max_gap_s = 0.01;        ///< (s); +inf: off
+  double bit_max_bad_share = 0.05;    ///< (0..1); 1: off
+};
+
+// Why a BIT run was tainted (HealthReport::bit_taint).
+enum BitTaint : std::uint32_t {
+  kTaintReanchored = 1u << 0,     ///< a channel (or the usage clock) was re-anchored after jumps
+  kTaintStuck = 1u << 1,          ///< a channel was stuck at one value
+  kTaintTimeGap = 1u << 2,        ///< a gap longer than bit_max_gap_s
+  kTaintBadShare = 1u << 3,       ///< too many dropped or missing samples
+  kTaintNoTemperature = 1u << 4,  ///< compensation on, but no usable oil temperature
+};
+
+enum class ChannelVerdict : std::uint8_t {
+  kOk = 0,
+  kJump,        ///< too far from the reference: drop
+  kStuck,       ///< bit-identical for more than stuck_frames samples: drop
+  kReanchored,  ///< too far, but after reanchor_after jumps in a row: accept as the new level
+};
+
+// One channel's memory for the jump and stuck-at checks. start() at the first sample of a BIT
+// run; judge() every later sample; accept() when the sample was used.
+class ChannelMonitor {
+ public:
+  void configure(const ChannelLimits& limits, std::uint32_t reanchor_after) noexcept {
+    limits_ = limits;
+    reanchor_after_ = reanchor_after;
+    start(0.0);
+  }
+  const ChannelLimits& limits() const noexcept { return limits_; }
+
+  bool in_range(double x) const noexcept { return x >= limits_.min && x <= limits_.max; }
+
+  // The first sample of a run: the reference, nothing judged.
+  void start(double x) noexcept {
+    reference_ = x;
+    previous_ = x;
+    repeats_ = 0;
+    jumps_ = 0;
+  }
+
+  // Judges a finite sample taken dt_s after the last accepted one. Updates only the monitor's
+  // counters (identical-run length, consecutive jumps); the reference moves in accept().
+  ChannelVerdict judge(double x, double dt_s) noexcept {
+    repeats_ = same_bits(x, previous_) ? repeats_ + 1 : 0;
+    previous_ = x;
+    if (limits_.stuck_frames > 0 && repeats_ >= limits_.stuck_frames) return ChannelVerdict::kStuck;
+    const double allowed = limits_.max_step + limits_.max_rate_per_s * dt_s;
+    const double d = x - reference_;
+    if (!(d > allowed || -d > allowed)) {
+      jumps_ = 0;
+      return ChannelVerdict::kOk;
+    }
+    if (jumps_ >= reanchor_after_) return ChannelVerdict::kReanchored;
+    ++jumps_;
+    return ChannelVerdict::kJump;
+  }
+
+  void accept(double x) noexcept {
+    reference_ = x;
+    jumps_ = 0;
+  }
+
+  std::uint32_t repeats() const noexcept { return repeats_; }
+  std::uint32_t jumps() const noexcept { return jumps_; }
+
+ private:
+  static bool same_bits(double a, double b) noexcept {
+    std::uint64_t ua = 0, ub = 0;
+    std::memcpy(&ua, &a, sizeof ua);
+    std::memcpy(&ub, &b, sizeof ub);
+    return ua == ub;
+  }
+
+  ChannelLimits limits_{};
+  std::uint32_t reanchor_after_ = 1;
+  double reference_ = 0.0;  ///< last accepted sample of the run
+  double previous_ = 0.0;   ///< last judged sample (for the identical-run length)
+  std::uint32_t repeats_ = 0;
+  std::uint32_t jumps_ = 0;
+};
+
+// Validates one channel's limits (min < max, max_step > 0, rate finite and >= 0).
+inline bool valid_limits(const ChannelLimits& l) noexcept {
+  return l.min < l.max && l.max_step > 0.0 && l.max_rate_per_s >= 0.0 &&
+         l.max_rate_per_s < std::numeric_limits<double>::infinity();
+}
+
+}  // namespace ehsa::engine
