@@ -1,7 +1,10 @@
 // ehsa-campaign: seed 000 end to end on the plant.
 //   ehsa-campaign run [--histories N] [--healthy M] [--seed S] [--jobs J] [--out DIR]
 //   ehsa-campaign select-features [--levels N] [--repeats M] [--seed S] [--jobs J]
-// Exit codes: 0 ok, 2 usage or configuration, 3 plant/solver or run-time error, 4 I/O.
+//     [--config FILE] [--param key=value]... [--history-param degraded|healthy:ID:key=value]...
+// Exit codes: 0 ok, 2 usage or configuration (one line naming file:line:key, or --param: key),
+// 3 plant/solver or run-time error; also 3 when the campaign ran to the end but some histories
+// were stopped by a solver error (results and the failures are in summary.json), 4 I/O.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -33,6 +36,13 @@ int main(int argc, char** argv) {
   sel->add_option("--dp-levels", bit.dp_levels_pa, "BIT pressure levels (Pa), in order")
       ->delimiter(',');
   sel->add_option("--level-s", bit.level_s, "time per pressure level (s)");
+  // Plant parameters for both subcommands: a file (default: the built-in reference) and
+  // --param overrides, through the same validated loader as ehsa-sim and ehsa-hil.
+  std::string config_path;
+  std::vector<std::string> params_set;
+  sel->add_option("--config", config_path,
+                  "plant parameter file (YAML); default: the built-in config/ehsa_reference.yaml");
+  sel->add_option("--param", params_set, "override one plant parameter, key=value (repeatable)");
   ehsa::campaign::CampaignConfig cc;
   std::string out_dir = "campaign-out";
   bool plots = true;
@@ -58,6 +68,19 @@ int main(int argc, char** argv) {
                   "measurement noise growth with the indicator (default: from the sweep)");
   run->add_flag("--adapt,!--no-adapt", cc.adapt_process_noise,
                 "innovation-based process-noise adaptation (default on)");
+  run->add_option("--config", config_path,
+                  "plant parameter file (YAML); default: the built-in config/ehsa_reference.yaml");
+  run->add_option("--param", params_set, "override one plant parameter, key=value (repeatable)");
+  std::vector<std::string> history_params;
+  run->add_option("--history-param", history_params,
+                  "override a plant parameter of one history only: degraded:ID:key=value or "
+                  "healthy:ID:key=value (repeatable)");
+  const auto load_params = [&] {
+    ehsa::plant::EhsaParams p = config_path.empty() ? ehsa::sim::load_builtin_params()
+                                                    : ehsa::sim::load_params_file(config_path);
+    ehsa::sim::apply_param_overrides(p, params_set);
+    return p;
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -65,8 +88,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) {
+      const auto params = load_params();
+      for (const auto& h : history_params)
+        cc.history_overrides.push_back(ehsa::campaign::parse_history_override(h));
       const auto t0 = std::chrono::steady_clock::now();
-      const auto params = ehsa::sim::load_builtin_params();
       const auto r = ehsa::campaign::run_campaign(params, cc);
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -76,7 +101,7 @@ int main(int argc, char** argv) {
       try {
         files = ehsa::campaign::write_campaign(r, cc, out_dir);
       } catch (const std::exception& e) {
-        std::fprintf(stderr, "ehsa-campaign: %s\n", e.what());
+        std::fprintf(stderr, "ehsa-campaign: error: %s\n", e.what());
         return 4;
       }
       int flights = 0;
@@ -103,10 +128,25 @@ int main(int argc, char** argv) {
           std::printf("\nplots: %s/*.png\n", out_dir.c_str());
       }
       std::printf("results: %s/summary.json\n", out_dir.c_str());
+      if (r.aggregate.failed_histories > 0) {
+        std::fflush(stdout);
+        for (const auto& h : r.histories) {
+          if (h.failed) {
+            std::fprintf(stderr, "ehsa-campaign: error: %s history %d: %s\n",
+                         h.history.degraded ? "degraded" : "healthy", h.history.id,
+                         h.failure_message.c_str());
+          }
+        }
+        std::fprintf(stderr,
+                     "ehsa-campaign: error: %d of %zu histories stopped by a solver error; the "
+                     "others ran to the end (%s/summary.json)\n",
+                     r.aggregate.failed_histories, r.histories.size(), out_dir.c_str());
+        return 3;
+      }
     }
     if (*sel) {
+      const auto params = load_params();
       const auto t0 = std::chrono::steady_clock::now();
-      const auto params = ehsa::sim::load_builtin_params();
       const auto r = ehsa::campaign::run_selection(params, bit, sc);
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -123,10 +163,12 @@ int main(int argc, char** argv) {
                   sc.repeats, wall, ehsa::campaign::format_ranking(r.ranking).c_str());
     }
   } catch (const ehsa::sim::ConfigError& e) {
-    std::fprintf(stderr, "ehsa-campaign: %s\n", e.what());
+    std::fflush(stdout);
+    std::fprintf(stderr, "ehsa-campaign: error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "ehsa-campaign: %s\n", e.what());
+    std::fflush(stdout);
+    std::fprintf(stderr, "ehsa-campaign: error: %s\n", e.what());
     return 3;
   }
   return 0;

@@ -14,6 +14,8 @@
 #include "ehsa/eval/detection_metrics.hpp"
 #include "ehsa/eval/prognostic_metrics.hpp"
 #include "ehsa/plant/ehsa_plant.hpp"
+#include "ehsa/sim/config_error.hpp"
+#include "ehsa/sim/params_config.hpp"
 
 namespace ehsa::campaign {
 
@@ -100,6 +102,16 @@ HistoryMetrics score_history(const HistoryResult& h, const std::vector<eval::Rul
   return out;
 }
 
+// The campaign's parameters with this history's overrides applied (in the order given).
+plant::EhsaParams history_params(const plant::EhsaParams& base, const CampaignConfig& c,
+                                 const LifeHistory& life) {
+  plant::EhsaParams p = base;
+  for (const HistoryOverride& o : c.history_overrides) {
+    if (o.degraded == life.degraded && o.id == life.id) sim::apply_param_overrides(p, o.params);
+  }
+  return p;
+}
+
 HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c,
                           const engine::EngineConfig& ec, const LifeHistory& life) {
   HistoryResult out;
@@ -115,7 +127,7 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
   std::vector<eval::RulPrediction> preds;
   std::vector<bool> has_point;  // the median lies within the horizon
   try {
-    plant::EhsaParams params = base;
+    plant::EhsaParams params = history_params(base, c, life);
     plant::EhsaPlant plant(params, seed);
     engine::HealthReport report;
     for (const Flight& f : life.flights) {
@@ -162,7 +174,10 @@ AggregateMetrics aggregate(const std::vector<HistoryResult>& hs) {
   AggregateMetrics a;
   int lead_n = 0, ra_n = 0;
   for (const auto& h : hs) {
-    if (h.failed) ++a.failed_histories;
+    if (h.failed) {
+      ++a.failed_histories;
+      continue;
+    }
     const HistoryMetrics& m = h.metrics;
     if (!h.history.degraded) {
       ++a.healthy;
@@ -239,6 +254,25 @@ std::string history_file(const HistoryResult& h) {
 }
 }  // namespace
 
+HistoryOverride parse_history_override(const std::string& text) {
+  const auto fail = [&](const std::string& msg) {
+    throw sim::ConfigError("--history-param", 0, 0, "", "'" + text + "': " + msg);
+  };
+  const auto c1 = text.find(':');
+  const auto c2 = c1 == std::string::npos ? c1 : text.find(':', c1 + 1);
+  if (c2 == std::string::npos) fail("expected degraded:ID:key=value or healthy:ID:key=value");
+  HistoryOverride o;
+  const std::string kind = text.substr(0, c1);
+  if (kind != "degraded" && kind != "healthy") fail("the population must be degraded or healthy");
+  o.degraded = kind == "degraded";
+  const std::string id = text.substr(c1 + 1, c2 - c1 - 1);
+  if (id.empty() || id.size() > 6 || id.find_first_not_of("0123456789") != std::string::npos)
+    fail("the history id must be a non-negative integer");
+  o.id = std::stoi(id);
+  o.params.push_back(text.substr(c2 + 1));
+  return o;
+}
+
 engine::EngineConfig campaign_engine_config(const CampaignConfig& c, const FeatureThreshold& t) {
   engine::EngineConfig e = bit_engine_config(c.bit);
   e.failure = t.threshold;
@@ -274,6 +308,21 @@ CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig&
       c.degraded_histories + c.healthy_histories == 0)
     throw std::invalid_argument("campaign: need at least one history");
   if (c.jobs < 1) throw std::invalid_argument("campaign: --jobs must be >= 1");
+  for (const HistoryOverride& o : c.history_overrides) {
+    const int n = o.degraded ? c.degraded_histories : c.healthy_histories;
+    if (o.id < 0 || o.id >= n) {
+      throw sim::ConfigError("--history-param", 0, 0, "",
+                             std::string(o.degraded ? "degraded" : "healthy") + " history " +
+                                 std::to_string(o.id) + " does not exist (the campaign has " +
+                                 std::to_string(n) + ", ids from 0)");
+    }
+    plant::EhsaParams trial = base;
+    try {
+      sim::apply_param_overrides(trial, o.params);
+    } catch (const sim::ConfigError& e) {  // named after the option it came from
+      throw sim::ConfigError("--history-param", 0, 0, e.key_path(), e.message());
+    }
+  }
   CampaignResult r;
   r.threshold = map_failure_to_feature(base, c.bit, c.failure, c.life.environment,
                                        c.threshold_samples, c.seed, c.jobs);

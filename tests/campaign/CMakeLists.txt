@@ -12,3 +12,31 @@ target_compile_definitions(test_campaign_e2e PRIVATE
   EHSA_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 add_test(NAME campaign.ShortCampaignEndToEnd COMMAND test_campaign_e2e)
 set_tests_properties(campaign.ShortCampaignEndToEnd PROPERTIES LABELS "campaign;e2e" TIMEOUT 600)
+
+# Histories stopped by a CVODE failure while the others run. One process: the fixture runs its
+# two campaigns once for all the tests.
+add_executable(test_campaign_solver_failure test_campaign_solver_failure.cpp)
+target_link_libraries(test_campaign_solver_failure PRIVATE ehsa::campaign GTest::gtest
+                      GTest::gtest_main)
+ehsa_target_defaults(test_campaign_solver_failure)
+add_test(NAME campaign.SolverFailureStopsOnlyItsHistory COMMAND test_campaign_solver_failure)
+set_tests_properties(campaign.SolverFailureStopsOnlyItsHistory PROPERTIES
+  LABELS "campaign" TIMEOUT 600)
+
+if(NOT TARGET ehsa-campaign)
+  return()
+endif()
+# The app: a campaign in which one history meets a CVODE failure still writes its results and
+# exits with 3, one message line per failed history (call, flag name, time, state) and a count.
+set(_e2e_dir ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+file(MAKE_DIRECTORY ${_e2e_dir})
+add_test(NAME ehsa_campaign_e2e.SolverFailureOfOneHistoryExitsWith3AndKeepsTheOthers
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-campaign>
+          "-DARGS=run|--histories|2|--healthy|1|--particles|100|--jobs|2|--no-plots|--out|${_e2e_dir}/failure|--history-param|degraded:1:integrator.max_steps_per_sample=1"
+          -DEXPECT_CODE=3
+          "-DEXPECT_STDERR=^ehsa-campaign: error: degraded history 1: CVode failed with CV_TOO_MUCH_WORK [^\n]* at t = [^\n]* s; state = \\[[^\n]*\\]\nehsa-campaign: error: 1 of 3 histories stopped by a solver error; the others ran to the end [^\n]*\n$"
+          "-DEXPECT_STDOUT=histories stopped by a solver error \\| 1 \\|"
+          -DEXPECT_FILE=${_e2e_dir}/failure/summary.json
+          -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+set_tests_properties(ehsa_campaign_e2e.SolverFailureOfOneHistoryExitsWith3AndKeepsTheOthers
+  PROPERTIES LABELS "campaign;e2e" TIMEOUT 300)

@@ -25,6 +25,20 @@ struct MetricsConfig {
   double horizon_alpha = 0.1;       ///< PH band r* +/- alpha t_EoL (constant band, first entry)
 };
 
+// Plant parameters of one history only, on top of the campaign's: e.g. a history whose
+// integrator settings make CVODE fail, to show that the campaign records the failure and goes
+// on with the others. Every other history keeps exactly the campaign's parameters.
+struct HistoryOverride {
+  bool degraded = true;               ///< the population: degraded or healthy histories
+  int id = 0;                         ///< the history's id within it (0-based)
+  std::vector<std::string> params;    ///< "key=value" in the --param syntax (ehsa::sim)
+};
+
+// "degraded:ID:key=value" or "healthy:ID:key=value" (the --history-param syntax of
+// ehsa-campaign run). ehsa::sim::ConfigError ("--history-param: ...") if malformed; the key and
+// value are checked when the campaign starts.
+HistoryOverride parse_history_override(const std::string& text);
+
 struct CampaignConfig {
   int degraded_histories = 10;
   int healthy_histories = 10;
@@ -51,6 +65,9 @@ struct CampaignConfig {
   double growth_noise_sd_per_sqrt_h = 1e-4;
   double measurement_sd_relative = std::numeric_limits<double>::quiet_NaN();
   bool adapt_process_noise = true;
+  // Per-history parameter overrides, checked (key, type, range, the plant's cross-field rules,
+  // id within the population) before anything runs: a bad one is an ehsa::sim::ConfigError.
+  std::vector<HistoryOverride> history_overrides;
 };
 
 struct FlightRecord {
@@ -84,7 +101,11 @@ struct HistoryResult {
   LifeHistory history;
   std::vector<FlightRecord> flights;
   HistoryMetrics metrics;
-  bool failed = false;           ///< a plant/solver error stopped this history
+  // A plant/solver error stopped this history: failure_message is the error's text (for a
+  // CVODE failure: the call, the flag name, the simulated time and the state). `flights` holds
+  // the flights completed before it; a failed history is left out of every aggregate metric
+  // but failed_histories (its metrics would describe a history cut short).
+  bool failed = false;
   std::string failure_message;
   long plant_samples = 0;
 };
@@ -93,7 +114,7 @@ struct AggregateMetrics {
   int degraded = 0, healthy = 0;
   int detected = 0, missed = 0;
   int false_alarms_healthy = 0, false_alarms_degraded = 0;
-  int failed_histories = 0;
+  int failed_histories = 0;  ///< histories stopped by an error (not in the other counts)
   double mean_leak_fraction_at_detection = 0.0;
   double mean_detection_lead_h = 0.0;   ///< EoL - detection time
   int horizons_found = 0;
@@ -115,6 +136,9 @@ struct CampaignResult {
 
 engine::EngineConfig campaign_engine_config(const CampaignConfig& c, const FeatureThreshold& t);
 
+// Runs every history (a history stopped by a plant/solver error is recorded as failed and the
+// campaign goes on). Throws ehsa::sim::ConfigError for a bad history override, and what the
+// threshold mapping on `base` throws (that run is shared by all histories).
 CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig& config);
 
 // Output directory: summary.json, history_<kind>_<id>.csv per history; returns the files.
