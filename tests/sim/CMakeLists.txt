@@ -106,3 +106,95 @@ ehsa_sim_e2e(ShortRunWritesCsvAndPrintsTheRealTimeFactor 0
   ARGS --scenario bit_preflight --duration 0.05 --out ${_e2e_dir}/ok.csv
   STDERR "bit_preflight: 50 samples.*real-time factor"
   FILE ${_e2e_dir}/ok.csv)
+
+# A bad configuration file gives every app exit code 2 and one message line
+# "<app>: error: <file>:<line>:<column>: <key>: <reason>". The bad files are copies of the
+# committed ones with one value replaced; the expected line is counted here from the text.
+#   ehsa_bad_config(<out file> <source file> <"\n<key>: " as written> <new value> <line var>
+#                   <column var>): the first line starting with the key gets the new value.
+function(ehsa_bad_config out src needle value line_var col_var)
+  file(READ ${src} _text)
+  string(FIND "${_text}" "${needle}" _at)
+  if(_at LESS 0)
+    message(FATAL_ERROR "ehsa_bad_config: '${needle}' not in ${src}")
+  endif()
+  string(LENGTH "${needle}" _n)
+  math(EXPR _value_at "${_at} + ${_n}")
+  string(SUBSTRING "${_text}" 0 ${_value_at} _head)
+  string(SUBSTRING "${_text}" ${_value_at} -1 _tail)
+  string(FIND "${_tail}" "\n" _eol)
+  string(SUBSTRING "${_tail}" ${_eol} -1 _tail)
+  file(WRITE ${out} "${_head}${value}${_tail}")
+  string(REGEX MATCHALL "\n" _newlines "${_head}")
+  list(LENGTH _newlines _lines)
+  math(EXPR _line "${_lines} + 1")
+  math(EXPR _col "${_n}")  # the needle's leading "\n" is not a column
+  set(${line_var} ${_line} PARENT_SCOPE)
+  set(${col_var} ${_col} PARENT_SCOPE)
+endfunction()
+ehsa_bad_config(${_e2e_dir}/bad_params.yaml ${PROJECT_SOURCE_DIR}/config/ehsa_reference.yaml
+                "\n  rated_current_a: " "abc" _pl _pc)
+ehsa_bad_config(${_e2e_dir}/range_params.yaml ${PROJECT_SOURCE_DIR}/config/ehsa_reference.yaml
+                "\n    adc_bits: " "25" _rl _rc)
+ehsa_bad_config(${_e2e_dir}/bad_scenarios.yaml ${PROJECT_SOURCE_DIR}/config/scenarios.yaml
+                "\n    amplitude_m: " "[1, 2]" _sl _sc)
+file(WRITE ${_e2e_dir}/empty.yaml "")
+set(_bad_params_msg
+    "e2e/bad_params\\.yaml:${_pl}:${_pc}: servovalve\\.rated_current_a: expected a number, got 'abc'\n$")
+set(_range_params_msg
+    "e2e/range_params\\.yaml:${_rl}:${_rc}: sensors\\.rod_lvdt\\.adc_bits: value 25 above maximum 24 \\(bit\\)\n$")
+
+ehsa_sim_e2e(WrongTypeInConfigFileExitsWith2NamingFileLineAndKey 2
+  ARGS --scenario step_1mm --out ${_e2e_dir}/cfg.csv --config e2e/bad_params.yaml
+  STDERR "^ehsa-sim: error: ${_bad_params_msg}" NO_FILE ${_e2e_dir}/cfg.csv)
+ehsa_sim_e2e(OutOfRangeInConfigFileExitsWith2NamingFileLineAndKey 2
+  ARGS --scenario step_1mm --out ${_e2e_dir}/cfg.csv --config e2e/range_params.yaml
+  STDERR "^ehsa-sim: error: ${_range_params_msg}" NO_FILE ${_e2e_dir}/cfg.csv)
+ehsa_sim_e2e(EmptyConfigFileExitsWith2NamingIt 2
+  ARGS --scenario step_1mm --out ${_e2e_dir}/cfg.csv --config e2e/empty.yaml
+  STDERR "^ehsa-sim: error: e2e/empty\\.yaml: file is empty[^\n]*\n$")
+ehsa_sim_e2e(WrongTypeInScenarioFileExitsWith2NamingFileLineAndKey 2
+  ARGS --scenario step_1mm --out ${_e2e_dir}/cfg.csv --scenarios e2e/bad_scenarios.yaml
+  STDERR "^ehsa-sim: error: e2e/bad_scenarios\\.yaml:${_sl}:${_sc}: scenarios\\[0\\]\\.amplitude_m: expected a single value, got a sequence\n$")
+ehsa_sim_e2e(MissingConfigFileExitsWith2NamingIt 2
+  ARGS --scenario step_1mm --out ${_e2e_dir}/cfg.csv --config e2e/no_such.yaml
+  STDERR "^ehsa-sim: error: e2e/no_such\\.yaml: cannot open file: [^\n]*\n$")
+
+# The same files through the other apps that read plant parameters. Relative paths: ctest runs
+# every test in this directory.
+function(ehsa_app_config_e2e app name)
+  list(JOIN ARGN "|" _args)
+  add_test(NAME ${app}_config_e2e.${name}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${app}> "-DARGS=${_args}" -DEXPECT_CODE=2
+                   "-DEXPECT_STDERR=${_expect}" -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+  set_tests_properties(${app}_config_e2e.${name} PROPERTIES LABELS "sim;e2e" TIMEOUT 150)
+endfunction()
+foreach(_app ehsa-hil ehsa-campaign)
+  if(NOT TARGET ${_app})
+    continue()
+  endif()
+  set(_sub)
+  if(_app STREQUAL "ehsa-campaign")
+    set(_sub run --no-plots --out ${_e2e_dir}/campaign-out)
+  endif()
+  set(_expect "^${_app}: error: ${_bad_params_msg}")
+  ehsa_app_config_e2e(${_app} WrongTypeInConfigFileExitsWith2NamingFileLineAndKey
+                      ${_sub} --config e2e/bad_params.yaml)
+  set(_expect "^${_app}: error: ${_range_params_msg}")
+  ehsa_app_config_e2e(${_app} OutOfRangeInConfigFileExitsWith2NamingFileLineAndKey
+                      ${_sub} --config e2e/range_params.yaml)
+  set(_expect "^${_app}: error: e2e/empty\\.yaml: file is empty[^\n]*\n$")
+  ehsa_app_config_e2e(${_app} EmptyConfigFileExitsWith2NamingIt ${_sub} --config e2e/empty.yaml)
+  set(_expect "^${_app}: error: --param: leakage\\.k1_m3_s_pa: expected a number, got 'abc'\n$")
+  ehsa_app_config_e2e(${_app} BadParamExitsWith2NamingTheKey
+                      ${_sub} --param leakage.k1_m3_s_pa=abc)
+endforeach()
+if(TARGET ehsa-campaign)
+  set(_expect "^ehsa-campaign: error: --history-param: integrator\\.max_steps_per_sample: value 0 below minimum 1\n$")
+  ehsa_app_config_e2e(ehsa-campaign BadHistoryParamExitsWith2NamingTheKey
+                      run --no-plots --out ${_e2e_dir}/campaign-out
+                      --history-param degraded:0:integrator.max_steps_per_sample=0)
+  set(_expect "^ehsa-campaign: error: e2e/bad_params\\.yaml:${_pl}:${_pc}: servovalve")
+  ehsa_app_config_e2e(ehsa-campaign SelectFeaturesReadsTheConfigFileToo
+                      select-features --config e2e/bad_params.yaml)
+endif()
