@@ -2,7 +2,8 @@
 //   ehsa-campaign run [--histories N] [--healthy M] [--seed S] [--jobs J] [--out DIR]
 //   ehsa-campaign select-features [--levels N] [--repeats M] [--seed S] [--jobs J]
 //     [--config FILE] [--param key=value]... [--history-param degraded|healthy:ID:key=value]...
-// Exit codes: 0 ok, 2 usage or configuration (one line naming file:line:key, or --param: key),
+// Exit codes: 0 ok, 2 usage or configuration (one line naming file:line:key, or --param: key;
+// also a campaign setting the engine refuses),
 // 3 plant/solver or run-time error; also 3 when the campaign ran to the end but some histories
 // were stopped by a solver error (results and the failures are in summary.json), 4 I/O.
 #include <CLI/CLI.hpp>
@@ -163,6 +164,10 @@ int main(int argc, char** argv) {
                   sc.repeats, wall, ehsa::campaign::format_ranking(r.ranking).c_str());
     }
   } catch (const ehsa::sim::ConfigError& e) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "ehsa-campaign: error: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {  // a campaign setting the engine or runner refuses
     std::fflush(stdout);
     std::fprintf(stderr, "ehsa-campaign: error: %s\n", e.what());
     return 2;

@@ -16,6 +16,7 @@
 #include "ehsa/plant/ehsa_plant.hpp"
 #include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/params_config.hpp"
+#include "parallel.hpp"
 
 namespace ehsa::campaign {
 
@@ -122,8 +123,13 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
   engine::EngineConfig cfg = ec;
   cfg.filter.seed = seed;
   auto engine = std::make_unique<engine::PhmEngine>();
-  if (engine->init(cfg) != core::Status::kOk)
-    throw std::logic_error("campaign engine configuration refused by the engine");
+  // run_campaign checked this configuration before any history (it differs only by the seed);
+  // a refusal here is recorded, never thrown: this runs on a worker thread.
+  if (const core::Status s = engine->init(cfg); s != core::Status::kOk) {
+    out.failed = true;
+    out.failure_message = std::string("engine refused the configuration: ") + core::to_string(s);
+    return out;
+  }
   std::vector<eval::RulPrediction> preds;
   std::vector<bool> has_point;  // the median lies within the horizon
   try {
@@ -327,6 +333,17 @@ CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig&
   r.threshold = map_failure_to_feature(base, c.bit, c.failure, c.life.environment,
                                        c.threshold_samples, c.seed, c.jobs);
   r.engine_config = campaign_engine_config(c, r.threshold);
+  // Once here, before any thread: an engine that refuses the campaign's configuration (e.g. a
+  // baseline too short for the detector) is a configuration error of the whole campaign.
+  {
+    auto probe = std::make_unique<engine::PhmEngine>();
+    const core::Status s = probe->init(r.engine_config);
+    if (s != core::Status::kOk) {
+      throw std::invalid_argument(std::string("campaign: the engine refuses this configuration (") +
+                                  core::to_string(s) + "); check --baseline, --particles and "
+                                  "the detector settings");
+    }
+  }
   std::vector<LifeHistory> lives;
   for (int i = 0; i < c.degraded_histories; ++i)
     lives.push_back(make_history(c.life, c.failure, c.seed, i, true));
@@ -337,10 +354,7 @@ CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig&
     for (std::size_t i = first; i < lives.size(); i += static_cast<std::size_t>(c.jobs))
       r.histories[i] = run_history(base, c, r.engine_config, lives[i]);
   };
-  std::vector<std::thread> threads;
-  for (int j = 1; j < c.jobs; ++j) threads.emplace_back(work, static_cast<std::size_t>(j));
-  work(0);
-  for (auto& t : threads) t.join();
+  detail::run_parallel(c.jobs, [&](int j) { work(static_cast<std::size_t>(j)); });
   r.aggregate = aggregate(r.histories);
   for (const auto& h : r.histories) r.plant_samples += h.plant_samples;
   return r;

@@ -11,6 +11,7 @@
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/core/rng.hpp"
 #include "ehsa/features/viscosity.hpp"
+#include "parallel.hpp"
 
 namespace ehsa::campaign {
 
@@ -43,10 +44,7 @@ FeatureThreshold map_failure_to_feature(const plant::EhsaParams& base, const Bit
       p.healthy = bit_feature(base, base.leakage.k1_m3_s_pa, p.temp_k, p.supply_pa, bit, s);
     }
   };
-  std::vector<std::thread> threads;
-  for (int j = 1; j < jobs; ++j) threads.emplace_back(work, j);
-  work(0);
-  for (auto& t : threads) t.join();
+  detail::run_parallel(jobs, work);
 
   auto stats = [](const std::vector<double>& v, double& mean, double& sd) {
     mean = 0.0;

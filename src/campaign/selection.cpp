@@ -9,6 +9,7 @@
 
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/core/rng.hpp"
+#include "parallel.hpp"
 
 namespace ehsa::campaign {
 
@@ -48,10 +49,7 @@ SelectionResult run_selection(const plant::EhsaParams& base, const BitConfig& bi
       p.features.values.back() = run.engine_feature;
     }
   };
-  std::vector<std::thread> threads;
-  for (int j = 1; j < c.jobs; ++j) threads.emplace_back(work, j, c.jobs);
-  work(0, c.jobs);
-  for (auto& t : threads) t.join();
+  detail::run_parallel(c.jobs, [&](int j) { work(j, c.jobs); });
 
   std::vector<double> fault;
   for (const auto& p : out.points) fault.push_back(p.k1_m3_s_pa);

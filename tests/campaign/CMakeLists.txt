@@ -40,3 +40,13 @@ add_test(NAME ehsa_campaign_e2e.SolverFailureOfOneHistoryExitsWith3AndKeepsTheOt
           -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
 set_tests_properties(ehsa_campaign_e2e.SolverFailureOfOneHistoryExitsWith3AndKeepsTheOthers
   PROPERTIES LABELS "campaign;e2e" TIMEOUT 300)
+# A CVODE failure in the threshold sweep that every history shares: exit 3 with one line, from
+# worker threads too.
+add_test(NAME ehsa_campaign_e2e.SolverFailureInTheSharedSweepExitsWith3
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-campaign>
+          "-DARGS=run|--jobs|2|--no-plots|--out|${_e2e_dir}/sweep|--param|integrator.max_steps_per_sample=1"
+          -DEXPECT_CODE=3
+          "-DEXPECT_STDERR=^ehsa-campaign: error: CVode failed with CV_TOO_MUCH_WORK [^\n]* at t = [^\n]*\n$"
+          -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+set_tests_properties(ehsa_campaign_e2e.SolverFailureInTheSharedSweepExitsWith3
+  PROPERTIES LABELS "campaign;e2e" TIMEOUT 300)

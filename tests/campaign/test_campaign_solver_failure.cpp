@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "ehsa/campaign/campaign.hpp"
+#include "ehsa/campaign/selection.hpp"
+#include "ehsa/plant/errors.hpp"
 #include "ehsa/plant/params.hpp"
 #include "ehsa/sim/config_error.hpp"
 
@@ -230,6 +232,27 @@ TEST(CampaignHistoryOverrideTest, BadKeyValueOrIdIsAConfigErrorBeforeAnythingRun
     EXPECT_NE(std::string(e.what()).find("healthy history 1 does not exist"), std::string::npos)
         << e.what();
   }
+}
+
+// Errors that concern every history are thrown to the caller, from whichever worker thread met
+// them (an exception leaving a std::thread would be std::terminate).
+TEST(CampaignErrorTest, SolverFailureInTheSharedThresholdSweepIsThrownFromTheWorkers) {
+  plant::EhsaParams params;
+  params.integrator.max_steps_per_sample = 1;  // every BIT of the sweep fails at its first sample
+  CampaignConfig c = small_config(1, 1);
+  c.jobs = 3;
+  EXPECT_THROW((void)run_campaign(params, c), plant::SolverError);
+  SelectionConfig sc;
+  sc.levels = 3;
+  sc.repeats = 2;
+  sc.jobs = 3;
+  EXPECT_THROW((void)run_selection(params, BitConfig{}, sc), plant::SolverError);
+}
+
+TEST(CampaignErrorTest, EngineRefusingTheConfigurationIsAnInvalidArgumentBeforeAnyHistory) {
+  CampaignConfig c = small_config(2, 1);
+  c.particles = 0;  // a particle filter needs particles: PhmEngine::init refuses it
+  EXPECT_THROW((void)run_campaign(plant::EhsaParams{}, c), std::invalid_argument);
 }
 
 }  // namespace
