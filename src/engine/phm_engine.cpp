@@ -112,16 +112,16 @@ void PhmEngine::reset_state() noexcept {
   report_ = HealthReport{};
   report_.detector_state = detector_.state();
   last_time_us_ = 0;
+  delivered_us_ = 0;
   have_time_ = false;
   last_usage_h_ = 0.0;
   have_usage_ = false;
   usage_rejections_ = 0;
-  mon_pos_.start(0.0);
-  mon_spool_.start(0.0);
-  mon_dp_.start(0.0);
-  mon_temp_.start(0.0);
+  mon_pos_.start(0.0, 0);
+  mon_spool_.start(0.0, 0);
+  mon_dp_.start(0.0, 0);
+  mon_temp_.start(0.0, 0);
   have_temp_ = false;
-  temp_time_us_ = 0;
   bit_accepted_ = bit_rejected_ = bit_missing_ = 0.0;
   in_bit_ = false;
   bit_id_ = 0;
@@ -179,14 +179,12 @@ Status PhmEngine::screen(const core::SensorFrame& f, std::uint32_t& bits,
     bits |= kHealthFrameOutOfRange;
     return Status::kOutOfRange;
   }
-  if (in_bit_ && f.phase == core::Phase::kBit && f.bit_id == bit_id_) {
-    const double dt_s = static_cast<double>(f.time_us - last_time_us_) * 1e-6;
-    return judge_channels(f, dt_s, bits, channels, reanchored);
-  }
+  if (in_bit_ && f.phase == core::Phase::kBit && f.bit_id == bit_id_)
+    return judge_channels(f, bits, channels, reanchored);
   return Status::kOk;
 }
 
-Status PhmEngine::judge_channels(const core::SensorFrame& f, double dt_s, std::uint32_t& bits,
+Status PhmEngine::judge_channels(const core::SensorFrame& f, std::uint32_t& bits,
                                  std::uint32_t& channels, bool& reanchored) noexcept {
   struct Item {
     ChannelMonitor& monitor;
@@ -200,7 +198,7 @@ Status PhmEngine::judge_channels(const core::SensorFrame& f, double dt_s, std::u
   // Every channel is judged (no early exit), so each one's run length and jump count see
   // every frame of the run.
   for (Item& it : items) {
-    switch (it.monitor.judge(it.value, dt_s)) {
+    switch (it.monitor.judge(it.value, f.time_us)) {
       case ChannelVerdict::kOk: break;
       case ChannelVerdict::kStuck:
         drop_bits |= kHealthFrameStuck;
@@ -251,6 +249,11 @@ Status PhmEngine::step(const core::SensorFrame& frame, HealthReport& report) noe
   bool reanchored = false;
   const Status verdict = screen(frame, bits, channels, reanchored);
   if (verdict != Status::kOk) {
+    // A frame that arrived, even unusable, is not a missing sample: remember its time for the
+    // gap measurement (unless its clock is the problem).
+    if (!(bits & kHealthFrameTimeBackwards) && (!have_time_ || frame.time_us > last_time_us_) &&
+        frame.time_us > delivered_us_)
+      delivered_us_ = frame.time_us;
     count_rejection(bits);
     if (in_bit_) {  // a drop inside a run counts against its share of good samples
       bit_rejected_ += 1.0;
@@ -261,9 +264,14 @@ Status PhmEngine::step(const core::SensorFrame& frame, HealthReport& report) noe
     report = report_;
     return verdict;
   }
+  // Gap: the time without any frame delivered (dropped ones included, they are counted as
+  // dropped, not missing).
   double dt_s = 0.0;
   if (have_time_) {
-    dt_s = static_cast<double>(frame.time_us - last_time_us_) * 1e-6;
+    const std::uint64_t since_us =
+        delivered_us_ > last_time_us_ && delivered_us_ < frame.time_us ? delivered_us_
+                                                                        : last_time_us_;
+    dt_s = static_cast<double>(frame.time_us - since_us) * 1e-6;
     if (dt_s * config_.sample_hz > config_.max_time_gap_factor) bits |= kHealthFrameTimeGap;
   }
   const bool bit_frame = frame.phase == core::Phase::kBit;
@@ -274,6 +282,7 @@ Status PhmEngine::step(const core::SensorFrame& frame, HealthReport& report) noe
     if (reanchored) report_.bit_taint |= kTaintReanchored;
   }
   last_time_us_ = frame.time_us;
+  delivered_us_ = frame.time_us;
   have_time_ = true;
   last_usage_h_ = frame.usage_h;
   have_usage_ = true;
@@ -312,11 +321,10 @@ void PhmEngine::add_temperature(const core::SensorFrame& f, std::uint32_t& bits,
   const double t_k = f.oil_temp_k;
   bool ok = std::isfinite(t_k) && mon_temp_.in_range(t_k);
   if (ok && !have_temp_) {
-    mon_temp_.start(t_k);
+    mon_temp_.start(t_k, f.time_us);
     have_temp_ = true;
   } else if (ok) {
-    const double dt_s = static_cast<double>(f.time_us - temp_time_us_) * 1e-6;
-    const ChannelVerdict v = mon_temp_.judge(t_k, dt_s);
+    const ChannelVerdict v = mon_temp_.judge(t_k, f.time_us);
     ok = v == ChannelVerdict::kOk || v == ChannelVerdict::kReanchored;
     if (ok) mon_temp_.accept(t_k);
   }
@@ -325,7 +333,6 @@ void PhmEngine::add_temperature(const core::SensorFrame& f, std::uint32_t& bits,
     channels |= core::channel_bit(core::kChOilTemp);
     return;
   }
-  temp_time_us_ = f.time_us;
   bit_temp_sum_k_ += t_k;
   ++bit_temp_n_;
 }
@@ -339,9 +346,9 @@ void PhmEngine::begin_bit(const core::SensorFrame& f) noexcept {
   bit_temp_n_ = 0;
   bit_accepted_ = bit_rejected_ = bit_missing_ = 0.0;
   report_.bit_taint = 0;
-  mon_pos_.start(f.pos_m);
-  mon_spool_.start(f.spool_m);
-  mon_dp_.start(f.dp_pa);
+  mon_pos_.start(f.pos_m, f.time_us);
+  mon_spool_.start(f.spool_m, f.time_us);
+  mon_dp_.start(f.dp_pa, f.time_us);
   have_temp_ = false;
   lp_dp_.reset(f.dp_pa);
   lp_spool_.reset(f.spool_m);

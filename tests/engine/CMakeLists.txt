@@ -21,3 +21,7 @@ set_tests_properties(engine.CApiDrivesTheEngineFromC PROPERTIES LABELS core
 ehsa_add_gtest(test_determinism_vectors SOURCES test_determinism_vectors.cpp
   LIBS ehsa::core ehsa::eval LABELS core golden)
 target_compile_definitions(test_determinism_vectors PRIVATE EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# ---- hA: bad sensor input (issue 5) ------------------------------------------------------------
+ehsa_add_gtest(test_engine_bad_input SOURCES test_engine_bad_input.cpp
+  LIBS ehsa::core ehsa::eval LABELS core)

@@ -30,7 +30,8 @@ struct ChannelLimits {
   double min = -std::numeric_limits<double>::infinity();  ///< lowest credible value
   double max = std::numeric_limits<double>::infinity();   ///< highest credible value
   // Jump check: |x - last accepted x| may not exceed max_step + max_rate_per_s * dt_s, dt_s
-  // the time since the last accepted sample (so the allowance grows across missing samples).
+  // the time since the previous sample of the run (so the allowance grows across missing
+  // samples).
   double max_step = std::numeric_limits<double>::infinity();  ///< noise allowance (unit); inf: off
   double max_rate_per_s = 0.0;       ///< physical slew rate (unit/s)
   std::uint32_t stuck_frames = 0;    ///< more bit-identical BIT samples in a row: stuck; 0: off
@@ -66,9 +67,9 @@ struct FrameChecks {
   // new level is accepted as the reference, so a genuine step cannot lock the engine out; the
   // BIT run in progress is tainted.
   std::uint32_t reanchor_after = 10;
-  // A BIT run is tainted (no feature) when two accepted frames of it are more than this apart,
-  // or when the share of its samples that were dropped or missing (inferred from the time
-  // stamps) exceeds bit_max_bad_share: the conditioning filters assume a uniform sample grid.
+  // A BIT run is tainted (no feature) when no frame at all arrived for more than this, or when
+  // the share of its samples that were dropped or missing (inferred from the time stamps)
+  // exceeds bit_max_bad_share: the conditioning filters assume a uniform sample grid.
   double bit_max_gap_s = 0.01;        ///< (s); +inf: off
   double bit_max_bad_share = 0.05;    ///< (0..1); 1: off
 };
@@ -96,23 +97,32 @@ class ChannelMonitor {
   void configure(const ChannelLimits& limits, std::uint32_t reanchor_after) noexcept {
     limits_ = limits;
     reanchor_after_ = reanchor_after;
-    start(0.0);
+    start(0.0, 0);
   }
   const ChannelLimits& limits() const noexcept { return limits_; }
 
   bool in_range(double x) const noexcept { return x >= limits_.min && x <= limits_.max; }
 
-  // The first sample of a run: the reference, nothing judged.
-  void start(double x) noexcept {
+  // The first sample of a run, at time_us: the reference, nothing judged.
+  void start(double x, std::uint64_t time_us) noexcept {
     reference_ = x;
     previous_ = x;
+    previous_us_ = time_us;
     repeats_ = 0;
     jumps_ = 0;
   }
 
-  // Judges a finite sample taken dt_s after the last accepted one. Updates only the monitor's
-  // counters (identical-run length, consecutive jumps); the reference moves in accept().
-  ChannelVerdict judge(double x, double dt_s) noexcept {
+  // Judges a finite sample taken at time_us (after the previous judged one). Updates only the
+  // monitor's own memory (identical-run length, consecutive jumps, time of the previous
+  // sample); the reference moves in accept(). The jump allowance scales with the time since
+  // the previous judged sample, not since the reference: it grows across missing samples, but
+  // not across samples this check dropped itself (else a persistent step would pass as a slew
+  // after a few drops and never be re-anchored).
+  ChannelVerdict judge(double x, std::uint64_t time_us) noexcept {
+    // A dropped sample may carry a later time stamp than this accepted one: no allowance then.
+    const double dt_s =
+        time_us > previous_us_ ? static_cast<double>(time_us - previous_us_) * 1e-6 : 0.0;
+    previous_us_ = time_us;
     repeats_ = same_bits(x, previous_) ? repeats_ + 1 : 0;
     previous_ = x;
     if (limits_.stuck_frames > 0 && repeats_ >= limits_.stuck_frames) return ChannelVerdict::kStuck;
@@ -147,6 +157,7 @@ class ChannelMonitor {
   std::uint32_t reanchor_after_ = 1;
   double reference_ = 0.0;  ///< last accepted sample of the run
   double previous_ = 0.0;   ///< last judged sample (for the identical-run length)
+  std::uint64_t previous_us_ = 0;  ///< its time (us)
   std::uint32_t repeats_ = 0;
   std::uint32_t jumps_ = 0;
 };

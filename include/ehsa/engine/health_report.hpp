@@ -15,9 +15,10 @@ enum HealthBits : std::uint32_t {
   kHealthFrameNonFinite = 1u << 0,     ///< a used channel or usage_h held NaN/Inf: frame dropped
   kHealthFrameInvalid = 1u << 1,       ///< a used channel's validity bit was clear: dropped
   kHealthFrameTimeBackwards = 1u << 2, ///< time_us did not increase: frame dropped
-  kHealthFrameTimeGap = 1u << 3,       ///< time step above max_time_gap_factor sample periods
-                                       ///< (accepted; inside a BIT, above bit_max_gap_s, it
-                                       ///< taints the run)
+  kHealthFrameTimeGap = 1u << 3,       ///< no frame at all (dropped ones count as frames) for
+                                       ///< more than max_time_gap_factor sample periods before
+                                       ///< this one (accepted; inside a BIT, above
+                                       ///< bit_max_gap_s, it taints the run)
   kHealthFeatureRejected = 1u << 4,    ///< a feature value was not finite or had no data
   kHealthFeatureTimeInvalid = 1u << 5, ///< usage time did not advance between features
   kHealthFilterDegenerate = 1u << 6,   ///< every particle weight underflowed: update skipped

@@ -133,7 +133,7 @@ class PhmEngine {
   void reset_state() noexcept;
   core::Status screen(const core::SensorFrame& f, std::uint32_t& bits, std::uint32_t& channels,
                       bool& reanchored) noexcept;
-  core::Status judge_channels(const core::SensorFrame& f, double dt_s, std::uint32_t& bits,
+  core::Status judge_channels(const core::SensorFrame& f, std::uint32_t& bits,
                               std::uint32_t& channels, bool& reanchored) noexcept;
   void count_rejection(std::uint32_t bits) noexcept;
   void add_temperature(const core::SensorFrame& f, std::uint32_t& bits,
@@ -162,6 +162,7 @@ class PhmEngine {
 
   HealthReport report_{};
   std::uint64_t last_time_us_ = 0;
+  std::uint64_t delivered_us_ = 0;     ///< latest frame since then, dropped ones too (us)
   bool have_time_ = false;
   double last_usage_h_ = 0.0;          ///< usage of the last accepted frame (h)
   bool have_usage_ = false;
@@ -171,7 +172,6 @@ class PhmEngine {
   ChannelMonitor mon_dp_{};
   ChannelMonitor mon_temp_{};
   bool have_temp_ = false;             ///< mon_temp_ has a reference in this run
-  std::uint64_t temp_time_us_ = 0;     ///< time of that reference (us)
   double bit_accepted_ = 0.0;          ///< frames of the run in progress: used,
   double bit_rejected_ = 0.0;          ///< dropped,
   double bit_missing_ = 0.0;           ///< missing (from the time stamps)
