@@ -11,7 +11,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -124,18 +123,29 @@ TEST_F(CampaignSolverFailureTest, FailingHistoriesAreRecordedWithTheSolversRepor
   for (const std::size_t i : {std::size_t{2}, std::size_t{4}}) {
     const HistoryResult& h = hs[i];
     EXPECT_TRUE(h.failed);
-    // The plant's SolverError text: "<call> failed with <flag name> (<flag>) at t = <t> s;
-    // state = [<x0>, ...]" for the 15 states of the plant.
-    static const std::regex re(
-        R"(^CVode failed with CV_TOO_MUCH_WORK .*\(-1\) at t = ([^ ]+) s; state = \[([^\]]*)\]$)");
-    std::smatch m;
-    ASSERT_TRUE(std::regex_match(h.failure_message, m, re)) << h.failure_message;
-    const double t = std::stod(m[1].str());
+    // The plant's SolverError text: "<call> failed with <flag name> [<CVODE's text>] (<flag>)
+    // at t = <t> s; state = [<x0>, ...]" for the 15 states of the plant.
+    const std::string& msg = h.failure_message;
+    const std::string head = "CVode failed with CV_TOO_MUCH_WORK ";
+    const std::string at = " (-1) at t = ";
+    const std::string state = " s; state = [";
+    ASSERT_EQ(msg.compare(0, head.size(), head), 0) << msg;
+    const auto t_at = msg.find(at);
+    const auto state_at = msg.find(state);
+    ASSERT_NE(t_at, std::string::npos) << msg;
+    ASSERT_NE(state_at, std::string::npos) << msg;
+    ASSERT_EQ(msg.back(), ']') << msg;
+    std::size_t parsed = 0;
+    const std::string t_text = msg.substr(t_at + at.size(), state_at - t_at - at.size());
+    const double t = std::stod(t_text, &parsed);
+    EXPECT_EQ(parsed, t_text.size()) << msg;
     // One internal step cannot reach the end of the first 1 ms sample.
     EXPECT_GT(t, 0.0);
     EXPECT_LT(t, 1e-3);
     std::size_t states = 1;
-    for (char ch : m[2].str()) states += ch == ',' ? 1 : 0;
+    for (std::size_t k = state_at + state.size(); k + 1 < msg.size(); ++k) {
+      states += msg[k] == ',' ? 1 : 0;
+    }
     EXPECT_EQ(states, 15u) << h.failure_message;
     EXPECT_TRUE(h.flights.empty());  // it failed in its first BIT
   }
