@@ -25,3 +25,8 @@ target_compile_definitions(test_determinism_vectors PRIVATE EHSA_SOURCE_DIR="${P
 # ---- hA: bad sensor input (issue 5) ------------------------------------------------------------
 ehsa_add_gtest(test_engine_bad_input SOURCES test_engine_bad_input.cpp
   LIBS ehsa::core ehsa::eval LABELS core)
+# The checks' defaults on healthy plant BIT frames (needs the plant: host builds only).
+if(TARGET ehsa_campaign)
+  ehsa_add_gtest(test_engine_plant_bit SOURCES test_engine_plant_bit.cpp LIBS ehsa::campaign
+    LABELS campaign)
+endif()
