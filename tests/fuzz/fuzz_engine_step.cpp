@@ -9,7 +9,9 @@
 // The engine is re-initialised per input, so every crash reproduces from its input alone.
 // Besides ASan/UBSan it checks the engine's documented invariants after every call:
 // Status within the enum, frames_rejected and feature_count never decrease, the alarm is
-// latched, a frame flagged as dropped changes no feature, probabilities stay in [0, 1].
+// latched, a frame flagged as dropped changes no feature, returns a non-kOk Status and is
+// counted once under one cause, channel bits come with their channels, a tainted BIT run
+// yields no feature and is counted once, probabilities stay in [0, 1].
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -80,7 +82,20 @@ bool in_unit(double p) { return !(p < 0.0) && !(p > 1.0); }  // NaN passes: chec
 bool in_unit_rounded(double p) { return !(p < -1e-12) && !(p > 1.0 + 1e-12); }
 
 constexpr std::uint32_t kDropBits =
-    eng::kHealthFrameNonFinite | eng::kHealthFrameInvalid | eng::kHealthFrameTimeBackwards;
+    eng::kHealthFrameNonFinite | eng::kHealthFrameInvalid | eng::kHealthFrameTimeBackwards |
+    eng::kHealthFrameOutOfRange | eng::kHealthFrameJump | eng::kHealthFrameStuck |
+    eng::kHealthFrameUsageInvalid;
+constexpr std::uint32_t kChannelBits = eng::kHealthFrameOutOfRange | eng::kHealthFrameJump |
+                                       eng::kHealthFrameStuck | eng::kHealthFrameReanchored |
+                                       eng::kHealthOilTempRejected;
+constexpr std::uint32_t kTaintBits = eng::kTaintReanchored | eng::kTaintStuck |
+                                     eng::kTaintTimeGap | eng::kTaintBadShare |
+                                     eng::kTaintNoTemperature;
+
+std::uint32_t by_cause(const eng::HealthReport& r) {
+  return r.rejected_invalid + r.rejected_non_finite + r.rejected_time + r.rejected_usage +
+         r.rejected_range + r.rejected_jump + r.rejected_stuck;
+}
 
 }  // namespace
 
@@ -91,7 +106,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   eng::HealthReport r{};
   std::uint64_t time_us = 0;
   double usage_h = 0.0;
-  std::uint32_t rejected = 0, features = 0;
+  std::uint32_t rejected = 0, features = 0, tainted = 0;
   bool alarm = false;
   for (int ops = 0; ops < 4096 && !in.empty(); ++ops) {
     const std::uint8_t op = in.u8() & 3;
@@ -140,8 +155,26 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     EHSA_FUZZ_CHECK(!r.rul_valid || in_unit_rounded(r.rul_beyond_horizon));
     EHSA_FUZZ_CHECK(in_unit(r.confidence));
     EHSA_FUZZ_CHECK(static_cast<int>(r.detector_state) <= 3);
+    // A dropped frame says so in its Status and is counted exactly once, under one cause.
+    EHSA_FUZZ_CHECK(!(frame_step && (r.status & kDropBits)) ||
+                    (s != Status::kOk && r.frames_rejected == rejected + 1));
+    EHSA_FUZZ_CHECK(by_cause(r) == r.frames_rejected);
+    // Channel bits name their channels (a re-anchored usage clock names none); nothing else
+    // names one.
+    EHSA_FUZZ_CHECK(!(r.status & (kChannelBits & ~eng::kHealthFrameReanchored)) ||
+                    r.channels != 0);
+    EHSA_FUZZ_CHECK(r.channels == 0 ||
+                    (r.status & (kChannelBits | eng::kHealthFrameInvalid)) != 0);
+    EHSA_FUZZ_CHECK((r.channels & ~ehsa::core::kAllChannels) == 0);
+    // A tainted run gives no feature and is counted once; taint causes are known bits.
+    EHSA_FUZZ_CHECK(r.bits_tainted >= tainted);
+    EHSA_FUZZ_CHECK(!(r.status & eng::kHealthBitTainted) ||
+                    (!r.feature_new && r.feature_count == features &&
+                     r.bits_tainted == tainted + 1 && r.bit_taint != 0));
+    EHSA_FUZZ_CHECK((r.bit_taint & ~kTaintBits) == 0);
     rejected = r.frames_rejected;
     features = r.feature_count;
+    tainted = r.bits_tainted;
     alarm = r.alarm;
   }
   return 0;
