@@ -1,7 +1,8 @@
 // ehsa-campaign: seed 000 end to end on the plant.
 //   ehsa-campaign run [--histories N] [--healthy M] [--seed S] [--jobs J] [--out DIR]
 //   ehsa-campaign select-features [--levels N] [--repeats M] [--seed S] [--jobs J]
-//     [--config FILE] [--param key=value]... [--history-param degraded|healthy:ID:key=value]...
+//     [--config FILE] [--param key=value]...
+//     [--history-param degraded|healthy:ID[@FLIGHT]:key=value]...
 // Exit codes: 0 ok, 2 usage or configuration (one line naming file:line:key, or --param: key;
 // also a campaign setting the engine refuses),
 // 3 plant/solver or run-time error; also 3 when the campaign ran to the end but some histories
@@ -75,7 +76,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> history_params;
   run->add_option("--history-param", history_params,
                   "override a plant parameter of one history only: degraded:ID:key=value or "
-                  "healthy:ID:key=value (repeatable)");
+                  "healthy:ID:key=value, from flight F on with ID@F (repeatable)");
   const auto load_params = [&] {
     ehsa::plant::EhsaParams p = config_path.empty() ? ehsa::sim::load_builtin_params()
                                                     : ehsa::sim::load_params_file(config_path);

@@ -103,12 +103,14 @@ HistoryMetrics score_history(const HistoryResult& h, const std::vector<eval::Rul
   return out;
 }
 
-// The campaign's parameters with this history's overrides applied (in the order given).
+// The campaign's parameters with this history's overrides that apply at `flight` (in the
+// order given).
 plant::EhsaParams history_params(const plant::EhsaParams& base, const CampaignConfig& c,
-                                 const LifeHistory& life) {
+                                 const LifeHistory& life, int flight) {
   plant::EhsaParams p = base;
   for (const HistoryOverride& o : c.history_overrides) {
-    if (o.degraded == life.degraded && o.id == life.id) sim::apply_param_overrides(p, o.params);
+    if (o.degraded == life.degraded && o.id == life.id && flight >= o.from_flight)
+      sim::apply_param_overrides(p, o.params);
   }
   return p;
 }
@@ -133,10 +135,10 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
   std::vector<eval::RulPrediction> preds;
   std::vector<bool> has_point;  // the median lies within the horizon
   try {
-    plant::EhsaParams params = history_params(base, c, life);
-    plant::EhsaPlant plant(params, seed);
+    plant::EhsaPlant plant(history_params(base, c, life, 0), seed);
     engine::HealthReport report;
     for (const Flight& f : life.flights) {
+      plant::EhsaParams params = history_params(base, c, life, f.index);
       params.leakage.k1_m3_s_pa = f.k1_m3_s_pa;
       plant.set_params(params);
       sim::Environment env;
@@ -271,10 +273,16 @@ HistoryOverride parse_history_override(const std::string& text) {
   const std::string kind = text.substr(0, c1);
   if (kind != "degraded" && kind != "healthy") fail("the population must be degraded or healthy");
   o.degraded = kind == "degraded";
-  const std::string id = text.substr(c1 + 1, c2 - c1 - 1);
-  if (id.empty() || id.size() > 6 || id.find_first_not_of("0123456789") != std::string::npos)
-    fail("the history id must be a non-negative integer");
-  o.id = std::stoi(id);
+  const std::string where = text.substr(c1 + 1, c2 - c1 - 1);
+  const auto at = where.find('@');
+  const auto number = [&](const std::string& digits, const char* what) {
+    if (digits.empty() || digits.size() > 6 ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      fail(std::string(what) + " must be a non-negative integer");
+    return std::stoi(digits);
+  };
+  o.id = number(where.substr(0, at), "the history id");
+  if (at != std::string::npos) o.from_flight = number(where.substr(at + 1), "the flight");
   o.params.push_back(text.substr(c2 + 1));
   return o;
 }
@@ -316,6 +324,9 @@ CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig&
   if (c.jobs < 1) throw std::invalid_argument("campaign: --jobs must be >= 1");
   for (const HistoryOverride& o : c.history_overrides) {
     const int n = o.degraded ? c.degraded_histories : c.healthy_histories;
+    if (o.from_flight < 0) {
+      throw sim::ConfigError("--history-param", 0, 0, "", "the flight must be >= 0");
+    }
     if (o.id < 0 || o.id >= n) {
       throw sim::ConfigError("--history-param", 0, 0, "",
                              std::string(o.degraded ? "degraded" : "healthy") + " history " +

@@ -26,13 +26,13 @@ set_tests_properties(campaign.SolverFailureStopsOnlyItsHistory PROPERTIES
 if(NOT TARGET ehsa-campaign)
   return()
 endif()
-# The app: a campaign in which one history meets a CVODE failure still writes its results and
-# exits with 3, one message line per failed history (call, flag name, time, state) and a count.
+# The app: a campaign in which one history meets a CVODE failure (in the BIT after its fifth
+# flight) still writes its results and exits with 3, one message line per failed history (call, flag name, time, state) and a count.
 set(_e2e_dir ${CMAKE_CURRENT_BINARY_DIR}/e2e)
 file(MAKE_DIRECTORY ${_e2e_dir})
 add_test(NAME ehsa_campaign_e2e.SolverFailureOfOneHistoryExitsWith3AndKeepsTheOthers
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-campaign>
-          "-DARGS=run|--histories|2|--healthy|1|--particles|100|--jobs|2|--no-plots|--out|${_e2e_dir}/failure|--history-param|degraded:1:integrator.max_steps_per_sample=1"
+          "-DARGS=run|--histories|2|--healthy|1|--particles|100|--jobs|2|--no-plots|--out|${_e2e_dir}/failure|--history-param|degraded:1@5:integrator.max_steps_per_sample=1"
           -DEXPECT_CODE=3
           "-DEXPECT_STDERR=^ehsa-campaign: error: degraded history 1: CVode failed with CV_TOO_MUCH_WORK [^\n]* at t = [^\n]* s; state = \\[[^\n]*\\]\nehsa-campaign: error: 1 of 3 histories stopped by a solver error; the others ran to the end [^\n]*\n$"
           "-DEXPECT_STDOUT=histories stopped by a solver error \\| 1 \\|"

@@ -42,6 +42,7 @@ CampaignConfig small_config(int degraded, int healthy) {
 }
 
 const char* const kFailingStep = "integrator.max_steps_per_sample=1";
+constexpr int kFailingFlight = 5;
 
 // Equal as bit patterns: NaN == NaN, and -0 != +0 (the histories must be identical, not close).
 bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -101,7 +102,8 @@ class CampaignSolverFailureTest : public ::testing::Test {
   static void SetUpTestSuite() {
     const plant::EhsaParams params;
     CampaignConfig with = small_config(3, 2);
-    with.history_overrides.push_back({true, 2, {kFailingStep}});
+    // Degraded 2 fails in the BIT of its flight 5 (after 5 flights), healthy 1 in its first.
+    with.history_overrides.push_back({true, 2, {kFailingStep}, kFailingFlight});
     with.history_overrides.push_back({false, 1, {kFailingStep}});
     with_failures_ = new CampaignResult(run_campaign(params, with));
     without_ = new CampaignResult(run_campaign(params, small_config(2, 1)));
@@ -120,6 +122,7 @@ TEST_F(CampaignSolverFailureTest, FailingHistoriesAreRecordedWithTheSolversRepor
   const auto& hs = with_failures_->histories;
   ASSERT_EQ(hs.size(), 5u);
   // Order: degraded 0, 1, 2, then healthy 0, 1.
+  const double bit_s = bit_duration_s(small_config(1, 1).bit);
   for (const std::size_t i : {std::size_t{2}, std::size_t{4}}) {
     const HistoryResult& h = hs[i];
     EXPECT_TRUE(h.failed);
@@ -139,16 +142,21 @@ TEST_F(CampaignSolverFailureTest, FailingHistoriesAreRecordedWithTheSolversRepor
     const std::string t_text = msg.substr(t_at + at.size(), state_at - t_at - at.size());
     const double t = std::stod(t_text, &parsed);
     EXPECT_EQ(parsed, t_text.size()) << msg;
-    // One internal step cannot reach the end of the first 1 ms sample.
-    EXPECT_GT(t, 0.0);
-    EXPECT_LT(t, 1e-3);
+    // One internal step cannot reach the end of the first 1 ms sample after the parameter
+    // change (the plant restarts its integrator there): the time is inside the first sample of
+    // the failing flight's BIT, the plant's clock running on over the flights before it.
+    const double t0 = static_cast<double>(h.flights.size()) * bit_s;
+    EXPECT_GT(t, t0) << msg;
+    EXPECT_LT(t, t0 + 1e-3) << msg;
     std::size_t states = 1;
     for (std::size_t k = state_at + state.size(); k + 1 < msg.size(); ++k) {
       states += msg[k] == ',' ? 1 : 0;
     }
     EXPECT_EQ(states, 15u) << h.failure_message;
-    EXPECT_TRUE(h.flights.empty());  // it failed in its first BIT
   }
+  // The flights before the failure are kept.
+  EXPECT_EQ(hs[2].flights.size(), static_cast<std::size_t>(kFailingFlight));
+  EXPECT_TRUE(hs[4].flights.empty());
   EXPECT_EQ(with_failures_->aggregate.failed_histories, 2);
   EXPECT_EQ(without_->aggregate.failed_histories, 0);
 }
@@ -197,8 +205,9 @@ TEST_F(CampaignSolverFailureTest, SummaryJsonRecordsEachFailureAndTheirCount) {
         << line;
     EXPECT_NE(line.find(" at t = "), std::string::npos) << line;
     EXPECT_NE(line.find("; state = ["), std::string::npos) << line;
-    EXPECT_NE(line.find("\"flights\": 0,"), std::string::npos) << line;
   }
+  EXPECT_NE(summary_line(json, "degraded", 2).find("\"flights\": 5,"), std::string::npos);
+  EXPECT_NE(summary_line(json, "healthy", 1).find("\"flights\": 0,"), std::string::npos);
   for (const auto& [kind, id] :
        {std::pair<const char*, int>{"degraded", 0}, {"degraded", 1}, {"healthy", 0}}) {
     const std::string line = summary_line(json, kind, id);
@@ -215,8 +224,11 @@ TEST(CampaignHistoryOverrideTest, ParsesPopulationIdAndAssignment) {
   ASSERT_EQ(o.params.size(), 1u);
   EXPECT_EQ(o.params[0], "leakage.k1_m3_s_pa=2e-13");
   EXPECT_TRUE(parse_history_override("degraded:0:a=1").degraded);
+  EXPECT_EQ(o.from_flight, 0);
+  EXPECT_EQ(parse_history_override("degraded:3@40:a=1").from_flight, 40);
+  EXPECT_EQ(parse_history_override("degraded:3@40:a=1").id, 3);
   for (const char* bad : {"degraded", "sick:1:a=1", "degraded:x:a=1", "degraded::a=1",
-                          "degraded:-1:a=1"}) {
+                          "degraded:-1:a=1", "degraded:1@:a=1", "degraded:1@x:a=1"}) {
     EXPECT_THROW(parse_history_override(bad), sim::ConfigError) << bad;
   }
 }

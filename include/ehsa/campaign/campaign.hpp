@@ -32,10 +32,12 @@ struct HistoryOverride {
   bool degraded = true;               ///< the population: degraded or healthy histories
   int id = 0;                         ///< the history's id within it (0-based)
   std::vector<std::string> params;    ///< "key=value" in the --param syntax (ehsa::sim)
+  int from_flight = 0;                ///< applied from this flight's BIT on (0: the whole life)
 };
 
-// "degraded:ID:key=value" or "healthy:ID:key=value" (the --history-param syntax of
-// ehsa-campaign run). ehsa::sim::ConfigError ("--history-param: ...") if malformed; the key and
+// "degraded:ID:key=value" or "healthy:ID:key=value", optionally "degraded:ID@FLIGHT:key=value"
+// from flight FLIGHT (0-based) on (the --history-param syntax of ehsa-campaign run). The
+// flight's leakage is set after the overrides: leakage.k1_m3_s_pa cannot be overridden this way. ehsa::sim::ConfigError ("--history-param: ...") if malformed; the key and
 // value are checked when the campaign starts.
 HistoryOverride parse_history_override(const std::string& text);
 
