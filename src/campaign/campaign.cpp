@@ -14,6 +14,9 @@
 #include "ehsa/eval/detection_metrics.hpp"
 #include "ehsa/eval/prognostic_metrics.hpp"
 #include "ehsa/plant/ehsa_plant.hpp"
+#include "ehsa/sim/config_error.hpp"
+#include "ehsa/sim/params_config.hpp"
+#include "parallel.hpp"
 
 namespace ehsa::campaign {
 
@@ -100,6 +103,18 @@ HistoryMetrics score_history(const HistoryResult& h, const std::vector<eval::Rul
   return out;
 }
 
+// The campaign's parameters with this history's overrides that apply at `flight` (in the
+// order given).
+plant::EhsaParams history_params(const plant::EhsaParams& base, const CampaignConfig& c,
+                                 const LifeHistory& life, int flight) {
+  plant::EhsaParams p = base;
+  for (const HistoryOverride& o : c.history_overrides) {
+    if (o.degraded == life.degraded && o.id == life.id && flight >= o.from_flight)
+      sim::apply_param_overrides(p, o.params);
+  }
+  return p;
+}
+
 HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c,
                           const engine::EngineConfig& ec, const LifeHistory& life) {
   HistoryResult out;
@@ -110,15 +125,20 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
   engine::EngineConfig cfg = ec;
   cfg.filter.seed = seed;
   auto engine = std::make_unique<engine::PhmEngine>();
-  if (engine->init(cfg) != core::Status::kOk)
-    throw std::logic_error("campaign engine configuration refused by the engine");
+  // run_campaign checked this configuration before any history (it differs only by the seed);
+  // a refusal here is recorded, never thrown: this runs on a worker thread.
+  if (const core::Status s = engine->init(cfg); s != core::Status::kOk) {
+    out.failed = true;
+    out.failure_message = std::string("engine refused the configuration: ") + core::to_string(s);
+    return out;
+  }
   std::vector<eval::RulPrediction> preds;
   std::vector<bool> has_point;  // the median lies within the horizon
   try {
-    plant::EhsaParams params = base;
-    plant::EhsaPlant plant(params, seed);
+    plant::EhsaPlant plant(history_params(base, c, life, 0), seed);
     engine::HealthReport report;
     for (const Flight& f : life.flights) {
+      plant::EhsaParams params = history_params(base, c, life, f.index);
       params.leakage.k1_m3_s_pa = f.k1_m3_s_pa;
       plant.set_params(params);
       sim::Environment env;
@@ -162,7 +182,10 @@ AggregateMetrics aggregate(const std::vector<HistoryResult>& hs) {
   AggregateMetrics a;
   int lead_n = 0, ra_n = 0;
   for (const auto& h : hs) {
-    if (h.failed) ++a.failed_histories;
+    if (h.failed) {
+      ++a.failed_histories;
+      continue;
+    }
     const HistoryMetrics& m = h.metrics;
     if (!h.history.degraded) {
       ++a.healthy;
@@ -239,6 +262,31 @@ std::string history_file(const HistoryResult& h) {
 }
 }  // namespace
 
+HistoryOverride parse_history_override(const std::string& text) {
+  const auto fail = [&](const std::string& msg) {
+    throw sim::ConfigError("--history-param", 0, 0, "", "'" + text + "': " + msg);
+  };
+  const auto c1 = text.find(':');
+  const auto c2 = c1 == std::string::npos ? c1 : text.find(':', c1 + 1);
+  if (c2 == std::string::npos) fail("expected degraded:ID:key=value or healthy:ID:key=value");
+  HistoryOverride o;
+  const std::string kind = text.substr(0, c1);
+  if (kind != "degraded" && kind != "healthy") fail("the population must be degraded or healthy");
+  o.degraded = kind == "degraded";
+  const std::string where = text.substr(c1 + 1, c2 - c1 - 1);
+  const auto at = where.find('@');
+  const auto number = [&](const std::string& digits, const char* what) {
+    if (digits.empty() || digits.size() > 6 ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      fail(std::string(what) + " must be a non-negative integer");
+    return std::stoi(digits);
+  };
+  o.id = number(where.substr(0, at), "the history id");
+  if (at != std::string::npos) o.from_flight = number(where.substr(at + 1), "the flight");
+  o.params.push_back(text.substr(c2 + 1));
+  return o;
+}
+
 engine::EngineConfig campaign_engine_config(const CampaignConfig& c, const FeatureThreshold& t) {
   engine::EngineConfig e = bit_engine_config(c.bit);
   e.failure = t.threshold;
@@ -274,10 +322,39 @@ CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig&
       c.degraded_histories + c.healthy_histories == 0)
     throw std::invalid_argument("campaign: need at least one history");
   if (c.jobs < 1) throw std::invalid_argument("campaign: --jobs must be >= 1");
+  for (const HistoryOverride& o : c.history_overrides) {
+    const int n = o.degraded ? c.degraded_histories : c.healthy_histories;
+    if (o.from_flight < 0) {
+      throw sim::ConfigError("--history-param", 0, 0, "", "the flight must be >= 0");
+    }
+    if (o.id < 0 || o.id >= n) {
+      throw sim::ConfigError("--history-param", 0, 0, "",
+                             std::string(o.degraded ? "degraded" : "healthy") + " history " +
+                                 std::to_string(o.id) + " does not exist (the campaign has " +
+                                 std::to_string(n) + ", ids from 0)");
+    }
+    plant::EhsaParams trial = base;
+    try {
+      sim::apply_param_overrides(trial, o.params);
+    } catch (const sim::ConfigError& e) {  // named after the option it came from
+      throw sim::ConfigError("--history-param", 0, 0, e.key_path(), e.message());
+    }
+  }
   CampaignResult r;
   r.threshold = map_failure_to_feature(base, c.bit, c.failure, c.life.environment,
                                        c.threshold_samples, c.seed, c.jobs);
   r.engine_config = campaign_engine_config(c, r.threshold);
+  // Once here, before any thread: an engine that refuses the campaign's configuration (e.g. a
+  // baseline too short for the detector) is a configuration error of the whole campaign.
+  {
+    auto probe = std::make_unique<engine::PhmEngine>();
+    const core::Status s = probe->init(r.engine_config);
+    if (s != core::Status::kOk) {
+      throw std::invalid_argument(std::string("campaign: the engine refuses this configuration (") +
+                                  core::to_string(s) + "); check --baseline, --particles and "
+                                  "the detector settings");
+    }
+  }
   std::vector<LifeHistory> lives;
   for (int i = 0; i < c.degraded_histories; ++i)
     lives.push_back(make_history(c.life, c.failure, c.seed, i, true));
@@ -288,10 +365,7 @@ CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig&
     for (std::size_t i = first; i < lives.size(); i += static_cast<std::size_t>(c.jobs))
       r.histories[i] = run_history(base, c, r.engine_config, lives[i]);
   };
-  std::vector<std::thread> threads;
-  for (int j = 1; j < c.jobs; ++j) threads.emplace_back(work, static_cast<std::size_t>(j));
-  work(0);
-  for (auto& t : threads) t.join();
+  detail::run_parallel(c.jobs, [&](int j) { work(static_cast<std::size_t>(j)); });
   r.aggregate = aggregate(r.histories);
   for (const auto& h : r.histories) r.plant_samples += h.plant_samples;
   return r;
