@@ -6,6 +6,7 @@
 // than 5 % between 0 and 70 C and cancels in any feature that is also normalised by its
 // baseline. No allocation, no exceptions.
 #include <cmath>
+#include <limits>
 
 namespace ehsa::features {
 
@@ -17,7 +18,7 @@ struct VogelFit {
 
 // Kinematic viscosity (m^2/s) at temperature_k; NaN outside (c_k, inf).
 inline double vogel_viscosity_m2_s(double temperature_k, const VogelFit& fit = VogelFit{}) noexcept {
-  if (!(temperature_k > fit.c_k)) return NAN;
+  if (!(temperature_k > fit.c_k)) return std::numeric_limits<double>::quiet_NaN();
   return 1e-6 * std::exp(fit.a + fit.b_k / (temperature_k - fit.c_k));
 }
 
