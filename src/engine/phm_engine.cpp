@@ -123,6 +123,7 @@ void PhmEngine::reset_state() noexcept {
   mon_temp_.start(0.0, 0);
   have_temp_ = false;
   bit_accepted_ = bit_rejected_ = bit_missing_ = 0.0;
+  run_taint_ = 0;
   in_bit_ = false;
   bit_id_ = 0;
   bit_samples_ = 0;
@@ -257,7 +258,8 @@ Status PhmEngine::step(const core::SensorFrame& frame, HealthReport& report) noe
     count_rejection(bits);
     if (in_bit_) {  // a drop inside a run counts against its share of good samples
       bit_rejected_ += 1.0;
-      if (bits & kHealthFrameStuck) report_.bit_taint |= kTaintStuck;
+      if (bits & kHealthFrameStuck) run_taint_ |= kTaintStuck;
+      report_.bit_taint = run_taint_;
     }
     report_.status = bits;
     report_.channels = channels;
@@ -278,8 +280,8 @@ Status PhmEngine::step(const core::SensorFrame& frame, HealthReport& report) noe
   if (in_bit_ && bit_frame && frame.bit_id == bit_id_) {
     const double periods = dt_s * config_.sample_hz;
     if (periods >= 1.5) bit_missing_ += std::round(periods) - 1.0;
-    if (dt_s > config_.checks.bit_max_gap_s) report_.bit_taint |= kTaintTimeGap;
-    if (reanchored) report_.bit_taint |= kTaintReanchored;
+    if (dt_s > config_.checks.bit_max_gap_s) run_taint_ |= kTaintTimeGap;
+    if (reanchored) run_taint_ |= kTaintReanchored;
   }
   last_time_us_ = frame.time_us;
   delivered_us_ = frame.time_us;
@@ -290,8 +292,12 @@ Status PhmEngine::step(const core::SensorFrame& frame, HealthReport& report) noe
   report_.time_us = frame.time_us;
   report_.usage_h = frame.usage_h;
 
-  if (in_bit_ && (!bit_frame || frame.bit_id != bit_id_)) end_bit();
+  // A run that ends here publishes its causes (end_bit()), even if the next one begins on the
+  // same frame; otherwise the report shows the run in progress, or the last one between runs.
+  const bool ended = in_bit_ && (!bit_frame || frame.bit_id != bit_id_);
+  if (ended) end_bit();
   if (bit_frame && !in_bit_) begin_bit(frame);
+  if (in_bit_ && !ended) report_.bit_taint = run_taint_;
 
   Status result = Status::kOk;
   if (in_bit_) {
@@ -345,7 +351,7 @@ void PhmEngine::begin_bit(const core::SensorFrame& f) noexcept {
   bit_temp_sum_k_ = 0.0;
   bit_temp_n_ = 0;
   bit_accepted_ = bit_rejected_ = bit_missing_ = 0.0;
-  report_.bit_taint = 0;
+  run_taint_ = 0;
   mon_pos_.start(f.pos_m, f.time_us);
   mon_spool_.start(f.spool_m, f.time_us);
   mon_dp_.start(f.dp_pa, f.time_us);
@@ -361,11 +367,12 @@ void PhmEngine::end_bit() noexcept {
   in_bit_ = false;
   const double bad = bit_rejected_ + bit_missing_;
   if (bad > config_.checks.bit_max_bad_share * (bad + bit_accepted_))
-    report_.bit_taint |= kTaintBadShare;
+    run_taint_ |= kTaintBadShare;
   // With the compensation on, an uncompensated indicator is not comparable with the others.
   if (config_.temperature_exponent > 0.0 && bit_temp_n_ == 0)
-    report_.bit_taint |= kTaintNoTemperature;
-  if (report_.bit_taint != 0) {
+    run_taint_ |= kTaintNoTemperature;
+  report_.bit_taint = run_taint_;
+  if (run_taint_ != 0) {
     report_.status |= kHealthBitTainted;
     ++report_.bits_tainted;
     return;

@@ -392,6 +392,16 @@ TEST_F(PhmEngineBadInputTest, AStuckChannelIsDroppedWhileStuckAndTaintsTheRun) {
   expect_tainted_then_recovered(dirty, eng::kTaintStuck);
 }
 
+// Found by fuzz_engine_step: a tainted run ended by the first frame of the next run (no idle
+// frame between) must still say why on that step, though the new run has begun.
+TEST_F(PhmEngineBadInputTest, ARunEndedByTheNextRunsFirstFrameStillReportsItsTaint) {
+  std::vector<SensorFrame> dirty;
+  for (std::size_t i = 0; i < frames_.size(); ++i)
+    if (i != at(1, kBitFrames)) dirty.push_back(frames_[i]);  // BIT 2's idle frame removed
+  for (std::size_t i = at(1, 801); i < at(1, 900); ++i) dirty[i].dp_pa = dirty[at(1, 800)].dp_pa;
+  expect_tainted_then_recovered(dirty, eng::kTaintStuck);
+}
+
 TEST_F(PhmEngineBadInputTest, ATimeGapInsideABitTaintsTheRun) {
   std::vector<SensorFrame> dirty = frames_;
   // 20 ms without samples after frame 1000 (limit 10 ms): the later frames are shifted.
@@ -604,7 +614,8 @@ TEST(ChannelMonitorTest, AStepIsReanchoredAfterReanchorAfterJumps) {
   eng::ChannelMonitor m;
   m.configure(eng::ChannelLimits{-100.0, 100.0, 1.0, 0.0, 0}, 3);
   m.start(0.0, 0);
-  for (std::uint64_t k = 1; k <= 3; ++k) EXPECT_EQ(m.judge(10.0, k * 1000), eng::ChannelVerdict::kJump);
+  for (std::uint64_t k = 1; k <= 3; ++k)
+    EXPECT_EQ(m.judge(10.0, k * 1000), eng::ChannelVerdict::kJump);
   EXPECT_EQ(m.judge(10.0, 4000), eng::ChannelVerdict::kReanchored);
   m.accept(10.0);
   EXPECT_EQ(m.judge(10.5, 5000), eng::ChannelVerdict::kOk);
@@ -616,7 +627,8 @@ TEST(ChannelMonitorTest, StuckMeansMoreThanStuckFramesIdenticalSamples) {
   m.configure(eng::ChannelLimits{-100.0, 100.0, 1.0, 0.0, 4}, 3);
   m.start(0.5, 0);
   // Samples 2..4 repeat the first: 4 identical values, not stuck; the 5th is.
-  for (std::uint64_t k = 1; k <= 3; ++k) EXPECT_EQ(m.judge(0.5, k * 1000), eng::ChannelVerdict::kOk);
+  for (std::uint64_t k = 1; k <= 3; ++k)
+    EXPECT_EQ(m.judge(0.5, k * 1000), eng::ChannelVerdict::kOk);
   EXPECT_EQ(m.judge(0.5, 4000), eng::ChannelVerdict::kStuck);
   EXPECT_EQ(m.judge(0.5, 5000), eng::ChannelVerdict::kStuck);
   EXPECT_EQ(m.judge(0.5000001, 6000), eng::ChannelVerdict::kOk);  // it moved

@@ -57,8 +57,9 @@ struct HealthReport {
                                     ///< stuck, re-anchor or oil-temperature bits
 
   // BIT run quality.
-  std::uint32_t bit_taint = 0;      ///< BitTaint causes (frame_monitor.hpp) of the BIT run in
-                                    ///< progress or, between runs, of the last one
+  std::uint32_t bit_taint = 0;      ///< BitTaint causes (frame_monitor.hpp): of the run that
+                                    ///< ended on this step if one did, else of the run in
+                                    ///< progress, else of the last run
   std::uint32_t bits_tainted = 0;   ///< BIT runs that ended tainted since init
 
   // Feature (one per BIT run or per step_feature() call).

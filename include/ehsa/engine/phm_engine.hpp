@@ -175,6 +175,7 @@ class PhmEngine {
   double bit_accepted_ = 0.0;          ///< frames of the run in progress: used,
   double bit_rejected_ = 0.0;          ///< dropped,
   double bit_missing_ = 0.0;           ///< missing (from the time stamps)
+  std::uint32_t run_taint_ = 0;        ///< BitTaint causes of the run in progress
   bool in_bit_ = false;
   std::uint16_t bit_id_ = 0;
   std::uint32_t bit_samples_ = 0;
