@@ -571,6 +571,22 @@ TEST_F(PhmEngineBadInputTest, CompensationWithoutAnyUsableTemperatureTaintsTheRu
   expect_tainted_then_recovered(dirty, eng::kTaintNoTemperature);
 }
 
+// Too little data is not bad data: a run shorter than the settling time is incomplete
+// (kHealthBitIncomplete), not tainted, and the detector sees nothing of it either.
+TEST_F(PhmEngineBadInputTest, AShortCleanRunIsIncompleteNotTainted) {
+  std::vector<SensorFrame> frames(frames_.begin(), frames_.begin() + 100);  // 0.1 s of BIT 1
+  SensorFrame idle = frames_[at(0, kBitFrames)];
+  idle.time_us = frames.back().time_us + 1000;
+  frames.push_back(idle);
+  const std::uint64_t before = dirty_->detector().accepted();
+  const auto b = run(*dirty_, frames);
+  EXPECT_TRUE(b.back().report.status & eng::kHealthBitIncomplete);
+  EXPECT_FALSE(b.back().report.status & eng::kHealthBitTainted);
+  EXPECT_EQ(b.back().report.bit_taint, 0u);
+  EXPECT_EQ(b.back().report.bits_tainted, 0u);
+  EXPECT_EQ(dirty_->detector().accepted(), before);
+}
+
 TEST_F(PhmEngineBadInputTest, InitRefusesInconsistentChecks) {
   EngineConfig c = config();
   c.checks.dp.min = c.checks.dp.max;
