@@ -1,9 +1,12 @@
-// Zero heap allocation after init: >= 10^4 engine steps including BIT feature extraction,
-// particle-filter updates and complete RUL predictions, under a global operator new / malloc
+// Zero heap allocation after init: >= 10^4 engine steps including BIT feature extraction, the
+// input checks (range, jump, stuck-at, gap, a tainted run), particle-filter updates and
+// complete RUL predictions, under a global operator new / malloc
 // counter and Eigen's run-time malloc guard.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -31,6 +34,24 @@ TEST(PhmEngineAllocationTest, StepsUpdatesAndPredictionsAllocateNothing) {
       f.usage_h = b;
       f.spool_m = 40e-6 * std::sin(0.003 * i);
       f.dp_pa = 2e11 * f.spool_m + 1e4 * rng.normal();
+      frames.push_back(f);
+    }
+  }
+  // A 7th run through every input check: out-of-range, spike, stuck dP, NaN, a time gap
+  // (tainted, no feature), then a clean 8th run.
+  for (std::uint16_t b = 7; b <= 8; ++b) {
+    for (int i = 0; i < 2000; ++i) {
+      SensorFrame f;
+      f.time_us = (t += (b == 7 && i == 1500) ? 30000 : 1000);
+      f.phase = ehsa::core::Phase::kBit;
+      f.bit_id = b;
+      f.usage_h = b;
+      f.spool_m = 40e-6 * std::sin(0.003 * i);
+      f.dp_pa = 2e11 * f.spool_m + 1e4 * rng.normal();
+      if (b == 7 && i == 100) f.dp_pa = 1e9;                          // out of range
+      if (b == 7 && i == 200) f.spool_m += 3e-4;                      // spike
+      if (b == 7 && i > 300 && i < 400) f.dp_pa = frames.back().dp_pa;  // stuck
+      if (b == 7 && i == 500) f.pos_m = std::numeric_limits<double>::quiet_NaN();
       frames.push_back(f);
     }
   }
@@ -65,5 +86,11 @@ TEST(PhmEngineAllocationTest, StepsUpdatesAndPredictionsAllocateNothing) {
   EXPECT_GE(steps, 10000u);
   EXPECT_GE(engine->filter().update_count(), 20u);  // the PF really ran
   EXPECT_GE(predictions, 20u);
+  // The input checks really ran (and their tainted run really yielded nothing).
+  EXPECT_GE(r.rejected_range, 1u);
+  EXPECT_GE(r.rejected_jump, 1u);
+  EXPECT_GE(r.rejected_stuck, 1u);
+  EXPECT_GE(r.rejected_non_finite, 1u);
+  EXPECT_EQ(r.bits_tainted, 1u);
   (void)pf_updates;
 }
