@@ -24,12 +24,19 @@ engine::EngineConfig bit_engine_config(const BitConfig& bit) {
   c.feature.min_dp_spread_pa = 0.25 * (*hi - *lo);
   c.bit_settle_s = bit.approach_s + bit.dwell_s;  // nothing before pressure control counts
   c.detector.direction = detect::Direction::kRising;  // spool per pressure rises with leakage
+  // Rod LVDT stuck-at check (off in the engine's defaults, whose synthetic frames hold the rod
+  // exactly still): the plant's noisy LVDT repeats a value at most 5 samples in a row over
+  // healthy BITs (tests/engine/test_engine_plant_bit.cpp), so 50 leaves a wide margin.
+  c.checks.pos.stuck_frames = 50;
   return c;
 }
 
 void close_bit(engine::PhmEngine& engine, core::SensorFrame last, double sample_period_s,
                engine::HealthReport& report) {
-  last.time_us += static_cast<std::uint64_t>(std::llround(sample_period_s * 1e6));
+  // Half a sample period after the last BIT frame: the plant's next sample (the next flight's
+  // first BIT frame) comes a whole period later, and must not look like time going backwards.
+  const auto half_us = static_cast<std::uint64_t>(std::llround(sample_period_s * 0.5e6));
+  last.time_us += half_us > 0 ? half_us : 1;
   last.phase = core::Phase::kIdle;
   (void)engine.step(last, report);
   // Bounded: every call advances the prediction by the configured budget.
