@@ -6,11 +6,11 @@
 //   EHSA_REGEN_GOLDEN=1 ./build/release/tests/campaign/test_campaign_e2e
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -44,15 +44,36 @@ std::string slurp(const std::string& path) {
 
 // Splits a JSON text into its numbers and the text between them: the skeleton must match
 // exactly, the numbers within a relative tolerance.
+// Numbers are -?digits(.digits)?([eE][-+]?digits)?, found left to right (a hand scanner: GCC 12
+// warns maybe-uninitialized inside <regex> under ASan with -Werror).
 void split_numbers(const std::string& text, std::string& skeleton, std::vector<double>& numbers) {
-  static const std::regex re(R"(-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?)");
   skeleton.clear();
   numbers.clear();
-  std::size_t last = 0;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it) {
-    skeleton += text.substr(last, static_cast<std::size_t>(it->position()) - last) + "#";
-    numbers.push_back(std::stod(it->str()));
-    last = static_cast<std::size_t>(it->position() + it->length());
+  const auto digit = [&](std::size_t k) {
+    return k < text.size() && std::isdigit(static_cast<unsigned char>(text[k])) != 0;
+  };
+  const auto digits_end = [&](std::size_t k) {
+    while (digit(k)) ++k;
+    return k;
+  };
+  std::size_t last = 0, i = 0;
+  while (i < text.size()) {
+    const std::size_t start = i;
+    std::size_t k = text[i] == '-' ? i + 1 : i;
+    if (!digit(k)) {
+      ++i;
+      continue;
+    }
+    k = digits_end(k);
+    if (k < text.size() && text[k] == '.' && digit(k + 1)) k = digits_end(k + 1);
+    if (k < text.size() && (text[k] == 'e' || text[k] == 'E')) {
+      std::size_t e = k + 1;
+      if (e < text.size() && (text[e] == '-' || text[e] == '+')) ++e;
+      if (digit(e)) k = digits_end(e);
+    }
+    skeleton += text.substr(last, start - last) + "#";
+    numbers.push_back(std::stod(text.substr(start, k - start)));
+    last = i = k;
   }
   skeleton += text.substr(last);
 }
