@@ -31,8 +31,6 @@ class CumulativeWalk {
   double c_;
 };
 
-double sum(const double* w, std::size_t n) noexcept { return sum_ordered(w, n); }
-
 // Systematic resampling without a data-dependent inner loop: particle i owns the points
 // k with C_{i-1} <= (k + u0) step < C_i, i.e. k in [m(C_{i-1}), m(C_i)) with
 // m(c) = clamp(ceil(c / step - u0), 0, n). Each particle with at least one point writes its
@@ -151,7 +149,7 @@ void multinomial_walk(const double* w, std::size_t n, std::size_t m, double tota
 core::Status resample(ResamplingScheme scheme, const double* weights, std::size_t n,
                       core::Rng& rng, std::size_t* out, double* scratch) noexcept {
   if (n == 0 || weights == nullptr || out == nullptr) return core::Status::kInvalidArgument;
-  const double total = sum(weights, n);
+  const double total = sum_ordered(weights, n);
   if (!(total > 0.0) || !std::isfinite(total)) return core::Status::kInvalidArgument;
   const double step = total / static_cast<double>(n);
   switch (scheme) {
@@ -186,7 +184,7 @@ core::Status resample(ResamplingScheme scheme, const double* weights, std::size_
       }
       const std::size_t rest = n - filled;
       if (rest == 0) return core::Status::kOk;
-      const double residual_total = sum(scratch, n);
+      const double residual_total = sum_ordered(scratch, n);
       if (!(residual_total > 0.0)) {
         // Only by rounding: fill with the walk over the original weights.
         multinomial_walk(weights, n, rest, total, rng, out + filled);
