@@ -445,6 +445,19 @@ void print_summary(std::FILE* out, const RunConfig& cfg, const RunResult& r,
   std::fprintf(out, "  frames %" PRIu64 ", reports %" PRIu64 ", features %" PRIu64
                     ", report digest crc32 0x%08X\n",
                r.frames, r.reports, r.features, r.report_digest);
+  const engine::HealthReport& h = r.last;
+  if (cfg.mode == Mode::kRig) {
+    // The report frame carries the total only (ehsa/link/frames.hpp).
+    std::fprintf(out, "  engine input checks: %" PRIu32 " frames dropped\n", h.frames_rejected);
+  } else {
+    std::fprintf(out,
+                 "  engine input checks: %" PRIu32 " frames dropped (invalid %" PRIu32
+                 ", non-finite %" PRIu32 ", time %" PRIu32 ", usage %" PRIu32 ", range %" PRIu32
+                 ", jump %" PRIu32 ", stuck %" PRIu32 "), %" PRIu32 " BIT runs tainted\n",
+                 h.frames_rejected, h.rejected_invalid, h.rejected_non_finite, h.rejected_time,
+                 h.rejected_usage, h.rejected_range, h.rejected_jump, h.rejected_stuck,
+                 h.bits_tainted);
+  }
   if (cfg.mode != Mode::kExternal) {
     std::fprintf(out, "  simulated %.3f s in %.3f s wall (%.2f x real time)\n", r.sim_s, r.wall_s,
                  r.wall_s > 0.0 ? r.sim_s / r.wall_s : 0.0);
