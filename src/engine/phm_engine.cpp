@@ -122,7 +122,7 @@ void PhmEngine::reset_state() noexcept {
   mon_dp_.start(0.0, 0);
   mon_temp_.start(0.0, 0);
   have_temp_ = false;
-  bit_accepted_ = bit_rejected_ = bit_missing_ = 0.0;
+  bit_rejected_ = bit_missing_ = 0.0;
   run_taint_ = 0;
   in_bit_ = false;
   bit_id_ = 0;
@@ -301,7 +301,6 @@ Status PhmEngine::step(const core::SensorFrame& frame, HealthReport& report) noe
 
   Status result = Status::kOk;
   if (in_bit_) {
-    bit_accepted_ += 1.0;
     // Finite by screen(): these updates cannot refuse.
     (void)lp_dp_.update(frame.dp_pa);
     (void)lp_spool_.update(frame.spool_m);
@@ -350,7 +349,7 @@ void PhmEngine::begin_bit(const core::SensorFrame& f) noexcept {
   bit_usage_h_ = f.usage_h;
   bit_temp_sum_k_ = 0.0;
   bit_temp_n_ = 0;
-  bit_accepted_ = bit_rejected_ = bit_missing_ = 0.0;
+  bit_rejected_ = bit_missing_ = 0.0;
   run_taint_ = 0;
   mon_pos_.start(f.pos_m, f.time_us);
   mon_spool_.start(f.spool_m, f.time_us);
@@ -366,7 +365,7 @@ void PhmEngine::begin_bit(const core::SensorFrame& f) noexcept {
 void PhmEngine::end_bit() noexcept {
   in_bit_ = false;
   const double bad = bit_rejected_ + bit_missing_;
-  if (bad > config_.checks.bit_max_bad_share * (bad + bit_accepted_))
+  if (bad > config_.checks.bit_max_bad_share * (bad + static_cast<double>(bit_samples_)))
     run_taint_ |= kTaintBadShare;
   // With the compensation on, an uncompensated indicator is not comparable with the others.
   if (config_.temperature_exponent > 0.0 && bit_temp_n_ == 0)

@@ -172,13 +172,13 @@ class PhmEngine {
   ChannelMonitor mon_dp_{};
   ChannelMonitor mon_temp_{};
   bool have_temp_ = false;             ///< mon_temp_ has a reference in this run
-  double bit_accepted_ = 0.0;          ///< frames of the run in progress: used,
-  double bit_rejected_ = 0.0;          ///< dropped,
+  double bit_rejected_ = 0.0;          ///< frames of the run in progress: dropped (used ones:
+                                       ///< bit_samples_),
   double bit_missing_ = 0.0;           ///< missing (from the time stamps)
   std::uint32_t run_taint_ = 0;        ///< BitTaint causes of the run in progress
   bool in_bit_ = false;
   std::uint16_t bit_id_ = 0;
-  std::uint32_t bit_samples_ = 0;
+  std::uint32_t bit_samples_ = 0;      ///< frames of the run in progress used
   std::uint32_t settle_samples_ = 0;
   double bit_usage_h_ = 0.0;
   double bit_temp_sum_k_ = 0.0;
