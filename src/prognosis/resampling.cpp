@@ -198,8 +198,7 @@ core::Status resample(ResamplingScheme scheme, const double* weights, std::size_
 }
 
 double effective_sample_size(const double* weights, std::size_t n) noexcept {
-  double s2 = 0.0;
-  for (std::size_t i = 0; i < n; ++i) s2 += weights[i] * weights[i];
+  const double s2 = sum_squares_ordered(weights, n);  // the order the filter's ESS uses
   return s2 > 0.0 ? 1.0 / s2 : 0.0;
 }
 

@@ -86,9 +86,7 @@ class GrowthModel {
     // Ziggurat draws: this runs once per particle per update and per prediction step.
     x_next += x_noise_ * sqrt_dt * ziggurat_normal(rng);
     const double a_next = a + noise_scale_ * a_noise_ * sqrt_dt * ziggurat_normal(rng);
-    if (x_next > kXLimit) x_next = kXLimit;
-    if (x_next < -kXLimit) x_next = -kXLimit;
-    return State{x_next, a_next};
+    return State{clamp_indicator(x_next), a_next};
   }
 
   // n transitions at once (the particle filter's update): the same draws in the same order
@@ -98,12 +96,10 @@ class GrowthModel {
   // pass 3 adds the noise. dst must not overlap src or scratch.
   void propagate(const State* src, State* dst, std::size_t n, double dt, core::Rng& rng,
                  double* scratch) const noexcept {
-    // exp_small without its branch: the polynomial for every particle (a garbage value, never
-    // a trap, where |a dt| is beyond its range), then exp_small itself for those particles
-    // (NaN included). Pass 1 finds them: it is serial anyway (the generator), and the compare
-    // hides under its latency.
     // A local copy of the generator: through the reference its state would go to memory and
     // back on every draw (the stores to dst may alias it), lengthening the serial chain.
+    // Pass 1 also finds the particles whose |a dt| is beyond exp_small's polynomial (NaN
+    // included): it is serial anyway, and the compare hides under the generator's latency.
     core::Rng local = rng;
     unsigned large = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -114,6 +110,8 @@ class GrowthModel {
     rng = local;
     switch (config_.form) {
       case GrowthForm::kExponential: {
+        // exp_small without its branch: the polynomial for every particle (a garbage value,
+        // never a trap, beyond its range), then exp_small itself for the ones pass 1 found.
         for (std::size_t i = 0; i < n; ++i)
           scratch[i] = src[i][kX] * exp_reduced(src[i][kA] * dt);
         if (large != 0) {
@@ -137,11 +135,9 @@ class GrowthModel {
     const double x_gain = x_noise_ * sqrt_dt;
     const double a_gain = noise_scale_ * a_noise_ * sqrt_dt;
     for (std::size_t i = 0; i < n; ++i) {
-      double x_next = scratch[i] + x_gain * dst[i][kX];
+      const double x_next = scratch[i] + x_gain * dst[i][kX];
       const double a_next = src[i][kA] + a_gain * dst[i][kA];
-      if (x_next > kXLimit) x_next = kXLimit;
-      if (x_next < -kXLimit) x_next = -kXLimit;
-      dst[i][kX] = x_next;
+      dst[i][kX] = clamp_indicator(x_next);
       dst[i][kA] = a_next;
     }
   }
@@ -179,6 +175,12 @@ class GrowthModel {
   double noise_scale() const noexcept { return noise_scale_; }
 
  private:
+  static double clamp_indicator(double x) noexcept {
+    if (x > kXLimit) return kXLimit;
+    if (x < -kXLimit) return -kXLimit;
+    return x;
+  }
+
   double power_law_step(double x, double a, double dt) const noexcept {
     // Growth is defined for x > 0 only; x <= 0 does not grow (x^p undefined for real p).
     if (!(x > 0.0)) return x;
