@@ -83,26 +83,26 @@ void put_report(const HealthReport& r) {
   field_r("usage_h", r.usage_h);
   field_u("status", r.status);
   field_u("frames_rejected", r.frames_rejected);
-  field_u("feature_new", r.feature_new ? 1 : 0);
-  field_r("feature", r.feature);
-  field_r("indicator", r.indicator);
-  field_u("feature_count", r.feature_count);
-  field_u("detector_state", static_cast<std::uint64_t>(r.detector_state));
-  field_r("confidence", r.confidence);
-  field_u("alarm", r.alarm ? 1 : 0);
-  field_r("alarm_usage_h", r.alarm_usage_h);
-  field_u("prognosis_active", r.prognosis_active ? 1 : 0);
-  field_r("fault_mean", r.fault_mean);
-  field_r("fault_lower", r.fault_lower);
-  field_r("fault_upper", r.fault_upper);
-  field_r("growth_rate_mean", r.growth_rate_mean);
-  field_u("rul_valid", r.rul_valid ? 1 : 0);
-  field_r("rul_mean_h", r.rul_mean_h);
-  field_r("rul_median_h", r.rul_median_h);
-  field_r("rul_lower_h", r.rul_lower_h);
-  field_r("rul_upper_h", r.rul_upper_h);
-  field_r("rul_beyond_horizon", r.rul_beyond_horizon);
-  field_r("rul_reference_usage_h", r.rul_reference_usage_h);
+  field_u("feature_new", r.chains[0].feature_new ? 1 : 0);
+  field_r("feature", r.chains[0].feature);
+  field_r("indicator", r.chains[0].indicator);
+  field_u("feature_count", r.chains[0].feature_count);
+  field_u("detector_state", static_cast<std::uint64_t>(r.chains[0].detector_state));
+  field_r("confidence", r.chains[0].confidence);
+  field_u("alarm", r.chains[0].alarm ? 1 : 0);
+  field_r("alarm_usage_h", r.chains[0].alarm_usage_h);
+  field_u("prognosis_active", r.chains[0].prognosis_active ? 1 : 0);
+  field_r("fault_mean", r.chains[0].fault_mean);
+  field_r("fault_lower", r.chains[0].fault_lower);
+  field_r("fault_upper", r.chains[0].fault_upper);
+  field_r("growth_rate_mean", r.chains[0].growth_rate_mean);
+  field_u("rul_valid", r.chains[0].rul_valid ? 1 : 0);
+  field_r("rul_mean_h", r.chains[0].rul_mean_h);
+  field_r("rul_median_h", r.chains[0].rul_median_h);
+  field_r("rul_lower_h", r.chains[0].rul_lower_h);
+  field_r("rul_upper_h", r.chains[0].rul_upper_h);
+  field_r("rul_beyond_horizon", r.chains[0].rul_beyond_horizon);
+  field_r("rul_reference_usage_h", r.chains[0].rul_reference_usage_h);
 }
 
 // The BIT runs of frame_lines() in test_determinism_vectors.cpp.
@@ -123,7 +123,7 @@ bool run_frames(HealthReport& r) {
         const double phase = static_cast<double>(i) / n;
         const double tri = phase < 0.5 ? 4 * phase - 1 : 3 - 4 * phase;
         f.phase = ehsa::core::Phase::kBit;
-        f.bit_id = bit;
+        f.window_id = bit;
         f.spool_m = 40e-6 * tri;
         f.dp_pa = gain_pa_m * f.spool_m + 2e4 * rng.normal();
       }
@@ -161,7 +161,7 @@ bool run_features(HealthReport& r) {
     for (int i = 0; i < 10000 && (r.status & ehsa::engine::kHealthPredictionPending); ++i) {
       (void)g_engine.continue_prediction(r);
     }
-    if (r.rul_valid && r.rul_reference_usage_h == t) ++predictions;
+    if (r.chains[0].rul_valid && r.chains[0].rul_reference_usage_h == t) ++predictions;
     put("out ");
     put_u(static_cast<std::uint64_t>(k - 1));
     field_u("step_status", static_cast<std::uint64_t>(s));

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/engine/phm_engine.hpp"
 #include "ehsa/eval/synthetic_history.hpp"
 
@@ -18,16 +19,17 @@ void BM_EngineStep(benchmark::State& state) {
     state.SkipWithError("engine init failed");
     return;
   }
-  ehsa::core::SensorFrame f;
-  f.phase = ehsa::core::Phase::kBit;
-  f.bit_id = 1;
+  ehsa::core::EhsaSample sample;
+  sample.phase = ehsa::core::Phase::kBit;
+  sample.bit_id = 1;
+  ehsa::core::SensorFrame f = ehsa::core::pack(sample);
   ehsa::engine::HealthReport r;
   std::uint64_t i = 0;
   for (auto _ : state) {
     ++i;
     f.time_us = i * 1000;
-    f.spool_m = 40e-6 * std::sin(1e-3 * static_cast<double>(i & 4095));
-    f.dp_pa = 2e11 * f.spool_m;
+    f.value[ehsa::core::kChSpool] = 40e-6 * std::sin(1e-3 * static_cast<double>(i & 4095));
+    f.value[ehsa::core::kChDp] = 2e11 * f.value[ehsa::core::kChSpool];
     benchmark::DoNotOptimize(engine->step(f, r));
   }
   state.SetItemsProcessed(state.iterations());
@@ -44,7 +46,7 @@ void BM_EngineFeatureStep(benchmark::State& state) {
   auto reach_prognosis = [&]() -> std::size_t {
     (void)engine->init(config);
     std::size_t k = 0;
-    for (; k < history.size() && !r.prognosis_active; ++k) {
+    for (; k < history.size() && !r.chains[0].prognosis_active; ++k) {
       (void)engine->step_feature(history[k].usage_h, history[k].feature, r);
     }
     return k;
@@ -59,7 +61,7 @@ void BM_EngineFeatureStep(benchmark::State& state) {
     benchmark::DoNotOptimize(engine->step_feature(history[k].usage_h, history[k].feature, r));
     ++k;
   }
-  state.counters["particles"] = static_cast<double>(config.filter.particle_count);
+  state.counters["particles"] = static_cast<double>(config.chains[0].filter.particle_count);
   state.counters["budget"] = static_cast<double>(config.prediction_budget);
 }
 BENCHMARK(BM_EngineFeatureStep)->Unit(benchmark::kMicrosecond);

@@ -45,7 +45,7 @@ void finish(eng::PhmEngine& e, eng::HealthReport& r) {
 void BM_EngineWorstStep(benchmark::State& state) {
   eng::EngineConfig config = ev::synthetic_engine_config(7);
   config.prediction_budget = static_cast<std::uint32_t>(state.range(0));
-  if (state.range(1) != 0) config.filter.policy = ehsa::prognosis::ResamplingPolicy::kEveryStep;
+  if (state.range(1) != 0) config.chains[0].filter.policy = ehsa::prognosis::ResamplingPolicy::kEveryStep;
   const bool onset = state.range(2) != 0;
   ev::SyntheticHistoryConfig hc;
   hc.seed = 3;
@@ -65,7 +65,7 @@ void BM_EngineWorstStep(benchmark::State& state) {
     *work = *snapshot;
     eng::HealthReport trial = r;
     (void)work->step_feature(history[k].usage_h, history[k].feature, trial);
-    if (trial.prognosis_active && (onset || ++updates > 20)) break;  // feature k is the one
+    if (trial.chains[0].prognosis_active && (onset || ++updates > 20)) break;  // feature k is the one
     (void)snapshot->step_feature(history[k].usage_h, history[k].feature, r);
     finish(*snapshot, r);
   }
@@ -81,7 +81,7 @@ void BM_EngineWorstStep(benchmark::State& state) {
     benchmark::DoNotOptimize(ehsa_bench_wcet_step(*work, history[k].usage_h, history[k].feature, out));
     benchmark::ClobberMemory();
   }
-  state.counters["particles"] = static_cast<double>(config.filter.particle_count);
+  state.counters["particles"] = static_cast<double>(config.chains[0].filter.particle_count);
   state.counters["budget"] = static_cast<double>(config.prediction_budget);
   state.counters["feature_index"] = static_cast<double>(k);
 }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/core/sensor_frame.hpp"
 #include "ehsa/engine/health_report.hpp"
 #include "ehsa/link/crc32.hpp"
@@ -15,20 +16,21 @@
 
 namespace {
 
+// The reference EHSA's nine channels (a version-2 frame of 120 bytes).
 ehsa::core::SensorFrame bench_frame() {
-  ehsa::core::SensorFrame f;
+  ehsa::core::EhsaSample f;
   f.time_us = 123456789;
   f.pos_m = 1e-3;
   f.spool_m = 2e-6;
   f.dp_pa = 3.1e6;
   f.usage_h = 250.0;
   f.phase = ehsa::core::Phase::kBit;
-  return f;
+  return ehsa::core::pack(f);
 }
 
 void BM_LinkEncodeSensorFrame(benchmark::State& state) {
   ehsa::core::SensorFrame f = bench_frame();
-  std::uint8_t buf[ehsa::link::kSensorFrameSize];
+  std::uint8_t buf[ehsa::link::kSensorFrameSize(ehsa::core::kEhsaChannelCount)];
   std::uint32_t seq = 0;
   for (auto _ : state) {
     f.time_us += 1000;
@@ -40,7 +42,7 @@ void BM_LinkEncodeSensorFrame(benchmark::State& state) {
 BENCHMARK(BM_LinkEncodeSensorFrame);
 
 void BM_LinkDecodeSensorFrame(benchmark::State& state) {
-  std::uint8_t buf[ehsa::link::kSensorFrameSize];
+  std::uint8_t buf[ehsa::link::kSensorFrameSize(ehsa::core::kEhsaChannelCount)];
   (void)ehsa::link::encode(bench_frame(), 1, buf, sizeof buf);
   ehsa::link::SensorMessage m;
   for (auto _ : state) {
@@ -53,7 +55,7 @@ BENCHMARK(BM_LinkDecodeSensorFrame);
 
 // A corrupted frame costs the same CRC pass as a good one: the flood case.
 void BM_LinkRejectBadCrcSensorFrame(benchmark::State& state) {
-  std::uint8_t buf[ehsa::link::kSensorFrameSize];
+  std::uint8_t buf[ehsa::link::kSensorFrameSize(ehsa::core::kEhsaChannelCount)];
   (void)ehsa::link::encode(bench_frame(), 1, buf, sizeof buf);
   buf[50] ^= 1u;
   ehsa::link::SensorMessage m;
@@ -66,8 +68,9 @@ void BM_LinkReportFrameRoundTrip(benchmark::State& state) {
   ehsa::engine::HealthReport r;
   r.time_us = 5;
   r.usage_h = 100.0;
-  r.feature_new = true;
-  std::uint8_t buf[ehsa::link::kReportFrameSize];
+  r.chain_count = 1;
+  r.chains[0].feature_new = true;
+  std::uint8_t buf[ehsa::link::kReportFrameSize(1)];
   ehsa::link::ReportMessage m;
   std::uint32_t seq = 0;
   for (auto _ : state) {

@@ -10,14 +10,16 @@
 #include "ehsa/core/rng.hpp"
 #include "ehsa/prognosis/growth_model.hpp"
 #include "ehsa/prognosis/particle_filter.hpp"
+#include "ehsa/prognosis/predictor.hpp"
 
 namespace {
 
 using ehsa::core::Status;
 using namespace ehsa::prognosis;
 
-using BenchFilter = ParticleFilter<GrowthModel, 10000, 512>;
+using BenchFilter = ParticleFilter<GrowthModel, 10000>;
 BenchFilter g_filter;  // static storage: the object holds every buffer inline
+Predictor<GrowthModel, 10000, 512> g_predictor;
 
 constexpr double kX0 = 0.01, kRate = 0.05, kDt = 0.5, kSigma = 0.005;
 
@@ -63,7 +65,7 @@ void BM_ParticleFilterUpdate(benchmark::State& state) {
   }
   state.counters["particles"] = static_cast<double>(n);
   state.counters["sizeof_filter_1000_B"] =
-      static_cast<double>(sizeof(ParticleFilter<GrowthModel, 1000, 512>));
+      static_cast<double>(sizeof(ParticleFilter<GrowthModel, 1000>));
 }
 BENCHMARK(BM_ParticleFilterUpdate)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
@@ -95,14 +97,14 @@ void BM_RulPrediction(benchmark::State& state) {
   if (pc.hazard.set_uniform(1.0, 1.0) != Status::kOk) std::abort();
   pc.dt = kDt;
   pc.horizon_steps = 512;
-  pc.summary.histogram_bin_width_s = 5.0;
+  pc.summary.histogram_bin_width = 5.0;
   pc.summary.histogram_bins = 64;
   for (auto _ : state) {
-    const Status s = g_filter.predict(pc);
+    const Status s = g_predictor.predict(g_filter, pc);
     benchmark::DoNotOptimize(s);
   }
-  state.counters["median_rul"] = g_filter.rul().median_s;
-  state.counters["beyond"] = g_filter.rul().mass_beyond_horizon;
+  state.counters["median_rul"] = g_predictor.rul().median;
+  state.counters["beyond"] = g_predictor.rul().mass_beyond_horizon;
 }
 BENCHMARK(BM_RulPrediction)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 

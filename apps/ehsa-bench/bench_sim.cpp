@@ -7,6 +7,8 @@
 //   discarded; rt_factor = simulated seconds per second, i.e. what ehsa-sim prints minus I/O.
 #include <benchmark/benchmark.h>
 
+#include "ehsa/core/ehsa_channels.hpp"
+
 #include "ehsa/sim/params_config.hpp"
 #include "ehsa/sim/run.hpp"
 #include "ehsa/sim/scenario.hpp"
@@ -20,10 +22,11 @@ void BM_LoadReferenceParams(benchmark::State& state) {
 BENCHMARK(BM_LoadReferenceParams);
 
 void BM_CsvRow(benchmark::State& state) {
-  ehsa::core::SensorFrame frame;
-  frame.time_us = 123456;
-  frame.pos_m = 1.234567891e-3;
-  frame.dp_pa = -3.3345678e6;
+  ehsa::core::EhsaSample sample;
+  sample.time_us = 123456;
+  sample.pos_m = 1.234567891e-3;
+  sample.dp_pa = -3.3345678e6;
+  const ehsa::core::SensorFrame frame = ehsa::core::pack(sample);
   ehsa::plant::PlantTruth truth;
   truth.p1_pa = 10.5e6;
   truth.leak_m3_s = 1.3e-8;

@@ -59,18 +59,18 @@ int main(int argc, char** argv) {
   for (const auto& p : history) {
     (void)engine->step_feature(p.usage_h, p.feature, r);
     while (r.status & ehsa::engine::kHealthPredictionPending) (void)engine->continue_prediction(r);
-    std::printf("%8.1f %12.5g %6.3f %5s", p.usage_h, r.feature, r.confidence,
-                r.alarm ? "YES" : "no");
-    if (r.rul_valid) {
-      std::printf(" %8.4f %9.1f %9.1f %9.1f %9.3f %9.1f\n", r.fault_mean, r.rul_median_h,
-                  r.rul_lower_h, r.rul_upper_h, r.rul_beyond_horizon, eol_h - p.usage_h);
-      if (std::isfinite(r.rul_median_h))
-        predictions.push_back(ehsa::eval::RulPrediction::point(p.usage_h, r.rul_median_h));
+    std::printf("%8.1f %12.5g %6.3f %5s", p.usage_h, r.chains[0].feature, r.chains[0].confidence,
+                r.chains[0].alarm ? "YES" : "no");
+    if (r.chains[0].rul_valid) {
+      std::printf(" %8.4f %9.1f %9.1f %9.1f %9.3f %9.1f\n", r.chains[0].fault_mean, r.chains[0].rul_median_h,
+                  r.chains[0].rul_lower_h, r.chains[0].rul_upper_h, r.chains[0].rul_beyond_horizon, eol_h - p.usage_h);
+      if (std::isfinite(r.chains[0].rul_median_h))
+        predictions.push_back(ehsa::eval::RulPrediction::point(p.usage_h, r.chains[0].rul_median_h));
     } else {
       std::printf(" %8s %9s %9s %9s %9s %9.1f\n", "-", "-", "-", "-", "-", eol_h - p.usage_h);
     }
   }
-  std::printf("\nsummary: detection at %.1f h (true EoL %.1f h)\n", r.alarm_usage_h, eol_h);
+  std::printf("\nsummary: detection at %.1f h (true EoL %.1f h)\n", r.chains[0].alarm_usage_h, eol_h);
   if (predictions.size() >= 2) {
     const auto al = ehsa::eval::alpha_lambda(predictions, eol_h, 0.2, 0.5, 0.5);
     const auto ra = ehsa::eval::relative_accuracy_at_lambda(predictions, eol_h, 0.5);

@@ -1,5 +1,7 @@
 #include "ehsa/campaign/bit.hpp"
 
+#include "ehsa/core/ehsa_channels.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -57,7 +59,7 @@ BitResult run_bit(plant::EhsaPlant& plant, const sim::Environment& env, const Bi
 
   auto emit = [&](core::SensorFrame f) {
     f.phase = core::Phase::kBit;
-    f.bit_id = bit_id;
+    f.window_id = bit_id;
     f.usage_h = usage_h;
     if (on_frame) on_frame(f, plant.truth());
     ++result.samples;
@@ -76,8 +78,8 @@ BitResult run_bit(plant::EhsaPlant& plant, const sim::Environment& env, const Bi
     in.open_loop = false;
     const core::SensorFrame f = emit(plant.step(in));
     const plant::PlantTruth& t = plant.truth();
-    if (k < n_approach && std::fabs(f.spool_m) > 2e-5) {  // well open: flow-gain sample
-      flow_gain_sum += t.vel_rel_m_s / f.spool_m;
+    if (k < n_approach && std::fabs(f.value[core::kChSpool]) > 2e-5) {  // well open: flow-gain sample
+      flow_gain_sum += t.vel_rel_m_s / f.value[core::kChSpool];
       ++flow_gain_n;
     }
   }
@@ -97,12 +99,12 @@ BitResult run_bit(plant::EhsaPlant& plant, const sim::Environment& env, const Bi
       integral_a += c.pi_ki_a_per_pa_s * err * dt;
       in.current_cmd_a = integral_a + c.pi_kp_a_per_pa * err;
       const core::SensorFrame f = emit(plant.step(in));
-      dp_meas = f.dp_pa;
+      dp_meas = f.value[core::kChDp];
       if (k >= n_skip) {
-        h.dp_pa += f.dp_pa;
-        h.spool_m += f.spool_m;
-        h.current_a += f.current_a;
-        h.pos_m += f.pos_m;
+        h.dp_pa += f.value[core::kChDp];
+        h.spool_m += f.value[core::kChSpool];
+        h.current_a += f.value[core::kChCurrent];
+        h.pos_m += f.value[core::kChPos];
         ++h.samples;
       }
     }

@@ -26,8 +26,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Prediction from the filter's failure-time pmf at the moment it was computed. Bins are centred
 // on k dt (P(T = k) is the mass of failing at step k).
 eval::RulPrediction prediction_from(const engine::PhmEngine& e, double t_h) {
-  const auto& f = e.filter();
-  const double dt = f.prediction_dt();
+  const auto& f = e.predictor();
+  const double dt = f.dt();
   std::vector<double> edges, masses;
   for (std::size_t k = 0; k < f.pmf_size(); ++k) {
     edges.push_back((static_cast<double>(k) - 0.5) * dt);
@@ -36,10 +36,10 @@ eval::RulPrediction prediction_from(const engine::PhmEngine& e, double t_h) {
   edges.push_back((static_cast<double>(f.pmf_size()) - 0.5) * dt);
   eval::RulPrediction p;
   p.time = t_h;
-  const double median = f.rul().median_s;
+  const double median = f.rul().median;
   // A median beyond the horizon is no point estimate (score_history leaves it out of RA); the
   // horizon is stored as its lower bound.
-  p.rul = std::isfinite(median) ? median : f.rul().horizon_s;
+  p.rul = std::isfinite(median) ? median : f.rul().horizon;
   p.distribution = eval::RulDistribution::pmf(edges, masses, f.rul().mass_beyond_horizon);
   return p;
 }
@@ -52,7 +52,7 @@ HistoryMetrics score_history(const HistoryResult& h, const std::vector<eval::Rul
   std::vector<bool> alarm;
   for (const auto& f : h.flights) {
     times.push_back(f.flight.usage_h);
-    alarm.push_back(f.report.alarm);
+    alarm.push_back(f.report.chains[0].alarm);
     size.push_back(f.flight.k1_m3_s_pa / k1_failure);
   }
   if (times.empty()) return out;
@@ -123,7 +123,7 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
       c.seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(life.id) * 2 +
       (life.degraded ? 1 : 0);
   engine::EngineConfig cfg = ec;
-  cfg.filter.seed = seed;
+  cfg.chains[0].filter.seed = seed;
   auto engine = std::make_unique<engine::PhmEngine>();
   // run_campaign checked this configuration before any history (it differs only by the seed);
   // a refusal here is recorded, never thrown: this runs on a worker thread.
@@ -144,16 +144,14 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
       sim::Environment env;
       env.oil_temp_k = f.oil_temp_k;
       env.supply_pa = f.supply_pa;
-      core::SensorFrame last;
       bool any = false;
       const std::uint16_t bit_id = static_cast<std::uint16_t>(f.index + 1);
       const BitResult bit = run_bit(plant, env, c.bit, bit_id, f.usage_h,
                                     [&](const core::SensorFrame& fr, const plant::PlantTruth&) {
                                       (void)engine->step(fr, report);
-                                      last = fr;
                                       any = true;
                                     });
-      if (any) close_bit(*engine, last, plant.sample_period_s(), report);
+      if (any) close_bit(*engine, report);
       FlightRecord rec;
       rec.flight = f;
       rec.bit_ran = bit.ran;
@@ -163,10 +161,11 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
       out.flights.push_back(rec);
       // A prediction made from this flight's feature (continue_prediction() clears feature_new,
       // so the reference time, not that flag, says which feature the RUL belongs to).
-      if (report.rul_valid && report.rul_reference_usage_h == f.usage_h &&
-          engine->filter().prediction_done()) {
+      const engine::ChainReport& leak = report.chains[0];
+      if (leak.rul_valid && leak.rul_reference_usage_h == f.usage_h &&
+          engine->predictor().done()) {
         preds.push_back(prediction_from(*engine, f.usage_h));
-        has_point.push_back(std::isfinite(engine->filter().rul().median_s));
+        has_point.push_back(std::isfinite(engine->predictor().rul().median));
       }
     }
     out.plant_samples = plant.stats().samples;
@@ -289,31 +288,32 @@ HistoryOverride parse_history_override(const std::string& text) {
 
 engine::EngineConfig campaign_engine_config(const CampaignConfig& c, const FeatureThreshold& t) {
   engine::EngineConfig e = bit_engine_config(c.bit);
-  e.failure = t.threshold;
-  e.detector.baseline_count = static_cast<std::size_t>(c.life.baseline_flights);
-  e.detector.confidence_level = c.detector_confidence;
-  e.detector.persistence_k = c.persistence_k;
-  e.detector.persistence_n = c.persistence_n;
-  e.filter.particle_count = c.particles;
+  engine::ChainConfig& ch = e.chains[0];
+  ch.failure = t.threshold;
+  ch.detector.baseline_count = static_cast<std::size_t>(c.life.baseline_flights);
+  ch.detector.confidence_level = c.detector_confidence;
+  ch.detector.persistence_k = c.persistence_k;
+  ch.detector.persistence_n = c.persistence_n;
+  ch.filter.particle_count = c.particles;
   // The feature's scatter grows with the fault (its temperature sensitivity does): the same
   // model sweep that maps the threshold gives the growth, as sd at failure over the indicator
   // at failure, both relative to the healthy mean.
-  e.temperature_exponent = t.temperature_exponent;
-  e.measurement_sd_relative =
+  ch.temperature_exponent = t.temperature_exponent;
+  ch.measurement_sd_relative =
       std::isfinite(c.measurement_sd_relative) ? c.measurement_sd_relative
       : t.failure_indicator_mean > 0.0 ? t.failure_indicator_sd / t.failure_indicator_mean
                                        : 0.0;
-  e.filter.adaptation.enabled = c.adapt_process_noise;
-  e.growth_form = prognosis::GrowthForm::kExponential;
-  e.growth_rate_prior_mean = 0.0;
-  e.growth_rate_prior_sd = 0.02;             // 1/h: broad; the filter learns the rate
-  e.indicator_noise_sd_per_sqrt_h = c.indicator_noise_sd_per_sqrt_h;
-  e.growth_noise_sd_per_sqrt_h = c.growth_noise_sd_per_sqrt_h;
-  e.prediction_dt_h = 5.0;
-  e.horizon_steps = 300;                     // 1500 h
+  ch.filter.adaptation.enabled = c.adapt_process_noise;
+  ch.growth_form = prognosis::GrowthForm::kExponential;
+  ch.growth_rate_prior_mean = 0.0;
+  ch.growth_rate_prior_sd = 0.02;             // 1/h: broad; the filter learns the rate
+  ch.indicator_noise_sd_per_sqrt_h = c.indicator_noise_sd_per_sqrt_h;
+  ch.growth_noise_sd_per_sqrt_h = c.growth_noise_sd_per_sqrt_h;
+  ch.prediction_dt_h = 5.0;
+  ch.horizon_steps = 300;                     // 1500 h
   e.prediction_budget = 50000;
-  e.rul_summary.histogram_bin_width_s = 50.0;
-  e.rul_summary.histogram_bins = 30;
+  ch.rul_summary.histogram_bin_width = 50.0;
+  ch.rul_summary.histogram_bins = 30;
   return e;
 }
 
@@ -388,7 +388,7 @@ std::vector<std::string> write_campaign(const CampaignResult& r, const CampaignC
           "fault_upper,rul_valid,rul_mean_h,rul_median_h,rul_lower_h,rul_upper_h,"
           "rul_beyond_horizon,true_rul_h,status\n";
     for (const auto& f : h.flights) {
-      const auto& p = f.report;
+      const auto& p = f.report.chains[0];
       char line[1024];
       std::snprintf(line, sizeof line,
                     "%d,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%.9g,%.9g,%d,%.9g,%d,%.9g,%.9g,%.9g,%d,%.9g,"
@@ -398,7 +398,7 @@ std::vector<std::string> write_campaign(const CampaignResult& r, const CampaignC
                     f.bit_ran ? 1 : 0, p.feature, p.indicator, static_cast<int>(p.detector_state),
                     p.confidence, p.alarm ? 1 : 0, p.fault_mean, p.fault_lower, p.fault_upper,
                     p.rul_valid ? 1 : 0, p.rul_mean_h, p.rul_median_h, p.rul_lower_h,
-                    p.rul_upper_h, p.rul_beyond_horizon, f.true_rul_h, p.status);
+                    p.rul_upper_h, p.rul_beyond_horizon, f.true_rul_h, f.report.status);
       os << line;
     }
   }

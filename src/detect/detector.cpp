@@ -16,7 +16,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 bool in_open_unit(double x) noexcept { return std::isfinite(x) && x > 0.0 && x < 1.0; }
 }  // namespace
 
-Status Detector::configure(const DetectorConfig& c) noexcept {
+namespace {
+// The checks of configure(); on kOk the quantiles and the exceedance probability.
+Status check_config(const DetectorConfig& c, double& q_low, double& q_high,
+                    double& p0) noexcept {
   if (c.baseline_count > kMaxBaseline || c.window > kMaxWindow ||
       c.persistence_n > kMaxPersistence) {
     return Status::kCapacityExceeded;
@@ -36,8 +39,8 @@ Status Detector::configure(const DetectorConfig& c) noexcept {
   }
 
   const double q = c.threshold_quantile;
-  double q_low = 0.0;
-  double q_high = 1.0;
+  q_low = 0.0;
+  q_high = 1.0;
   switch (c.direction) {
     case Direction::kRising: q_high = q; break;
     case Direction::kFalling: q_low = 1.0 - q; break;
@@ -56,11 +59,24 @@ Status Detector::configure(const DetectorConfig& c) noexcept {
     if (q_high < 1.0 && n1 * q_high > n) return Status::kInvalidArgument;
   }
 
-  const double p0 = 1.0 - q;
+  p0 = 1.0 - q;
   const long m = static_cast<long>(c.window);
   // Confidence of k exceedances among M is P(K <= k - 1). Reject a level no count can reach.
   if (binomial_cdf(m - 1, m, p0) < c.confidence_level) return Status::kInvalidArgument;
+  return Status::kOk;
+}
+}  // namespace
 
+Status Detector::validate(const DetectorConfig& c) noexcept {
+  double q_low = 0.0, q_high = 1.0, p0 = 0.0;
+  return check_config(c, q_low, q_high, p0);
+}
+
+Status Detector::configure(const DetectorConfig& c) noexcept {
+  double q_low = 0.0, q_high = 1.0, p0 = 0.0;
+  const Status s = check_config(c, q_low, q_high, p0);
+  if (s != Status::kOk) return s;
+  const long m = static_cast<long>(c.window);
   config_ = c;
   p0_ = p0;
   q_low_ = q_low;

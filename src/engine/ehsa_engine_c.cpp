@@ -1,4 +1,4 @@
-// extern "C" adapter over PhmEngine. The engine is constructed by placement new in storage the
+// extern "C" adapter over the engine with kMaxChains chains (MultiChainEngine). The engine is constructed by placement new in storage the
 // caller owns: no heap (placement new allocates nothing).
 #include "ehsa/engine/ehsa_engine.h"
 
@@ -8,10 +8,10 @@
 #include "ehsa/engine/phm_engine.hpp"
 
 using ehsa::core::Status;
-using ehsa::engine::PhmEngine;
+using ehsa::engine::MultiChainEngine;
 
 struct ehsa_engine {
-  PhmEngine engine;
+  MultiChainEngine engine;
 };
 
 // The C codes are the Status values: keep them in step.
@@ -52,6 +52,18 @@ static_assert(same_bit(EHSA_TAINT_STUCK, eng::kTaintStuck), "");
 static_assert(same_bit(EHSA_TAINT_TIME_GAP, eng::kTaintTimeGap), "");
 static_assert(same_bit(EHSA_TAINT_BAD_SHARE, eng::kTaintBadShare), "");
 static_assert(same_bit(EHSA_TAINT_NO_TEMPERATURE, eng::kTaintNoTemperature), "");
+static_assert(EHSA_MAX_CHANNELS == ehsa::core::kMaxChannels, "capacities");
+static_assert(EHSA_MAX_CHAINS == eng::kMaxChains, "");
+static_assert(EHSA_MAX_SCREENED_CHANNELS == eng::kMaxScreenedChannels, "");
+static_assert(same_bit(EHSA_FRAME_WINDOW_END, ehsa::core::kFrameWindowEnd), "");
+static_assert(EHSA_NO_CHANNEL == eng::kNoChannel, "");
+static_assert(same_bit(EHSA_CH_OIL_TEMP, ehsa::core::kChOilTemp) &&
+                  same_bit(EHSA_CH_SUPPLY, ehsa::core::kChSupply) &&
+                  same_bit(EHSA_EHSA_CHANNEL_COUNT, ehsa::core::kEhsaChannelCount),
+              "EHSA channel ids");
+static_assert(EHSA_FEATURE_CHANNEL_MEAN ==
+                  static_cast<int>(ehsa::features::FeatureKind::kChannelMean), "");
+static_assert(EHSA_ROLE_AUXILIARY == static_cast<int>(eng::ChannelRole::kAuxiliary), "");
 
 namespace {
 
@@ -64,59 +76,111 @@ ehsa_channel_limits to_c(const eng::ChannelLimits& c) noexcept {
   return ehsa_channel_limits{c.min, c.max, c.max_step, c.max_rate_per_s, c.stuck_frames};
 }
 
-bool to_cpp(const ehsa_engine_config& c, ehsa::engine::EngineConfig& out) noexcept {
+bool to_cpp(const ehsa_chain_config& c, eng::ChainConfig& o) noexcept {
   if (c.direction < EHSA_DIRECTION_RISING || c.direction > EHSA_DIRECTION_TWO_SIDED) return false;
-  out = ehsa::engine::default_engine_config();
+  if (c.feature_kind != EHSA_FEATURE_PRESSURE_GAIN && c.feature_kind != EHSA_FEATURE_CHANNEL_MEAN)
+    return false;
+  if (c.window_phase != EHSA_PHASE_BIT && c.window_phase != EHSA_PHASE_FLIGHT) return false;
+  o.feature_kind = static_cast<ehsa::features::FeatureKind>(c.feature_kind);
+  o.window_phase = static_cast<ehsa::core::Phase>(c.window_phase);
+  o.pressure_gain.pos_channel = c.pos_channel;
+  o.pressure_gain.spool_channel = c.spool_channel;
+  o.pressure_gain.dp_channel = c.dp_channel;
+  o.pressure_gain.cutoff_hz = c.conditioning_cutoff_hz;
+  o.pressure_gain.speed_bandwidth_hz = c.speed_bandwidth_hz;
+  o.pressure_gain.settle_s = c.settle_s;
+  o.channel_mean.channel = c.mean_channel;
+  o.channel_mean.settle_s = c.settle_s;
+  o.channel_mean.min_samples = c.mean_min_samples;
+  o.temperature_exponent = c.temperature_exponent;
+  o.detector.baseline_count = c.baseline_count;
+  o.detector.threshold_quantile = c.threshold_quantile;
+  o.detector.window = c.window;
+  o.detector.confidence_level = c.confidence_level;
+  o.detector.direction = static_cast<ehsa::detect::Direction>(c.direction);
+  o.failure.units = c.failure_in_feature_units ? eng::ThresholdUnits::kFeature
+                                               : eng::ThresholdUnits::kIndicator;
+  o.failure.mean = c.failure_mean;
+  o.failure.sd = c.failure_sd;
+  o.failure.lower = c.failure_lower;
+  o.failure.upper = c.failure_upper;
+  o.growth_rate_prior_mean = c.growth_rate_prior_mean;
+  o.growth_rate_prior_sd = c.growth_rate_prior_sd;
+  o.indicator_noise_sd_per_sqrt_h = c.indicator_noise_sd_per_sqrt_h;
+  o.growth_noise_sd_per_sqrt_h = c.growth_noise_sd_per_sqrt_h;
+  o.filter.particle_count = c.particle_count;
+  o.filter.seed = c.seed;
+  o.prediction_dt_h = c.prediction_dt_h;
+  o.horizon_steps = c.horizon_steps;
+  return true;
+}
+
+ehsa_chain_config to_c(const eng::ChainConfig& d) noexcept {
+  ehsa_chain_config c{};
+  c.feature_kind = static_cast<int>(d.feature_kind);
+  c.window_phase = static_cast<std::uint8_t>(d.window_phase);
+  c.pos_channel = d.pressure_gain.pos_channel;
+  c.spool_channel = d.pressure_gain.spool_channel;
+  c.dp_channel = d.pressure_gain.dp_channel;
+  c.conditioning_cutoff_hz = d.pressure_gain.cutoff_hz;
+  c.speed_bandwidth_hz = d.pressure_gain.speed_bandwidth_hz;
+  c.settle_s = d.pressure_gain.settle_s;
+  c.mean_channel = d.channel_mean.channel;
+  c.mean_min_samples = d.channel_mean.min_samples;
+  c.temperature_exponent = d.temperature_exponent;
+  c.baseline_count = static_cast<std::uint32_t>(d.detector.baseline_count);
+  c.threshold_quantile = d.detector.threshold_quantile;
+  c.window = static_cast<std::uint32_t>(d.detector.window);
+  c.confidence_level = d.detector.confidence_level;
+  c.direction = static_cast<int>(d.detector.direction);
+  c.failure_in_feature_units = d.failure.units == eng::ThresholdUnits::kFeature;
+  c.failure_mean = d.failure.mean;
+  c.failure_sd = d.failure.sd;
+  c.failure_lower = d.failure.lower;
+  c.failure_upper = d.failure.upper;
+  c.growth_rate_prior_mean = d.growth_rate_prior_mean;
+  c.growth_rate_prior_sd = d.growth_rate_prior_sd;
+  c.indicator_noise_sd_per_sqrt_h = d.indicator_noise_sd_per_sqrt_h;
+  c.growth_noise_sd_per_sqrt_h = d.growth_noise_sd_per_sqrt_h;
+  c.particle_count = static_cast<std::uint32_t>(d.filter.particle_count);
+  c.seed = d.filter.seed;
+  c.prediction_dt_h = d.prediction_dt_h;
+  c.horizon_steps = d.horizon_steps;
+  return c;
+}
+
+bool to_cpp(const ehsa_engine_config& c, eng::EngineConfig& out) noexcept {
+  if (c.chain_count > EHSA_MAX_CHAINS || c.screened_count > EHSA_MAX_SCREENED_CHANNELS)
+    return false;
+  out = eng::default_engine_config();
   out.sample_hz = c.sample_hz;
-  out.conditioning_cutoff_hz = c.conditioning_cutoff_hz;
-  out.speed_bandwidth_hz = c.speed_bandwidth_hz;
-  out.detector.baseline_count = c.baseline_count;
-  out.detector.threshold_quantile = c.threshold_quantile;
-  out.detector.window = c.window;
-  out.detector.confidence_level = c.confidence_level;
-  out.detector.direction = static_cast<ehsa::detect::Direction>(c.direction);
-  out.failure.units = c.failure_in_feature_units ? ehsa::engine::ThresholdUnits::kFeature
-                                                 : ehsa::engine::ThresholdUnits::kIndicator;
-  out.failure.mean = c.failure_mean;
-  out.failure.sd = c.failure_sd;
-  out.failure.lower = c.failure_lower;
-  out.failure.upper = c.failure_upper;
-  out.growth_rate_prior_mean = c.growth_rate_prior_mean;
-  out.growth_rate_prior_sd = c.growth_rate_prior_sd;
-  out.indicator_noise_sd_per_sqrt_h = c.indicator_noise_sd_per_sqrt_h;
-  out.growth_noise_sd_per_sqrt_h = c.growth_noise_sd_per_sqrt_h;
-  out.filter.particle_count = c.particle_count;
-  out.filter.seed = c.seed;
-  out.prediction_dt_h = c.prediction_dt_h;
-  out.horizon_steps = c.horizon_steps;
-  out.prediction_budget = c.prediction_budget;
   out.max_time_gap_factor = c.max_time_gap_factor;
-  out.checks.pos = to_cpp(c.pos);
-  out.checks.spool = to_cpp(c.spool);
-  out.checks.dp = to_cpp(c.dp);
-  out.checks.oil_temp = to_cpp(c.oil_temp);
+  out.prediction_budget = c.prediction_budget;
+  out.checks.channel_count = c.screened_count;
+  for (std::uint32_t i = 0; i < c.screened_count; ++i) {
+    if (c.screened[i].role != EHSA_ROLE_REQUIRED && c.screened[i].role != EHSA_ROLE_AUXILIARY)
+      return false;
+    out.checks.channels[i].channel = c.screened[i].channel;
+    out.checks.channels[i].role = static_cast<eng::ChannelRole>(c.screened[i].role);
+    out.checks.channels[i].limits = to_cpp(c.screened[i].limits);
+  }
   out.checks.usage_min_h = c.usage_min_h;
   out.checks.reanchor_after = c.reanchor_after;
   out.checks.bit_max_gap_s = c.bit_max_gap_s;
   out.checks.bit_max_bad_share = c.bit_max_bad_share;
+  out.temperature_channel = c.temperature_channel;
+  out.chain_count = c.chain_count;
+  const eng::ChainConfig defaults = out.chains[0];
+  for (std::uint32_t k = 0; k < c.chain_count; ++k) {
+    out.chains[k] = defaults;
+    if (!to_cpp(c.chains[k], out.chains[k])) return false;
+  }
   return true;
 }
 
-void to_c(const ehsa::engine::HealthReport& r, ehsa_health_report& o) noexcept {
-  o.time_us = r.time_us;
-  o.usage_h = r.usage_h;
+void to_c(const eng::ChainReport& r, ehsa_chain_report& o) noexcept {
   o.status = r.status;
-  o.frames_rejected = r.frames_rejected;
-  o.rejected_invalid = r.rejected_invalid;
-  o.rejected_non_finite = r.rejected_non_finite;
-  o.rejected_time = r.rejected_time;
-  o.rejected_usage = r.rejected_usage;
-  o.rejected_range = r.rejected_range;
-  o.rejected_jump = r.rejected_jump;
-  o.rejected_stuck = r.rejected_stuck;
-  o.channels = r.channels;
-  o.bit_taint = r.bit_taint;
-  o.bits_tainted = r.bits_tainted;
+  o.window_id = r.window_id;
   o.feature_new = r.feature_new ? 1 : 0;
   o.feature = r.feature;
   o.indicator = r.indicator;
@@ -139,24 +203,39 @@ void to_c(const ehsa::engine::HealthReport& r, ehsa_health_report& o) noexcept {
   o.rul_reference_usage_h = r.rul_reference_usage_h;
 }
 
-ehsa::core::SensorFrame to_cpp(const ehsa_sensor_frame& f) noexcept {
-  ehsa::core::SensorFrame o;
+void to_c(const eng::HealthReport& r, ehsa_health_report& o) noexcept {
+  o.time_us = r.time_us;
+  o.usage_h = r.usage_h;
+  o.status = r.status;
+  o.frames_rejected = r.frames_rejected;
+  o.rejected_invalid = r.rejected_invalid;
+  o.rejected_non_finite = r.rejected_non_finite;
+  o.rejected_time = r.rejected_time;
+  o.rejected_usage = r.rejected_usage;
+  o.rejected_range = r.rejected_range;
+  o.rejected_jump = r.rejected_jump;
+  o.rejected_stuck = r.rejected_stuck;
+  o.channels = r.channels;
+  o.bit_taint = r.bit_taint;
+  o.bits_tainted = r.bits_tainted;
+  o.chain_count = r.chain_count;
+  for (std::uint32_t k = 0; k < r.chain_count && k < EHSA_MAX_CHAINS; ++k)
+    to_c(r.chains[k], o.chains[k]);
+}
+
+// Bad fields of a C frame (a phase or channel count out of its domain) become a frame whose
+// validity bits are all clear: the engine drops and counts it as invalid.
+void to_cpp(const ehsa_sensor_frame& f, ehsa::core::SensorFrame& o) noexcept {
   o.time_us = f.time_us;
-  o.pos_cmd_m = f.pos_cmd_m;
-  o.pos_m = f.pos_m;
-  o.spool_m = f.spool_m;
-  o.current_a = f.current_a;
-  o.dp_pa = f.dp_pa;
-  o.p1_pa = f.p1_pa;
-  o.p2_pa = f.p2_pa;
-  o.oil_temp_k = f.oil_temp_k;
-  o.supply_pa = f.supply_pa;
   o.usage_h = f.usage_h;
-  o.valid = f.valid;
+  o.flags = f.flags;
+  o.window_id = f.window_id;
+  const bool ok = f.phase <= EHSA_PHASE_FLIGHT && f.channel_count <= EHSA_MAX_CHANNELS;
   o.phase = f.phase <= EHSA_PHASE_FLIGHT ? static_cast<ehsa::core::Phase>(f.phase)
                                          : ehsa::core::Phase::kIdle;
-  o.bit_id = f.bit_id;
-  return o;
+  o.channel_count = ok ? f.channel_count : 0;
+  o.valid = ok ? f.valid : 0;
+  for (std::size_t c = 0; c < o.channel_count; ++c) o.value[c] = f.value[c];
 }
 
 }  // namespace
@@ -168,39 +247,24 @@ size_t ehsa_engine_storage_align(void) { return alignof(ehsa_engine); }
 
 int ehsa_engine_default_config(ehsa_engine_config* config) {
   if (config == nullptr) return EHSA_INVALID_ARGUMENT;
-  const ehsa::engine::EngineConfig d = ehsa::engine::default_engine_config();
+  const eng::EngineConfig d = eng::default_engine_config();
   ehsa_engine_config c{};
   c.sample_hz = d.sample_hz;
-  c.conditioning_cutoff_hz = d.conditioning_cutoff_hz;
-  c.speed_bandwidth_hz = d.speed_bandwidth_hz;
-  c.baseline_count = static_cast<std::uint32_t>(d.detector.baseline_count);
-  c.threshold_quantile = d.detector.threshold_quantile;
-  c.window = static_cast<std::uint32_t>(d.detector.window);
-  c.confidence_level = d.detector.confidence_level;
-  c.direction = static_cast<int>(d.detector.direction);
-  c.failure_in_feature_units = d.failure.units == ehsa::engine::ThresholdUnits::kFeature;
-  c.failure_mean = d.failure.mean;
-  c.failure_sd = d.failure.sd;
-  c.failure_lower = d.failure.lower;
-  c.failure_upper = d.failure.upper;
-  c.growth_rate_prior_mean = d.growth_rate_prior_mean;
-  c.growth_rate_prior_sd = d.growth_rate_prior_sd;
-  c.indicator_noise_sd_per_sqrt_h = d.indicator_noise_sd_per_sqrt_h;
-  c.growth_noise_sd_per_sqrt_h = d.growth_noise_sd_per_sqrt_h;
-  c.particle_count = static_cast<std::uint32_t>(d.filter.particle_count);
-  c.seed = d.filter.seed;
-  c.prediction_dt_h = d.prediction_dt_h;
-  c.horizon_steps = d.horizon_steps;
-  c.prediction_budget = d.prediction_budget;
   c.max_time_gap_factor = d.max_time_gap_factor;
-  c.pos = to_c(d.checks.pos);
-  c.spool = to_c(d.checks.spool);
-  c.dp = to_c(d.checks.dp);
-  c.oil_temp = to_c(d.checks.oil_temp);
+  c.prediction_budget = d.prediction_budget;
+  c.screened_count = d.checks.channel_count;
+  for (std::uint32_t i = 0; i < d.checks.channel_count; ++i) {
+    c.screened[i].channel = d.checks.channels[i].channel;
+    c.screened[i].role = static_cast<std::uint8_t>(d.checks.channels[i].role);
+    c.screened[i].limits = to_c(d.checks.channels[i].limits);
+  }
   c.usage_min_h = d.checks.usage_min_h;
   c.reanchor_after = d.checks.reanchor_after;
   c.bit_max_gap_s = d.checks.bit_max_gap_s;
   c.bit_max_bad_share = d.checks.bit_max_bad_share;
+  c.temperature_channel = d.temperature_channel;
+  c.chain_count = d.chain_count;
+  for (std::uint32_t k = 0; k < EHSA_MAX_CHAINS; ++k) c.chains[k] = to_c(d.chains[0]);
   *config = c;
   return EHSA_OK;
 }
@@ -226,17 +290,27 @@ int ehsa_engine_create(void* storage, size_t storage_size, const ehsa_engine_con
 int ehsa_engine_step(ehsa_engine* engine, const ehsa_sensor_frame* frame,
                      ehsa_health_report* report) {
   if (engine == nullptr || frame == nullptr || report == nullptr) return EHSA_INVALID_ARGUMENT;
+  ehsa::core::SensorFrame f;
+  to_cpp(*frame, f);
   ehsa::engine::HealthReport r;
-  const Status s = engine->engine.step(to_cpp(*frame), r);
+  const Status s = engine->engine.step(f, r);
   to_c(r, *report);
   return code(s);
 }
 
-int ehsa_engine_step_feature(ehsa_engine* engine, double usage_h, double feature,
+int ehsa_engine_end_window(ehsa_engine* engine, ehsa_health_report* report) {
+  if (engine == nullptr || report == nullptr) return EHSA_INVALID_ARGUMENT;
+  ehsa::engine::HealthReport r;
+  const Status s = engine->engine.end_window(r);
+  to_c(r, *report);
+  return code(s);
+}
+
+int ehsa_engine_step_feature(ehsa_engine* engine, uint32_t chain, double usage_h, double feature,
                              ehsa_health_report* report) {
   if (engine == nullptr || report == nullptr) return EHSA_INVALID_ARGUMENT;
   ehsa::engine::HealthReport r;
-  const Status s = engine->engine.step_feature(usage_h, feature, r);
+  const Status s = engine->engine.feed_feature(chain, usage_h, feature, r);
   to_c(r, *report);
   return code(s);
 }

@@ -115,7 +115,7 @@ std::vector<core::SensorFrame> LifeSource::produce(std::size_t flight) {
   for (std::uint64_t k = 0; k < idle_frames_; ++k) {
     core::SensorFrame s = plant_->step(in);
     s.phase = core::Phase::kIdle;
-    s.bit_id = bit_id;
+    s.window_id = bit_id;
     s.usage_h = f.usage_h;
     frames.push_back(s);
   }
@@ -151,25 +151,26 @@ engine::EngineConfig hil_engine_config(const LifeConfig& life,
                                        const engine::FailureThreshold& failure,
                                        double temperature_exponent, std::uint64_t seed) {
   engine::EngineConfig c = campaign::bit_engine_config(life.bit);
-  c.detector.baseline_count = life.healthy_flights < 2 ? 2 : life.healthy_flights;
-  c.detector.window = 10;
+  engine::ChainConfig& ch = c.chains[0];
+  ch.detector.baseline_count = life.healthy_flights < 2 ? 2 : life.healthy_flights;
+  ch.detector.window = 10;
   // The empirical 5 % quantile needs (N + 1) 0.05 >= 1, i.e. N >= 19 baseline values; a
   // shorter baseline (short test lives) uses the normal fit instead.
-  if (c.detector.baseline_count < 19) {
-    c.detector.threshold_method = detect::ThresholdMethod::kNormalFit;
+  if (ch.detector.baseline_count < 19) {
+    ch.detector.threshold_method = detect::ThresholdMethod::kNormalFit;
   }
-  c.failure = failure;
-  c.temperature_exponent = temperature_exponent;
-  c.growth_rate_prior_mean = 0.0;
-  c.growth_rate_prior_sd = 0.05;
-  c.indicator_noise_sd_per_sqrt_h = 1e-3;
-  c.growth_noise_sd_per_sqrt_h = 1e-3;
-  c.filter.seed = seed;
-  c.prediction_dt_h = life.flight_h;
-  c.horizon_steps = 400;
+  ch.failure = failure;
+  ch.temperature_exponent = temperature_exponent;
+  ch.growth_rate_prior_mean = 0.0;
+  ch.growth_rate_prior_sd = 0.05;
+  ch.indicator_noise_sd_per_sqrt_h = 1e-3;
+  ch.growth_noise_sd_per_sqrt_h = 1e-3;
+  ch.filter.seed = seed;
+  ch.prediction_dt_h = life.flight_h;
+  ch.horizon_steps = 400;
   c.prediction_budget = 20000;
-  c.rul_summary.histogram_bin_width_s = 4.0 * life.flight_h;
-  c.rul_summary.histogram_bins = 50;  // <= RulSummary::kMaxHistogramBins
+  ch.rul_summary.histogram_bin_width = 4.0 * life.flight_h;
+  ch.rul_summary.histogram_bins = 50;  // <= RulSummary::kMaxHistogramBins
   return c;
 }
 

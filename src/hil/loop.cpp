@@ -43,11 +43,11 @@ void note_report(RunResult& res, const engine::HealthReport& r, std::uint32_t se
   ++res.reports;
   digest.add(r, sequence);
   res.last = r;
-  if (r.alarm && !res.alarm) {
+  if (r.chains[0].alarm && !res.alarm) {
     res.alarm = true;
-    res.alarm_usage_h = r.alarm_usage_h;
+    res.alarm_usage_h = r.chains[0].alarm_usage_h;
   }
-  if (!r.feature_new) return;
+  if (!r.chains[0].feature_new) return;
   ++res.features;
   res.last_feature = r;
   if (cfg.print_health) {
@@ -138,7 +138,7 @@ class Injector {
         ++counters.send_dropped;
       }
     };
-    const std::size_t n = link::kSensorFrameSize;
+    const std::size_t n = link::kSensorFrameSize(f.channel_count);
     for (std::uint32_t k = 0; k < kInjectedKinds; ++k) {
       switch (static_cast<InjectedKind>(k)) {
         case InjectedKind::kDuplicate:
@@ -158,7 +158,7 @@ class Injector {
         }
         case InjectedKind::kBadCrc:
           (void)link::encode(f, seq, b, sizeof b);
-          b[20 + rng_.below(link::kSensorPayloadSize)] ^=
+          b[link::kHeaderSize + rng_.below(n - link::kHeaderSize - link::kCrcSize)] ^=
               static_cast<std::uint8_t>(1u << rng_.below(8));
           put(n);
           break;
@@ -173,14 +173,14 @@ class Injector {
           break;
         case InjectedKind::kBadVersion:
           (void)link::encode(f, seq, b, sizeof b);
-          b[4] = 2;
+          b[4] = static_cast<std::uint8_t>(link::kLinkVersion + 1);  // no such version
           b[5] = 0;
           refresh_crc(b, n);
           put(n);
           break;
         case InjectedKind::kInvalidValue:
           (void)link::encode(f, seq, b, sizeof b);
-          b[106] = 7;  // phase: no such Phase (frames.hpp layout)
+          b[38] = 7;  // phase: no such Phase (frames.hpp layout, version 2)
           refresh_crc(b, n);
           put(n);
           break;
@@ -248,7 +248,7 @@ RunResult run_rig(const RunConfig& cfg, LifeSource& source) {
   Injector injector(cfg.inject, cfg.inject_seed);
   auto rx = std::make_unique<ReportReceiver>();
   core::SensorFrame frame;
-  std::uint8_t tx[link::kSensorFrameSize];
+  std::uint8_t tx[link::kMaxFrameSize];
   const std::uint64_t limit =
       cfg.duration_s > 0.0 ? static_cast<std::uint64_t>(std::llround(cfg.duration_s / dt_s)) : 0;
   const auto report_timeout_ns = static_cast<std::uint64_t>(cfg.report_timeout_s * 1e9);
@@ -258,8 +258,8 @@ RunResult run_rig(const RunConfig& cfg, LifeSource& source) {
   while ((limit == 0 || res.frames < limit) && !wall.exceeded() && source.next(frame)) {
     const Tick tick = pacer.wait();
     const std::uint64_t t0 = clock.now_ns();
-    (void)link::encode(frame, seq, tx, sizeof tx);
-    if (sock.send_to(tx, sizeof tx, cfg.peer)) {
+    const std::size_t n = link::encode(frame, seq, tx, sizeof tx);
+    if (sock.send_to(tx, n, cfg.peer)) {
       ++res.link.datagrams_sent;
     } else {
       ++res.link.send_dropped;
@@ -325,7 +325,7 @@ RunResult run_external(const RunConfig& cfg, engine::PhmEngine& engine) {
   ReportDigest digest;
   link::Sequencer sequencer(link::SequencerConfig{cfg.max_age_us});
   auto buf = std::make_unique<std::uint8_t[]>(kRxCapacity);
-  std::uint8_t tx[link::kReportFrameSize];
+  std::uint8_t tx[link::kMaxFrameSize];
   engine::HealthReport report;
   bool have_peer_frame = false;
   std::uint64_t last_frame_ns = clock.now_ns();
@@ -379,7 +379,7 @@ void print_percentiles(std::FILE* out, const char* name, const Percentiles& p, d
 }  // namespace
 
 void ReportDigest::add(const engine::HealthReport& r, std::uint32_t sequence) noexcept {
-  std::uint8_t b[link::kReportFrameSize];
+  std::uint8_t b[link::kMaxFrameSize];
   const std::size_t n = link::encode(r, sequence, b, sizeof b);
   // Without the frame's own trailing CRC: a CRC register that has run over a message and its
   // CRC always holds the same residue, which would make the digest depend on the number of
@@ -401,12 +401,12 @@ std::string health_line(const engine::HealthReport& r, const FlightPlan* truth) 
     s += b;
   }
   std::snprintf(b, sizeof b, "usage %8.1f h  feature %.6e  ind %+.4f  conf %.3f %-10s",
-                r.usage_h, r.feature, r.indicator, r.confidence, state_name(r.detector_state));
+                r.usage_h, r.chains[0].feature, r.chains[0].indicator, r.chains[0].confidence, state_name(r.chains[0].detector_state));
   s += b;
-  if (r.rul_valid) {
-    s += "  RUL " + fmt1(r.rul_median_h) + " h [" + fmt1(r.rul_lower_h) + ", " +
-         fmt1(r.rul_upper_h) + "]";
-  } else if (r.prognosis_active) {
+  if (r.chains[0].rul_valid) {
+    s += "  RUL " + fmt1(r.chains[0].rul_median_h) + " h [" + fmt1(r.chains[0].rul_lower_h) + ", " +
+         fmt1(r.chains[0].rul_upper_h) + "]";
+  } else if (r.chains[0].prognosis_active) {
     s += "  RUL pending";
   } else {
     s += "  RUL -";
@@ -480,11 +480,11 @@ void print_summary(std::FILE* out, const RunConfig& cfg, const RunResult& r,
     if (r.alarm) std::fprintf(out, " at %.1f h", r.alarm_usage_h);
     std::fprintf(out, "\n");
   }
-  if (r.last_feature.rul_valid) {
+  if (r.last_feature.chains[0].rul_valid) {
     std::fprintf(out, "  last RUL: median %s h, 90%% interval [%s, %s] h at %.1f h\n",
-                 fmt1(r.last_feature.rul_median_h).c_str(),
-                 fmt1(r.last_feature.rul_lower_h).c_str(),
-                 fmt1(r.last_feature.rul_upper_h).c_str(), r.last_feature.usage_h);
+                 fmt1(r.last_feature.chains[0].rul_median_h).c_str(),
+                 fmt1(r.last_feature.chains[0].rul_lower_h).c_str(),
+                 fmt1(r.last_feature.chains[0].rul_upper_h).c_str(), r.last_feature.usage_h);
   }
   std::fprintf(out, "timing:\n");
   const Percentiles per = r.stats.period();

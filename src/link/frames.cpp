@@ -94,25 +94,47 @@ void write_header(Writer& w, const std::uint8_t (&magic)[kMagicSize], std::size_
 
 void write_crc(Writer& w) noexcept { w.u32(crc32(w.data(), w.size())); }
 
+// The payload lengths a frame type and version can have.
+bool payload_possible(bool sensor, std::uint16_t version, std::size_t payload) noexcept {
+  if (sensor && version == kLinkVersionEhsaV1) return payload == kSensorPayloadSizeV1;
+  if (version != kLinkVersion) return false;
+  if (sensor) {
+    return payload >= kSensorFixedPayload && (payload - kSensorFixedPayload) % 8 == 0 &&
+           (payload - kSensorFixedPayload) / 8 <= core::kMaxChannels;
+  }
+  return payload >= kReportFixedPayload &&
+         (payload - kReportFixedPayload) % kReportChainSize == 0 &&
+         (payload - kReportFixedPayload) / kReportChainSize <= engine::kMaxChains;
+}
+
 // Shared envelope checks; on kOk the reader stands at the start of the payload with the
-// sequence number and time read.
+// version, payload length, sequence number and time read.
 DecodeStatus check_envelope(const std::uint8_t* bytes, std::size_t length,
-                            const std::uint8_t (&magic)[kMagicSize], std::size_t frame_size,
-                            std::size_t payload_size, Reader& r, std::uint32_t& sequence,
-                            std::uint64_t& time_us) noexcept {
+                            const std::uint8_t (&magic)[kMagicSize], bool sensor, Reader& r,
+                            std::uint16_t& version, std::size_t& payload,
+                            std::uint32_t& sequence, std::uint64_t& time_us) noexcept {
   if (bytes == nullptr || length < kMagicSize) return DecodeStatus::kTruncated;
   if (!magic_is(bytes, magic)) return DecodeStatus::kBadMagic;
+  if (length < kHeaderSize) return DecodeStatus::kTruncated;
+  r.skip(kMagicSize);
+  version = r.u16();
+  if (version != kLinkVersion && !(sensor && version == kLinkVersionEhsaV1))
+    return DecodeStatus::kBadVersion;
+  payload = r.u16();
+  if (!payload_possible(sensor, version, payload)) return DecodeStatus::kBadLength;
+  const std::size_t frame_size = kHeaderSize + payload + kCrcSize;
   if (length < frame_size) return DecodeStatus::kTruncated;
   if (length > frame_size) return DecodeStatus::kOversized;
-  r.skip(kMagicSize);
-  if (r.u16() != kLinkVersion) return DecodeStatus::kBadVersion;
-  if (r.u16() != payload_size) return DecodeStatus::kBadLength;
   const std::size_t body = frame_size - kCrcSize;
   Reader crc_reader(bytes + body);
   if (crc_reader.u32() != crc32(bytes, body)) return DecodeStatus::kBadCrc;
   sequence = r.u32();
   time_us = r.u64();
   return DecodeStatus::kOk;
+}
+
+bool known_phase(std::uint8_t phase) noexcept {
+  return phase <= static_cast<std::uint8_t>(core::Phase::kFlight);
 }
 
 }  // namespace
@@ -126,9 +148,32 @@ FrameType classify(const std::uint8_t* bytes, std::size_t length) noexcept {
 
 std::size_t encode(const core::SensorFrame& f, std::uint32_t sequence, std::uint8_t* out,
                    std::size_t capacity) noexcept {
-  if (out == nullptr || capacity < kSensorFrameSize) return 0;
+  if (f.channel_count > core::kMaxChannels) return 0;
+  const std::size_t size = kSensorFrameSize(f.channel_count);
+  if (out == nullptr || capacity < size) return 0;
   Writer w(out);
-  write_header(w, kSensorMagic, kSensorPayloadSize, sequence, f.time_us);
+  write_header(w, kSensorMagic, kSensorFixedPayload + 8u * f.channel_count, sequence, f.time_us);
+  w.f64(f.usage_h);
+  w.u64(f.valid);
+  w.u16(f.window_id);
+  w.u8(static_cast<std::uint8_t>(f.phase));
+  w.u8(f.flags);
+  w.u16(f.channel_count);
+  w.u16(0);
+  for (std::size_t c = 0; c < f.channel_count; ++c) w.f64(f.value[c]);
+  write_crc(w);
+  return w.size();
+}
+
+std::size_t encode_v1(const core::EhsaSample& f, std::uint32_t sequence, std::uint8_t* out,
+                      std::size_t capacity) noexcept {
+  if (out == nullptr || capacity < kSensorFrameSizeV1) return 0;
+  Writer w(out);
+  w.bytes(kSensorMagic, kMagicSize);
+  w.u16(kLinkVersionEhsaV1);
+  w.u16(static_cast<std::uint16_t>(kSensorPayloadSizeV1));
+  w.u32(sequence);
+  w.u64(f.time_us);
   w.f64(f.pos_cmd_m);
   w.f64(f.pos_m);
   w.f64(f.spool_m);
@@ -147,14 +192,9 @@ std::size_t encode(const core::SensorFrame& f, std::uint32_t sequence, std::uint
   return w.size();
 }
 
-DecodeStatus decode(const std::uint8_t* bytes, std::size_t length, SensorMessage& out) noexcept {
-  Reader r(bytes);
-  std::uint32_t sequence = 0;
-  std::uint64_t time_us = 0;
-  const DecodeStatus s = check_envelope(bytes, length, kSensorMagic, kSensorFrameSize,
-                                        kSensorPayloadSize, r, sequence, time_us);
-  if (s != DecodeStatus::kOk) return s;
-  core::SensorFrame f;
+namespace {
+DecodeStatus decode_sensor_v1(Reader& r, std::uint64_t time_us, core::SensorFrame& out) noexcept {
+  core::EhsaSample f;
   f.time_us = time_us;
   f.pos_cmd_m = r.f64();
   f.pos_m = r.f64();
@@ -171,11 +211,57 @@ DecodeStatus decode(const std::uint8_t* bytes, std::size_t length, SensorMessage
   const std::uint8_t phase = r.u8();
   const std::uint8_t reserved = r.u8();
   if (!(std::isfinite(f.usage_h) && f.usage_h >= 0.0)) return DecodeStatus::kInvalidValue;
-  if ((f.valid & ~core::kAllChannels) != 0u) return DecodeStatus::kInvalidValue;
-  if (phase > static_cast<std::uint8_t>(core::Phase::kFlight)) return DecodeStatus::kInvalidValue;
+  if ((static_cast<core::ChannelMask>(f.valid) & ~core::kEhsaAllChannels) != 0u)
+    return DecodeStatus::kInvalidValue;
+  if (!known_phase(phase)) return DecodeStatus::kInvalidValue;
   if (reserved != 0u) return DecodeStatus::kInvalidValue;
   f.phase = static_cast<core::Phase>(phase);
+  core::pack(f, out);
+  return DecodeStatus::kOk;
+}
+
+DecodeStatus decode_sensor_v2(Reader& r, std::uint64_t time_us, std::size_t payload,
+                              core::SensorFrame& out) noexcept {
+  core::SensorFrame f;
+  f.time_us = time_us;
+  f.usage_h = r.f64();
+  f.valid = r.u64();
+  f.window_id = r.u16();
+  const std::uint8_t phase = r.u8();
+  f.flags = r.u8();
+  f.channel_count = r.u16();
+  const std::uint16_t reserved = r.u16();
+  if (f.channel_count != (payload - kSensorFixedPayload) / 8) return DecodeStatus::kBadLength;
+  for (std::size_t c = 0; c < f.channel_count; ++c) f.value[c] = r.f64();
+  if (!(std::isfinite(f.usage_h) && f.usage_h >= 0.0)) return DecodeStatus::kInvalidValue;
+  const core::ChannelMask used =
+      f.channel_count >= 64 ? ~core::ChannelMask{0}
+                            : (core::ChannelMask{1} << f.channel_count) - 1u;
+  if ((f.valid & ~used) != 0u) return DecodeStatus::kInvalidValue;
+  if (!known_phase(phase)) return DecodeStatus::kInvalidValue;
+  if ((f.flags & ~core::kFrameWindowEnd) != 0u || reserved != 0u)
+    return DecodeStatus::kInvalidValue;
+  f.phase = static_cast<core::Phase>(phase);
+  out = f;
+  return DecodeStatus::kOk;
+}
+}  // namespace
+
+DecodeStatus decode(const std::uint8_t* bytes, std::size_t length, SensorMessage& out) noexcept {
+  Reader r(bytes);
+  std::uint16_t version = 0;
+  std::size_t payload = 0;
+  std::uint32_t sequence = 0;
+  std::uint64_t time_us = 0;
+  DecodeStatus s =
+      check_envelope(bytes, length, kSensorMagic, true, r, version, payload, sequence, time_us);
+  if (s != DecodeStatus::kOk) return s;
+  core::SensorFrame f;
+  s = version == kLinkVersionEhsaV1 ? decode_sensor_v1(r, time_us, f)
+                                    : decode_sensor_v2(r, time_us, payload, f);
+  if (s != DecodeStatus::kOk) return s;
   out.sequence = sequence;
+  out.version = version;
   out.frame = f;
   return DecodeStatus::kOk;
 }
@@ -191,79 +277,106 @@ constexpr std::uint8_t kFlagsKnown =
 
 std::size_t encode(const engine::HealthReport& h, std::uint32_t sequence, std::uint8_t* out,
                    std::size_t capacity) noexcept {
-  if (out == nullptr || capacity < kReportFrameSize) return 0;
+  if (h.chain_count > engine::kMaxChains) return 0;
+  const std::size_t size = kReportFrameSize(h.chain_count);
+  if (out == nullptr || capacity < size) return 0;
   Writer w(out);
-  write_header(w, kReportMagic, kReportPayloadSize, sequence, h.time_us);
+  write_header(w, kReportMagic, kReportFixedPayload + kReportChainSize * h.chain_count, sequence,
+               h.time_us);
   w.f64(h.usage_h);
   w.u32(h.status);
   w.u32(h.frames_rejected);
-  w.u32(h.feature_count);
-  std::uint8_t flags = 0;
-  if (h.feature_new) flags |= kFlagFeatureNew;
-  if (h.alarm) flags |= kFlagAlarm;
-  if (h.prognosis_active) flags |= kFlagPrognosisActive;
-  if (h.rul_valid) flags |= kFlagRulValid;
-  w.u8(flags);
-  w.u8(static_cast<std::uint8_t>(h.detector_state));
+  w.u32(h.bit_taint);
+  w.u32(h.bits_tainted);
+  w.u64(h.channels);
+  w.u8(static_cast<std::uint8_t>(h.chain_count));
+  w.u8(0);
   w.u16(0);
-  w.f64(h.feature);
-  w.f64(h.indicator);
-  w.f64(h.confidence);
-  w.f64(h.alarm_usage_h);
-  w.f64(h.fault_mean);
-  w.f64(h.fault_lower);
-  w.f64(h.fault_upper);
-  w.f64(h.growth_rate_mean);
-  w.f64(h.rul_mean_h);
-  w.f64(h.rul_median_h);
-  w.f64(h.rul_lower_h);
-  w.f64(h.rul_upper_h);
-  w.f64(h.rul_beyond_horizon);
-  w.f64(h.rul_reference_usage_h);
+  for (std::uint32_t k = 0; k < h.chain_count; ++k) {
+    const engine::ChainReport& c = h.chains[k];
+    w.u32(c.status);
+    w.u16(c.window_id);
+    std::uint8_t flags = 0;
+    if (c.feature_new) flags |= kFlagFeatureNew;
+    if (c.alarm) flags |= kFlagAlarm;
+    if (c.prognosis_active) flags |= kFlagPrognosisActive;
+    if (c.rul_valid) flags |= kFlagRulValid;
+    w.u8(flags);
+    w.u8(static_cast<std::uint8_t>(c.detector_state));
+    w.u32(c.feature_count);
+    w.f64(c.feature);
+    w.f64(c.indicator);
+    w.f64(c.confidence);
+    w.f64(c.alarm_usage_h);
+    w.f64(c.fault_mean);
+    w.f64(c.fault_lower);
+    w.f64(c.fault_upper);
+    w.f64(c.growth_rate_mean);
+    w.f64(c.rul_mean_h);
+    w.f64(c.rul_median_h);
+    w.f64(c.rul_lower_h);
+    w.f64(c.rul_upper_h);
+    w.f64(c.rul_beyond_horizon);
+    w.f64(c.rul_reference_usage_h);
+  }
   write_crc(w);
   return w.size();
 }
 
 DecodeStatus decode(const std::uint8_t* bytes, std::size_t length, ReportMessage& out) noexcept {
   Reader r(bytes);
+  std::uint16_t version = 0;
+  std::size_t payload = 0;
   std::uint32_t sequence = 0;
   std::uint64_t time_us = 0;
-  const DecodeStatus s = check_envelope(bytes, length, kReportMagic, kReportFrameSize,
-                                        kReportPayloadSize, r, sequence, time_us);
+  const DecodeStatus s =
+      check_envelope(bytes, length, kReportMagic, false, r, version, payload, sequence, time_us);
   if (s != DecodeStatus::kOk) return s;
   engine::HealthReport h;
   h.time_us = time_us;
   h.usage_h = r.f64();
   h.status = r.u32();
   h.frames_rejected = r.u32();
-  h.feature_count = r.u32();
-  const std::uint8_t flags = r.u8();
-  const std::uint8_t state = r.u8();
-  const std::uint16_t reserved = r.u16();
-  h.feature = r.f64();
-  h.indicator = r.f64();
-  h.confidence = r.f64();
-  h.alarm_usage_h = r.f64();
-  h.fault_mean = r.f64();
-  h.fault_lower = r.f64();
-  h.fault_upper = r.f64();
-  h.growth_rate_mean = r.f64();
-  h.rul_mean_h = r.f64();
-  h.rul_median_h = r.f64();
-  h.rul_lower_h = r.f64();
-  h.rul_upper_h = r.f64();
-  h.rul_beyond_horizon = r.f64();
-  h.rul_reference_usage_h = r.f64();
-  if (!std::isfinite(h.usage_h)) return DecodeStatus::kInvalidValue;
-  if ((flags & ~kFlagsKnown) != 0u) return DecodeStatus::kInvalidValue;
-  if (state > static_cast<std::uint8_t>(detect::DetectorState::kAlarm))
+  h.bit_taint = r.u32();
+  h.bits_tainted = r.u32();
+  h.channels = r.u64();
+  h.chain_count = r.u8();
+  const std::uint8_t reserved8 = r.u8();
+  const std::uint16_t reserved16 = r.u16();
+  if (h.chain_count != (payload - kReportFixedPayload) / kReportChainSize)
+    return DecodeStatus::kBadLength;
+  if (!std::isfinite(h.usage_h) || reserved8 != 0u || reserved16 != 0u)
     return DecodeStatus::kInvalidValue;
-  if (reserved != 0u) return DecodeStatus::kInvalidValue;
-  h.feature_new = (flags & kFlagFeatureNew) != 0u;
-  h.alarm = (flags & kFlagAlarm) != 0u;
-  h.prognosis_active = (flags & kFlagPrognosisActive) != 0u;
-  h.rul_valid = (flags & kFlagRulValid) != 0u;
-  h.detector_state = static_cast<detect::DetectorState>(state);
+  for (std::uint32_t k = 0; k < h.chain_count; ++k) {
+    engine::ChainReport& c = h.chains[k];
+    c.status = r.u32();
+    c.window_id = r.u16();
+    const std::uint8_t flags = r.u8();
+    const std::uint8_t state = r.u8();
+    c.feature_count = r.u32();
+    c.feature = r.f64();
+    c.indicator = r.f64();
+    c.confidence = r.f64();
+    c.alarm_usage_h = r.f64();
+    c.fault_mean = r.f64();
+    c.fault_lower = r.f64();
+    c.fault_upper = r.f64();
+    c.growth_rate_mean = r.f64();
+    c.rul_mean_h = r.f64();
+    c.rul_median_h = r.f64();
+    c.rul_lower_h = r.f64();
+    c.rul_upper_h = r.f64();
+    c.rul_beyond_horizon = r.f64();
+    c.rul_reference_usage_h = r.f64();
+    if ((flags & ~kFlagsKnown) != 0u) return DecodeStatus::kInvalidValue;
+    if (state > static_cast<std::uint8_t>(detect::DetectorState::kAlarm))
+      return DecodeStatus::kInvalidValue;
+    c.feature_new = (flags & kFlagFeatureNew) != 0u;
+    c.alarm = (flags & kFlagAlarm) != 0u;
+    c.prognosis_active = (flags & kFlagPrognosisActive) != 0u;
+    c.rul_valid = (flags & kFlagRulValid) != 0u;
+    c.detector_state = static_cast<detect::DetectorState>(state);
+  }
   out.sequence = sequence;
   out.report = h;
   return DecodeStatus::kOk;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/core/rng.hpp"
 #include "ehsa/plant/ehsa_model.hpp"
 #include "ehsa/plant/integrator.hpp"
@@ -243,11 +244,11 @@ struct EhsaPlant::Impl {
   ehsa::core::SensorFrame sample(const PlantInputs& in) {
     using namespace ehsa::core;
     const auto& s = params.sensors;
-    SensorFrame f;
+    EhsaSample f;  // the EHSA's channels by name, packed into the channel frame at the end
     f.time_us = static_cast<std::uint64_t>(std::llround(truth.time_s * 1.0e6));
     f.pos_cmd_m = in.pos_cmd_m;
     std::uint32_t valid = 0;
-    auto set = [&](SensorChannel ch, bool ok) {
+    auto set = [&](EhsaChannel ch, bool ok) {
       if (ok) valid |= channel_bit(ch);
     };
     set(kChPosCmd, true);
@@ -288,7 +289,7 @@ struct EhsaPlant::Impl {
     set(kChSupply, sup.in_range);
     f.valid = valid;
     measured_pos_m = pos.value;
-    return f;
+    return pack(f);
   }
 };
 

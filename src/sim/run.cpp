@@ -4,6 +4,7 @@
 #include <cmath>
 #include <ostream>
 
+#include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/field_table.hpp"
 
@@ -71,12 +72,12 @@ std::string csv_row(const SampleRecord& r) {
   s.reserve(512);
   // time from the frame's integer microseconds: exact, no accumulated rounding.
   append_real(s, static_cast<double>(f.time_us) * 1e-6);
-  for (double v : {f.pos_cmd_m, f.pos_m, f.spool_m, f.current_a, f.dp_pa, f.p1_pa, f.p2_pa,
-                   f.oil_temp_k, f.supply_pa}) {
+  for (double v : {f.value[core::kChPosCmd], f.value[core::kChPos], f.value[core::kChSpool], f.value[core::kChCurrent], f.value[core::kChDp], f.value[core::kChP1], f.value[core::kChP2],
+                   f.value[core::kChOilTemp], f.value[core::kChSupply]}) {
     append(s, v);
   }
   s += ',' + std::to_string(f.valid) + ',' + std::to_string(static_cast<int>(f.phase)) + ',' +
-       std::to_string(f.bit_id);
+       std::to_string(f.window_id);
   append(s, r.command.ext_force_n);
   s += ',' + std::to_string(r.command.segment);
   for (double v : {t.pos_rel_m, t.vel_rel_m_s, t.spool_m, t.coil_current_a, t.current_cmd_a,
@@ -117,7 +118,7 @@ RunSummary run_scenario(const plant::EhsaParams& params, const ScenarioSpec& sce
     core::SensorFrame frame = plant.step(in);
     // The plant knows nothing of BIT: the run marks the stimulus phase for the features.
     frame.phase = cmd.phase;
-    frame.bit_id = cmd.phase == core::Phase::kBit ? bit_id : std::uint16_t{0};
+    frame.window_id = cmd.phase == core::Phase::kBit ? bit_id : std::uint16_t{0};
     if (on_sample) on_sample(SampleRecord{frame, plant.truth(), cmd});
   }
   RunSummary summary;

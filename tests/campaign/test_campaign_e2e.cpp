@@ -116,7 +116,7 @@ TEST_F(CampaignEndToEndTest, RaisesNoAlarmInTheHealthyHistories) {
     ++healthy;
     ASSERT_FALSE(h.failed) << h.failure_message;
     EXPECT_FALSE(h.metrics.false_alarm) << "healthy history " << h.history.id;
-    for (const auto& f : h.flights) EXPECT_FALSE(f.report.alarm);
+    for (const auto& f : h.flights) EXPECT_FALSE(f.report.chains[0].alarm);
   }
   EXPECT_EQ(healthy, 2);
 }
@@ -146,8 +146,8 @@ TEST_F(CampaignEndToEndTest, ResultsDoNotDependOnTheNumberOfJobs) {
     const auto& b = result_->histories[i].flights;
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t k = 0; k < a.size(); ++k) {
-      ASSERT_EQ(a[k].report.feature, b[k].report.feature) << "history " << i << " flight " << k;
-      ASSERT_EQ(a[k].report.rul_median_h, b[k].report.rul_median_h);
+      ASSERT_EQ(a[k].report.chains[0].feature, b[k].report.chains[0].feature) << "history " << i << " flight " << k;
+      ASSERT_EQ(a[k].report.chains[0].rul_median_h, b[k].report.chains[0].rul_median_h);
     }
   }
 }

@@ -59,16 +59,16 @@ void expect_same_history(const HistoryResult& a, const HistoryResult& b) {
     const engine::HealthReport& p = a.flights[i].report;
     const engine::HealthReport& q = b.flights[i].report;
     EXPECT_TRUE(same(a.flights[i].flight.k1_m3_s_pa, b.flights[i].flight.k1_m3_s_pa)) << who;
-    EXPECT_TRUE(same(p.feature, q.feature)) << who << " flight " << i;
-    EXPECT_TRUE(same(p.indicator, q.indicator)) << who << " flight " << i;
-    EXPECT_TRUE(same(p.confidence, q.confidence)) << who << " flight " << i;
-    EXPECT_EQ(p.alarm, q.alarm) << who << " flight " << i;
+    EXPECT_TRUE(same(p.chains[0].feature, q.chains[0].feature)) << who << " flight " << i;
+    EXPECT_TRUE(same(p.chains[0].indicator, q.chains[0].indicator)) << who << " flight " << i;
+    EXPECT_TRUE(same(p.chains[0].confidence, q.chains[0].confidence)) << who << " flight " << i;
+    EXPECT_EQ(p.chains[0].alarm, q.chains[0].alarm) << who << " flight " << i;
     EXPECT_EQ(p.status, q.status) << who << " flight " << i;
-    EXPECT_TRUE(same(p.fault_mean, q.fault_mean)) << who << " flight " << i;
-    EXPECT_EQ(p.rul_valid, q.rul_valid) << who << " flight " << i;
-    EXPECT_TRUE(same(p.rul_median_h, q.rul_median_h)) << who << " flight " << i;
-    EXPECT_TRUE(same(p.rul_lower_h, q.rul_lower_h)) << who << " flight " << i;
-    EXPECT_TRUE(same(p.rul_upper_h, q.rul_upper_h)) << who << " flight " << i;
+    EXPECT_TRUE(same(p.chains[0].fault_mean, q.chains[0].fault_mean)) << who << " flight " << i;
+    EXPECT_EQ(p.chains[0].rul_valid, q.chains[0].rul_valid) << who << " flight " << i;
+    EXPECT_TRUE(same(p.chains[0].rul_median_h, q.chains[0].rul_median_h)) << who << " flight " << i;
+    EXPECT_TRUE(same(p.chains[0].rul_lower_h, q.chains[0].rul_lower_h)) << who << " flight " << i;
+    EXPECT_TRUE(same(p.chains[0].rul_upper_h, q.chains[0].rul_upper_h)) << who << " flight " << i;
   }
   EXPECT_EQ(a.metrics.detected, b.metrics.detected) << who;
   EXPECT_TRUE(same(a.metrics.detection_h, b.metrics.detection_h)) << who;

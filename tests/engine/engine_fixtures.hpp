@@ -4,10 +4,15 @@
 #include <cstring>
 #include <memory>
 
+#include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/engine/phm_engine.hpp"
 #include "ehsa/eval/synthetic_history.hpp"
 
 namespace ehsa::test {
+
+// A frame of the reference EHSA's nine channels, all valid, at the EhsaSample defaults (oil at
+// 40 C, supply 20.7 MPa, everything else 0).
+inline core::SensorFrame ehsa_frame() { return core::pack(core::EhsaSample{}); }
 
 inline engine::EngineConfig synthetic_engine_config(std::uint64_t seed = 7) {
   return eval::synthetic_engine_config(seed);
@@ -22,14 +27,9 @@ inline void finish_prediction(engine::PhmEngine& e, engine::HealthReport& r) {
 
 // Field-by-field bit comparison of two reports (memcmp of the struct would read padding).
 inline bool bit_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-inline bool reports_bit_identical(const engine::HealthReport& a, const engine::HealthReport& b) {
-  return a.time_us == b.time_us && bit_equal(a.usage_h, b.usage_h) && a.status == b.status &&
-         a.frames_rejected == b.frames_rejected && a.rejected_invalid == b.rejected_invalid &&
-         a.rejected_non_finite == b.rejected_non_finite && a.rejected_time == b.rejected_time &&
-         a.rejected_usage == b.rejected_usage && a.rejected_range == b.rejected_range &&
-         a.rejected_jump == b.rejected_jump && a.rejected_stuck == b.rejected_stuck &&
-         a.channels == b.channels && a.bit_taint == b.bit_taint &&
-         a.bits_tainted == b.bits_tainted && a.feature_new == b.feature_new &&
+inline bool chain_reports_bit_identical(const engine::ChainReport& a,
+                                       const engine::ChainReport& b) {
+  return a.status == b.status && a.window_id == b.window_id && a.feature_new == b.feature_new &&
          bit_equal(a.feature, b.feature) && bit_equal(a.indicator, b.indicator) &&
          a.feature_count == b.feature_count && a.detector_state == b.detector_state &&
          bit_equal(a.confidence, b.confidence) && a.alarm == b.alarm &&
@@ -41,6 +41,19 @@ inline bool reports_bit_identical(const engine::HealthReport& a, const engine::H
          bit_equal(a.rul_lower_h, b.rul_lower_h) && bit_equal(a.rul_upper_h, b.rul_upper_h) &&
          bit_equal(a.rul_beyond_horizon, b.rul_beyond_horizon) &&
          bit_equal(a.rul_reference_usage_h, b.rul_reference_usage_h);
+}
+inline bool reports_bit_identical(const engine::HealthReport& a, const engine::HealthReport& b) {
+  if (!(a.time_us == b.time_us && bit_equal(a.usage_h, b.usage_h) && a.status == b.status &&
+        a.frames_rejected == b.frames_rejected && a.rejected_invalid == b.rejected_invalid &&
+        a.rejected_non_finite == b.rejected_non_finite && a.rejected_time == b.rejected_time &&
+        a.rejected_usage == b.rejected_usage && a.rejected_range == b.rejected_range &&
+        a.rejected_jump == b.rejected_jump && a.rejected_stuck == b.rejected_stuck &&
+        a.channels == b.channels && a.bit_taint == b.bit_taint &&
+        a.bits_tainted == b.bits_tainted && a.chain_count == b.chain_count))
+    return false;
+  for (std::uint32_t k = 0; k < a.chain_count && k < engine::kMaxChains; ++k)
+    if (!chain_reports_bit_identical(a.chains[k], b.chains[k])) return false;
+  return true;
 }
 
 }  // namespace ehsa::test

@@ -73,26 +73,26 @@ std::vector<Field> report_fields(const HealthReport& r) {
           real("usage_h", r.usage_h),
           integer("status", r.status),
           integer("frames_rejected", r.frames_rejected),
-          integer("feature_new", r.feature_new ? 1 : 0),
-          real("feature", r.feature),
-          real("indicator", r.indicator),
-          integer("feature_count", r.feature_count),
-          integer("detector_state", static_cast<std::uint64_t>(r.detector_state)),
-          real("confidence", r.confidence),
-          integer("alarm", r.alarm ? 1 : 0),
-          real("alarm_usage_h", r.alarm_usage_h),
-          integer("prognosis_active", r.prognosis_active ? 1 : 0),
-          real("fault_mean", r.fault_mean),
-          real("fault_lower", r.fault_lower),
-          real("fault_upper", r.fault_upper),
-          real("growth_rate_mean", r.growth_rate_mean),
-          integer("rul_valid", r.rul_valid ? 1 : 0),
-          real("rul_mean_h", r.rul_mean_h),
-          real("rul_median_h", r.rul_median_h),
-          real("rul_lower_h", r.rul_lower_h),
-          real("rul_upper_h", r.rul_upper_h),
-          real("rul_beyond_horizon", r.rul_beyond_horizon),
-          real("rul_reference_usage_h", r.rul_reference_usage_h)};
+          integer("feature_new", r.chains[0].feature_new ? 1 : 0),
+          real("feature", r.chains[0].feature),
+          real("indicator", r.chains[0].indicator),
+          integer("feature_count", r.chains[0].feature_count),
+          integer("detector_state", static_cast<std::uint64_t>(r.chains[0].detector_state)),
+          real("confidence", r.chains[0].confidence),
+          integer("alarm", r.chains[0].alarm ? 1 : 0),
+          real("alarm_usage_h", r.chains[0].alarm_usage_h),
+          integer("prognosis_active", r.chains[0].prognosis_active ? 1 : 0),
+          real("fault_mean", r.chains[0].fault_mean),
+          real("fault_lower", r.chains[0].fault_lower),
+          real("fault_upper", r.chains[0].fault_upper),
+          real("growth_rate_mean", r.chains[0].growth_rate_mean),
+          integer("rul_valid", r.chains[0].rul_valid ? 1 : 0),
+          real("rul_mean_h", r.chains[0].rul_mean_h),
+          real("rul_median_h", r.chains[0].rul_median_h),
+          real("rul_lower_h", r.chains[0].rul_lower_h),
+          real("rul_upper_h", r.chains[0].rul_upper_h),
+          real("rul_beyond_horizon", r.chains[0].rul_beyond_horizon),
+          real("rul_reference_usage_h", r.chains[0].rul_reference_usage_h)};
 }
 
 std::string join(const std::string& tag, const std::vector<Field>& fields) {
@@ -146,17 +146,17 @@ std::vector<std::string> frame_lines() {
     const double gain_pa_m = 2.0e11 * (1.0 - 0.02 * bit);
     const int n = 2000;
     for (int i = 0; i <= n; ++i, ++k) {
-      ehsa::core::SensorFrame f;
+      ehsa::core::SensorFrame f = ehsa::test::ehsa_frame();
       f.time_us = (time_us += 1000);
       f.usage_h = 2.0 * bit;
-      f.pos_m = 0.01;
+      f.value[ehsa::core::kChPos] = 0.01;
       if (i < n) {  // the last frame is idle: the BIT ends when the phase leaves kBit
         const double phase = static_cast<double>(i) / n;
         const double tri = phase < 0.5 ? 4 * phase - 1 : 3 - 4 * phase;
         f.phase = ehsa::core::Phase::kBit;
-        f.bit_id = bit;
-        f.spool_m = 40e-6 * tri;
-        f.dp_pa = gain_pa_m * f.spool_m + 2e4 * rng.normal();
+        f.window_id = bit;
+        f.value[ehsa::core::kChSpool] = 40e-6 * tri;
+        f.value[ehsa::core::kChDp] = gain_pa_m * f.value[ehsa::core::kChSpool] + 2e4 * rng.normal();
       }
       const auto s = engine->step(f, r);
       if (i % 250 == 0 || i == n) {

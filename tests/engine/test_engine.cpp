@@ -28,20 +28,20 @@ void append_bit(std::vector<SensorFrame>& out, std::uint64_t& time_us, std::uint
   for (int i = 0; i < n; ++i) {
     const double phase = static_cast<double>(i) / n;
     const double tri = phase < 0.5 ? 4 * phase - 1 : 3 - 4 * phase;
-    SensorFrame f;
+    SensorFrame f = ehsa::test::ehsa_frame();
     f.time_us = (time_us += 1000);
     f.phase = Phase::kBit;
-    f.bit_id = bit_id;
+    f.window_id = bit_id;
     f.usage_h = usage_h;
-    f.spool_m = 40e-6 * tri;
-    f.dp_pa = gain * f.spool_m + noise_pa * rng.normal();
-    f.pos_m = 0.01;
+    f.value[ehsa::core::kChSpool] = 40e-6 * tri;
+    f.value[ehsa::core::kChDp] = gain * f.value[ehsa::core::kChSpool] + noise_pa * rng.normal();
+    f.value[ehsa::core::kChPos] = 0.01;
     out.push_back(f);
   }
-  SensorFrame idle;  // the BIT ends when the phase leaves kBit
+  SensorFrame idle = ehsa::test::ehsa_frame();  // the BIT ends when the phase leaves kBit
   idle.time_us = (time_us += 1000);
   idle.usage_h = usage_h;
-  idle.pos_m = 0.01;
+  idle.value[ehsa::core::kChPos] = 0.01;
   out.push_back(idle);
 }
 
@@ -55,7 +55,7 @@ class PhmEngineTest : public ::testing::Test {
 }  // namespace
 
 TEST_F(PhmEngineTest, StepBeforeInitIsRefused) {
-  SensorFrame f;
+  SensorFrame f = ehsa::test::ehsa_frame();
   EXPECT_EQ(engine_->step(f, report_), Status::kNotInitialized);
   EXPECT_EQ(engine_->step_feature(1.0, 1.0, report_), Status::kNotInitialized);
 }
@@ -64,18 +64,18 @@ TEST_F(PhmEngineTest, InitRejectsParticleCountAboveCapacityAndKeepsPreviousConfi
   EngineConfig good = ehsa::test::synthetic_engine_config();
   ASSERT_EQ(engine_->init(good), Status::kOk);
   EngineConfig bad = good;
-  bad.filter.particle_count = eng::kMaxParticles + 1;
+  bad.chains[0].filter.particle_count = eng::kMaxParticles + 1;
   EXPECT_EQ(engine_->init(bad), Status::kCapacityExceeded);
-  EXPECT_EQ(engine_->config().filter.particle_count, good.filter.particle_count);
+  EXPECT_EQ(engine_->config().chains[0].filter.particle_count, good.chains[0].filter.particle_count);
   EXPECT_TRUE(engine_->initialized());
 }
 
 TEST_F(PhmEngineTest, InitRejectsCutoffAtOrAboveNyquist) {
   EngineConfig c = ehsa::test::synthetic_engine_config();
-  c.conditioning_cutoff_hz = 500.0;  // = fs / 2
+  c.chains[0].pressure_gain.cutoff_hz = 500.0;  // = fs / 2
   EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);
-  c.conditioning_cutoff_hz = 0.5;
-  c.speed_bandwidth_hz = 700.0;
+  c.chains[0].pressure_gain.cutoff_hz = 0.5;
+  c.chains[0].pressure_gain.speed_bandwidth_hz = 700.0;
   EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);
   EXPECT_FALSE(engine_->initialized());
 }
@@ -84,13 +84,13 @@ TEST_F(PhmEngineTest, InitRequiresAFailureThreshold) {
   EngineConfig c = eng::default_engine_config();  // no threshold: it must come from physics
   EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);
   c = ehsa::test::synthetic_engine_config();
-  c.failure.lower = 2.0e11;  // lower > upper
+  c.chains[0].failure.lower = 2.0e11;  // lower > upper
   EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);
 }
 
 TEST_F(PhmEngineTest, InitRejectsAnEmptyBaseline) {
   EngineConfig c = ehsa::test::synthetic_engine_config();
-  c.detector.baseline_count = 0;
+  c.chains[0].detector.baseline_count = 0;
   EXPECT_NE(engine_->init(c), Status::kOk);
   EXPECT_FALSE(engine_->initialized());
 }
@@ -102,11 +102,11 @@ TEST_F(PhmEngineTest, BitFramesYieldThePressureGainOfTheData) {
   std::uint64_t t = 0;
   append_bit(frames, t, 1, 2.0, 1.7e11, 0.0, rng);
   for (const auto& f : frames) ASSERT_EQ(engine_->step(f, report_), Status::kOk);
-  ASSERT_EQ(report_.feature_count, 1u);
+  ASSERT_EQ(report_.chains[0].feature_count, 1u);
   // dP and spool pass through identical linear filters, so the filtered pair stays exactly
   // proportional: only rounding separates the fit (spool per pressure, the default
   // regression) from the reciprocal of the true gain.
-  EXPECT_NEAR(report_.feature, 1.0 / 1.7e11, 1e-9 / 1.7e11);
+  EXPECT_NEAR(report_.chains[0].feature, 1.0 / 1.7e11, 1e-9 / 1.7e11);
   EXPECT_NEAR(report_.usage_h, 2.0, 0.0);
 }
 
@@ -123,7 +123,7 @@ TEST_F(PhmEngineTest, BadFramesAreDroppedFlaggedAndDoNotChangeTheOutcome) {
     if (i % 97 == 5) {  // NaN in a used channel
       SensorFrame bad = clean[i];
       bad.time_us += 1;
-      bad.dp_pa = NAN;
+      bad.value[ehsa::core::kChDp] = NAN;
       dirty.push_back(bad);
     }
     if (i % 131 == 7) {  // time going backwards
@@ -158,11 +158,11 @@ TEST_F(PhmEngineTest, BadFramesAreDroppedFlaggedAndDoNotChangeTheOutcome) {
   EXPECT_TRUE(seen_bits & eng::kHealthFrameNonFinite);
   EXPECT_TRUE(seen_bits & eng::kHealthFrameTimeBackwards);
   EXPECT_TRUE(seen_bits & eng::kHealthFrameInvalid);
-  ASSERT_EQ(ra.feature_count, 3u);
-  EXPECT_EQ(rb.feature_count, 3u);
+  ASSERT_EQ(ra.chains[0].feature_count, 3u);
+  EXPECT_EQ(rb.chains[0].feature_count, 3u);
   // Bit-identical features: a dropped frame touches nothing.
-  EXPECT_TRUE(ehsa::test::bit_equal(ra.feature, rb.feature));
-  EXPECT_TRUE(ehsa::test::bit_equal(ra.confidence, rb.confidence));
+  EXPECT_TRUE(ehsa::test::bit_equal(ra.chains[0].feature, rb.chains[0].feature));
+  EXPECT_TRUE(ehsa::test::bit_equal(ra.chains[0].confidence, rb.chains[0].confidence));
 }
 
 TEST_F(PhmEngineTest, FeatureWhoseUsageTimeDoesNotAdvanceIsRefused) {
@@ -172,7 +172,7 @@ TEST_F(PhmEngineTest, FeatureWhoseUsageTimeDoesNotAdvanceIsRefused) {
   EXPECT_TRUE(report_.status & eng::kHealthFeatureTimeInvalid);
   EXPECT_EQ(engine_->step_feature(12.0, NAN, report_), Status::kNotFinite);
   EXPECT_TRUE(report_.status & eng::kHealthFeatureRejected);
-  EXPECT_EQ(report_.feature_count, 1u);
+  EXPECT_EQ(report_.chains[0].feature_count, 1u);
 }
 
 TEST_F(PhmEngineTest, DetectsTheSyntheticFaultAndItsRulPassesAlphaLambda) {
@@ -188,14 +188,14 @@ TEST_F(PhmEngineTest, DetectsTheSyntheticFaultAndItsRulPassesAlphaLambda) {
     const Status s = engine_->step_feature(p.usage_h, p.feature, report_);
     ASSERT_TRUE(s == Status::kOk) << ehsa::core::to_string(s) << " at " << p.usage_h;
     ehsa::test::finish_prediction(*engine_, report_);
-    if (report_.alarm && detection_h < 0) {
-      detection_h = report_.alarm_usage_h;
+    if (report_.chains[0].alarm && detection_h < 0) {
+      detection_h = report_.chains[0].alarm_usage_h;
       detection_truth = p.true_indicator;
     }
-    if (report_.rul_valid && report_.rul_reference_usage_h == p.usage_h) {
+    if (report_.chains[0].rul_valid && report_.chains[0].rul_reference_usage_h == p.usage_h) {
       // A median beyond the horizon (+inf) is no point estimate; count those instead.
-      if (std::isfinite(report_.rul_median_h)) {
-        predictions.push_back(ev::RulPrediction::point(p.usage_h, report_.rul_median_h));
+      if (std::isfinite(report_.chains[0].rul_median_h)) {
+        predictions.push_back(ev::RulPrediction::point(p.usage_h, report_.chains[0].rul_median_h));
       } else {
         last_infinite_h = p.usage_h;
       }
@@ -237,7 +237,7 @@ TEST_F(PhmEngineTest, SameSeedGivesBitIdenticalReportsAndADifferentSeedDiffers) 
   bool any_rul = false, differs = false;
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_TRUE(ehsa::test::reports_bit_identical(a[i], b[i])) << "report " << i;
-    any_rul = any_rul || a[i].rul_valid;
+    any_rul = any_rul || a[i].chains[0].rul_valid;
     differs = differs || !ehsa::test::reports_bit_identical(a[i], c[i]);
   }
   EXPECT_TRUE(any_rul) << "the run never reached prognosis: the test would prove nothing";
@@ -246,10 +246,10 @@ TEST_F(PhmEngineTest, SameSeedGivesBitIdenticalReportsAndADifferentSeedDiffers) 
 
 TEST_F(PhmEngineTest, TemperatureCompensationScalesTheIndicatorByTheViscosityRatio) {
   EngineConfig c = ehsa::test::synthetic_engine_config();
-  c.temperature_exponent = 0.7;
-  c.detector.baseline_count = 10;
-  c.detector.window = 5;
-  c.detector.threshold_method = ehsa::detect::ThresholdMethod::kNormalFit;
+  c.chains[0].temperature_exponent = 0.7;
+  c.chains[0].detector.baseline_count = 10;
+  c.chains[0].detector.window = 5;
+  c.chains[0].detector.threshold_method = ehsa::detect::ThresholdMethod::kNormalFit;
   ASSERT_EQ(engine_->init(c), Status::kOk);
   ehsa::core::Rng rng(5);
   double t = 0.0;
@@ -258,12 +258,12 @@ TEST_F(PhmEngineTest, TemperatureCompensationScalesTheIndicatorByTheViscosityRat
               Status::kOk);
   // A falling feature 10 % below the baseline at 70 C oil: indicator 0.1 * (nu40/nu70)^0.7.
   ASSERT_EQ(engine_->step_feature(t += 2.0, 0.9 * 2e11, report_, 343.15), Status::kOk);
-  const double raw = report_.indicator / std::pow(ehsa::features::viscosity_ratio_to_40c(343.15), 0.7);
+  const double raw = report_.chains[0].indicator / std::pow(ehsa::features::viscosity_ratio_to_40c(343.15), 0.7);
   EXPECT_NEAR(raw, 0.1, 0.003);  // 0.1 up to the baseline mean's own scatter (0.1 % / sqrt(10))
-  EXPECT_GT(report_.indicator, raw);  // warm oil: nu40/nu70 > 1
+  EXPECT_GT(report_.chains[0].indicator, raw);  // warm oil: nu40/nu70 > 1
   // Without a temperature the indicator is left as it is.
   ASSERT_EQ(engine_->step_feature(t += 2.0, 0.9 * 2e11, report_), Status::kOk);
-  EXPECT_NEAR(report_.indicator, raw, 1e-12);
-  c.temperature_exponent = -1.0;
+  EXPECT_NEAR(report_.chains[0].indicator, raw, 1e-12);
+  c.chains[0].temperature_exponent = -1.0;
   EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);
 }

@@ -27,13 +27,13 @@ TEST(PhmEngineAllocationTest, StepsUpdatesAndPredictionsAllocateNothing) {
   std::uint64_t t = 0;
   for (std::uint16_t b = 1; b <= 6; ++b) {
     for (int i = 0; i < 2000; ++i) {
-      SensorFrame f;
+      SensorFrame f = ehsa::test::ehsa_frame();
       f.time_us = (t += 1000);
       f.phase = ehsa::core::Phase::kBit;
-      f.bit_id = b;
+      f.window_id = b;
       f.usage_h = b;
-      f.spool_m = 40e-6 * std::sin(0.003 * i);
-      f.dp_pa = 2e11 * f.spool_m + 1e4 * rng.normal();
+      f.value[ehsa::core::kChSpool] = 40e-6 * std::sin(0.003 * i);
+      f.value[ehsa::core::kChDp] = 2e11 * f.value[ehsa::core::kChSpool] + 1e4 * rng.normal();
       frames.push_back(f);
     }
   }
@@ -41,17 +41,17 @@ TEST(PhmEngineAllocationTest, StepsUpdatesAndPredictionsAllocateNothing) {
   // (tainted, no feature), then a clean 8th run.
   for (std::uint16_t b = 7; b <= 8; ++b) {
     for (int i = 0; i < 2000; ++i) {
-      SensorFrame f;
+      SensorFrame f = ehsa::test::ehsa_frame();
       f.time_us = (t += (b == 7 && i == 1500) ? 30000 : 1000);
       f.phase = ehsa::core::Phase::kBit;
-      f.bit_id = b;
+      f.window_id = b;
       f.usage_h = b;
-      f.spool_m = 40e-6 * std::sin(0.003 * i);
-      f.dp_pa = 2e11 * f.spool_m + 1e4 * rng.normal();
-      if (b == 7 && i == 100) f.dp_pa = 1e9;                          // out of range
-      if (b == 7 && i == 200) f.spool_m += 3e-4;                      // spike
-      if (b == 7 && i > 300 && i < 400) f.dp_pa = frames.back().dp_pa;  // stuck
-      if (b == 7 && i == 500) f.pos_m = std::numeric_limits<double>::quiet_NaN();
+      f.value[ehsa::core::kChSpool] = 40e-6 * std::sin(0.003 * i);
+      f.value[ehsa::core::kChDp] = 2e11 * f.value[ehsa::core::kChSpool] + 1e4 * rng.normal();
+      if (b == 7 && i == 100) f.value[ehsa::core::kChDp] = 1e9;                          // out of range
+      if (b == 7 && i == 200) f.value[ehsa::core::kChSpool] += 3e-4;                      // spike
+      if (b == 7 && i > 300 && i < 400) f.value[ehsa::core::kChDp] = frames.back().value[ehsa::core::kChDp];  // stuck
+      if (b == 7 && i == 500) f.value[ehsa::core::kChPos] = std::numeric_limits<double>::quiet_NaN();
       frames.push_back(f);
     }
   }
@@ -59,7 +59,7 @@ TEST(PhmEngineAllocationTest, StepsUpdatesAndPredictionsAllocateNothing) {
   // The BIT frames below give dP = 2e11 x_s; fitted as dP on x_s their feature is 2e11, the
   // synthetic history's healthy level, so both kinds of feature form one consistent history.
   auto config = ehsa::test::synthetic_engine_config();
-  config.feature.regression = ehsa::features::GainRegression::kPressureOnSpool;
+  config.chains[0].pressure_gain.gain.regression = ehsa::features::GainRegression::kPressureOnSpool;
   ASSERT_EQ(engine->init(config), Status::kOk);
   eng::HealthReport r;
 
@@ -77,8 +77,8 @@ TEST(PhmEngineAllocationTest, StepsUpdatesAndPredictionsAllocateNothing) {
       (void)engine->continue_prediction(r);
       ++steps;
     }
-    if (r.prognosis_active) ++pf_updates;
-    if (r.rul_valid) ++predictions;
+    if (r.chains[0].prognosis_active) ++pf_updates;
+    if (r.chains[0].rul_valid) ++predictions;
   }
   Eigen::internal::set_is_malloc_allowed(true);
   const auto stats = scope.stop();

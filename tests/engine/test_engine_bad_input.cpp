@@ -43,22 +43,22 @@ void append_bit(std::vector<SensorFrame>& out, std::uint64_t& time_us, std::uint
   for (int i = 0; i < kBitFrames; ++i) {
     const double phase = static_cast<double>(i) / kBitFrames;
     const double tri = phase < 0.5 ? 4 * phase - 1 : 3 - 4 * phase;
-    SensorFrame f;
+    SensorFrame f = ehsa::test::ehsa_frame();
     f.time_us = (time_us += 1000);
     f.phase = Phase::kBit;
-    f.bit_id = id;
+    f.window_id = id;
     f.usage_h = usage_h;
-    f.pos_m = 0.01;
-    f.spool_m = 40e-6 * tri;
-    f.dp_pa = gain_pa_m * f.spool_m + 2e4 * rng.normal();
-    f.oil_temp_k = 332.5;
+    f.value[ehsa::core::kChPos] = 0.01;
+    f.value[ehsa::core::kChSpool] = 40e-6 * tri;
+    f.value[ehsa::core::kChDp] = gain_pa_m * f.value[ehsa::core::kChSpool] + 2e4 * rng.normal();
+    f.value[ehsa::core::kChOilTemp] = 332.5;
     out.push_back(f);
   }
-  SensorFrame idle;
+  SensorFrame idle = ehsa::test::ehsa_frame();
   idle.time_us = (time_us += 1000);
   idle.usage_h = usage_h;
-  idle.pos_m = 0.01;
-  idle.oil_temp_k = 332.5;
+  idle.value[ehsa::core::kChPos] = 0.01;
+  idle.value[ehsa::core::kChOilTemp] = 332.5;
   out.push_back(idle);
 }
 
@@ -93,7 +93,7 @@ class PhmEngineBadInputTest : public ::testing::Test {
  protected:
   static EngineConfig config() {
     EngineConfig c = ehsa::test::synthetic_engine_config();
-    c.feature.regression = ehsa::features::GainRegression::kPressureOnSpool;
+    c.chains[0].pressure_gain.gain.regression = ehsa::features::GainRegression::kPressureOnSpool;
     return c;
   }
 
@@ -109,7 +109,7 @@ class PhmEngineBadInputTest : public ::testing::Test {
       ehsa::test::finish_prediction(e, r);
       usage_h = p.usage_h;
       gain = p.feature;
-      if (r.prognosis_active && ++updates > 3) return;
+      if (r.chains[0].prognosis_active && ++updates > 3) return;
     }
     FAIL() << "the history never reached prognosis";
   }
@@ -122,7 +122,7 @@ class PhmEngineBadInputTest : public ::testing::Test {
     double usage_h = 0.0, gain = 0.0;
     prime(*clean_, usage_h, gain);
     prime(*dirty_, usage_h, gain);
-    ASSERT_TRUE(clean_->last_report().alarm && clean_->last_report().prognosis_active);
+    ASSERT_TRUE(clean_->last_report().chains[0].alarm && clean_->last_report().chains[0].prognosis_active);
     core::Rng rng(21);
     std::uint64_t t = 0;
     for (std::uint16_t b = 0; b < 3; ++b) {
@@ -203,7 +203,7 @@ class PhmEngineBadInputTest : public ::testing::Test {
     std::uint64_t detector_before = 0, filter_before = 0;
     bool tainted_seen = false;
     for (std::size_t i = 0; i < dirty.size(); ++i) {
-      if (dirty[i].phase == Phase::kBit && dirty[i].bit_id == 2 && detector_before == 0) {
+      if (dirty[i].phase == Phase::kBit && dirty[i].window_id == 2 && detector_before == 0) {
         detector_before = dirty_->detector().accepted();
         filter_before = dirty_->filter().update_count();
       }
@@ -211,7 +211,7 @@ class PhmEngineBadInputTest : public ::testing::Test {
       if (r.status & eng::kHealthBitTainted) {
         ASSERT_FALSE(tainted_seen) << "only BIT 2 is tainted";
         tainted_seen = true;
-        EXPECT_FALSE(r.feature_new);
+        EXPECT_FALSE(r.chains[0].feature_new);
         EXPECT_EQ(r.bit_taint, cause);
         EXPECT_EQ(r.bits_tainted, 1u);
         EXPECT_EQ(dirty_->detector().accepted(), detector_before);
@@ -220,7 +220,7 @@ class PhmEngineBadInputTest : public ::testing::Test {
     }
     EXPECT_TRUE(tainted_seen);
     EXPECT_EQ(r.bit_taint, 0u);  // BIT 3 was clean
-    EXPECT_TRUE(r.feature_new);
+    EXPECT_TRUE(r.chains[0].feature_new);
     EXPECT_TRUE(same_outcome(a.back().report, r));
     EXPECT_EQ(dirty_->filter().update_count(), clean_->filter().update_count());
   }
@@ -238,7 +238,7 @@ TEST_F(PhmEngineBadInputTest, CleanBitsTripNoInputCheckAndEachYieldsAFeature) {
   int features = 0;
   for (const auto& s : a) {
     seen |= s.report.status;
-    features += s.report.feature_new ? 1 : 0;
+    features += s.report.chains[0].feature_new ? 1 : 0;
     EXPECT_EQ(s.status, Status::kOk);
   }
   EXPECT_EQ(seen & kInputBits, 0u);
@@ -249,13 +249,13 @@ TEST_F(PhmEngineBadInputTest, NaNAndInfAreDroppedAndChangeNothing) {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<std::pair<std::size_t, SensorFrame>> bad;
   SensorFrame f = copy_after(at(1, 100));
-  f.spool_m = std::numeric_limits<double>::quiet_NaN();
+  f.value[ehsa::core::kChSpool] = std::numeric_limits<double>::quiet_NaN();
   bad.push_back({at(1, 100), f});
   f = copy_after(at(1, 700));
-  f.pos_m = inf;
+  f.value[ehsa::core::kChPos] = inf;
   bad.push_back({at(1, 700), f});
   f = copy_after(at(1, 1300));
-  f.dp_pa = -inf;
+  f.value[ehsa::core::kChDp] = -inf;
   bad.push_back({at(1, 1300), f});
   f = copy_after(at(1, 1900));
   f.usage_h = inf;
@@ -269,16 +269,16 @@ TEST_F(PhmEngineBadInputTest, OutOfRangeValuesAreDroppedWithTheirChannelNamed) {
   const eng::FrameChecks& k = config().checks;
   std::vector<std::pair<std::size_t, SensorFrame>> bad;
   SensorFrame f = copy_after(at(1, 200));
-  f.pos_m = k.pos.max + 0.02;  // 20 mm beyond the stroke margin
+  f.value[ehsa::core::kChPos] = ehsa::engine::find_channel(k, ehsa::core::kChPos)->limits.max + 0.02;  // 20 mm beyond the stroke margin
   bad.push_back({at(1, 200), f});
   f = copy_after(at(1, 900));
-  f.spool_m = k.spool.min * 2.0;
+  f.value[ehsa::core::kChSpool] = ehsa::engine::find_channel(k, ehsa::core::kChSpool)->limits.min * 2.0;
   bad.push_back({at(1, 900), f});
   f = copy_after(at(1, 2000));  // an idle frame: the check is not only for BIT frames
-  f.dp_pa = -40e6;              // beyond any supply pressure
+  f.value[ehsa::core::kChDp] = -40e6;              // beyond any supply pressure
   bad.push_back({at(1, 2000), f});
   f = copy_after(at(2, 1500));
-  f.dp_pa = 40e6;
+  f.value[ehsa::core::kChDp] = 40e6;
   bad.push_back({at(2, 1500), f});
   const auto dirty = with_inserted(bad);
   HealthReport r;
@@ -292,8 +292,8 @@ TEST_F(PhmEngineBadInputTest, OutOfRangeValuesAreDroppedWithTheirChannelNamed) {
     }
   }
   const std::vector<std::uint32_t> want = {
-      core::channel_bit(core::kChPos), core::channel_bit(core::kChSpool),
-      core::channel_bit(core::kChDp), core::channel_bit(core::kChDp)};
+      core::channel_bit(ehsa::core::kChPos), core::channel_bit(ehsa::core::kChSpool),
+      core::channel_bit(ehsa::core::kChDp), core::channel_bit(ehsa::core::kChDp)};
   EXPECT_EQ(channels, want);
   ASSERT_EQ(dirty_->init(config()), Status::kOk);
   double usage_h = 0.0, gain = 0.0;
@@ -305,30 +305,30 @@ TEST_F(PhmEngineBadInputTest, OutOfRangeValuesAreDroppedWithTheirChannelNamed) {
 
 TEST_F(PhmEngineBadInputTest, RangeLimitsAreInclusive) {
   const eng::FrameChecks& k = config().checks;
-  SensorFrame f;  // idle: no jump check, only the range
+  SensorFrame f = ehsa::test::ehsa_frame();  // idle: no jump check, only the range
   f.time_us = 1000;
-  f.pos_m = k.pos.min;
-  f.spool_m = k.spool.max;
-  f.dp_pa = k.dp.max;
+  f.value[ehsa::core::kChPos] = ehsa::engine::find_channel(k, ehsa::core::kChPos)->limits.min;
+  f.value[ehsa::core::kChSpool] = ehsa::engine::find_channel(k, ehsa::core::kChSpool)->limits.max;
+  f.value[ehsa::core::kChDp] = ehsa::engine::find_channel(k, ehsa::core::kChDp)->limits.max;
   HealthReport r;
   EXPECT_EQ(dirty_->step(f, r), Status::kOk);
   EXPECT_EQ(r.status & kInputBits, 0u);
   f.time_us += 1000;
-  f.dp_pa = std::nextafter(k.dp.max, 1e300);  // one ulp beyond
+  f.value[ehsa::core::kChDp] = std::nextafter(ehsa::engine::find_channel(k, ehsa::core::kChDp)->limits.max, 1e300);  // one ulp beyond
   EXPECT_EQ(dirty_->step(f, r), Status::kOutOfRange);
-  EXPECT_EQ(r.channels, core::channel_bit(core::kChDp));
+  EXPECT_EQ(r.channels, core::channel_bit(ehsa::core::kChDp));
 }
 
 TEST_F(PhmEngineBadInputTest, SpikesAreDroppedAsJumpsAndDoNotTaintTheRun) {
   std::vector<std::pair<std::size_t, SensorFrame>> bad;
   SensorFrame f = copy_after(at(1, 300));
-  f.dp_pa += 8e6;  // above the 5.5 MPa per sample allowance, inside the range
+  f.value[ehsa::core::kChDp] += 8e6;  // above the 5.5 MPa per sample allowance, inside the range
   bad.push_back({at(1, 300), f});
   f = copy_after(at(1, 301));
-  f.pos_m += 2e-3;
+  f.value[ehsa::core::kChPos] += 2e-3;
   bad.push_back({at(1, 301), f});
   f = copy_after(at(1, 1200));
-  f.spool_m -= 3e-4;
+  f.value[ehsa::core::kChSpool] -= 3e-4;
   bad.push_back({at(1, 1200), f});
   expect_dropped_without_effect(with_inserted(bad), eng::kHealthFrameJump, Status::kOutOfRange,
                                 bad.size());
@@ -339,7 +339,7 @@ TEST_F(PhmEngineBadInputTest, AStepIsReanchoredAfterItsJumpLimitAndTaintsOnlyIts
   const std::uint32_t k_after = config().checks.reanchor_after;
   std::vector<SensorFrame> dirty = frames_;
   const int k0 = 1000;
-  for (int k = k0; k < kBitFrames; ++k) dirty[at(1, k)].dp_pa += 10e6;  // a lasting offset
+  for (int k = k0; k < kBitFrames; ++k) dirty[at(1, k)].value[ehsa::core::kChDp] += 10e6;  // a lasting offset
   // The run of frames around the step, checked one by one.
   HealthReport r;
   for (std::size_t i = 0; i < dirty.size(); ++i) {
@@ -349,7 +349,7 @@ TEST_F(PhmEngineBadInputTest, AStepIsReanchoredAfterItsJumpLimitAndTaintsOnlyIts
     if (n < k_after) {
       EXPECT_TRUE(r.status & eng::kHealthFrameJump) << n;
       EXPECT_EQ(s, Status::kOutOfRange);
-      EXPECT_EQ(r.channels, core::channel_bit(core::kChDp));
+      EXPECT_EQ(r.channels, core::channel_bit(ehsa::core::kChDp));
     } else if (n == k_after) {
       EXPECT_TRUE(r.status & eng::kHealthFrameReanchored) << n;
       EXPECT_FALSE(r.status & eng::kHealthFrameJump);
@@ -365,11 +365,11 @@ TEST_F(PhmEngineBadInputTest, AStepIsReanchoredAfterItsJumpLimitAndTaintsOnlyIts
 }
 
 TEST_F(PhmEngineBadInputTest, AStuckChannelIsDroppedWhileStuckAndTaintsTheRun) {
-  const std::uint32_t m = config().checks.dp.stuck_frames;
+  const std::uint32_t m = ehsa::engine::find_channel(config().checks, ehsa::core::kChDp)->limits.stuck_frames;
   ASSERT_GT(m, 0u);
   std::vector<SensorFrame> dirty = frames_;
   const int k0 = 800, k1 = 900;  // dP frozen at frame k0's value up to frame k1 (excluded)
-  for (int k = k0 + 1; k < k1; ++k) dirty[at(1, k)].dp_pa = dirty[at(1, k0)].dp_pa;
+  for (int k = k0 + 1; k < k1; ++k) dirty[at(1, k)].value[ehsa::core::kChDp] = dirty[at(1, k0)].value[ehsa::core::kChDp];
   HealthReport r;
   std::size_t first_stuck = 0, stuck = 0;
   for (std::size_t i = 0; i < dirty.size(); ++i) {
@@ -377,7 +377,7 @@ TEST_F(PhmEngineBadInputTest, AStuckChannelIsDroppedWhileStuckAndTaintsTheRun) {
     if (r.status & eng::kHealthFrameStuck) {
       if (stuck++ == 0) first_stuck = i;
       EXPECT_EQ(s, Status::kInvalidArgument);
-      EXPECT_EQ(r.channels, core::channel_bit(core::kChDp));
+      EXPECT_EQ(r.channels, core::channel_bit(ehsa::core::kChDp));
       EXPECT_TRUE(r.bit_taint & eng::kTaintStuck);
     }
   }
@@ -398,7 +398,7 @@ TEST_F(PhmEngineBadInputTest, ARunEndedByTheNextRunsFirstFrameStillReportsItsTai
   std::vector<SensorFrame> dirty;
   for (std::size_t i = 0; i < frames_.size(); ++i)
     if (i != at(1, kBitFrames)) dirty.push_back(frames_[i]);  // BIT 2's idle frame removed
-  for (std::size_t i = at(1, 801); i < at(1, 900); ++i) dirty[i].dp_pa = dirty[at(1, 800)].dp_pa;
+  for (std::size_t i = at(1, 801); i < at(1, 900); ++i) dirty[i].value[ehsa::core::kChDp] = dirty[at(1, 800)].value[ehsa::core::kChDp];
   expect_tainted_then_recovered(dirty, eng::kTaintStuck);
 }
 
@@ -453,11 +453,11 @@ TEST_F(PhmEngineBadInputTest, MissingSamplesBelowTheirShareStillGiveAFeature) {
   const auto a = run(*clean_, frames_);
   const auto b = run(*dirty_, dirty);
   EXPECT_EQ(b.back().report.bits_tainted, 0u);
-  EXPECT_EQ(b.back().report.feature_count, a.back().report.feature_count);
+  EXPECT_EQ(b.back().report.chains[0].feature_count, a.back().report.chains[0].feature_count);
   const auto feature_of_bit2 = [&](const std::vector<Step>& steps) {
     for (const auto& s : steps)
-      if (s.report.feature_new && s.report.usage_h == frames_[at(1, 0)].usage_h)
-        return s.report.feature;
+      if (s.report.chains[0].feature_new && s.report.usage_h == frames_[at(1, 0)].usage_h)
+        return s.report.chains[0].feature;
     return std::numeric_limits<double>::quiet_NaN();
   };
   const double fa = feature_of_bit2(a), fb = feature_of_bit2(b);
@@ -469,7 +469,7 @@ TEST_F(PhmEngineBadInputTest, DroppedFramesAboveTheirShareTaintTheRun) {
   std::vector<std::pair<std::size_t, SensorFrame>> bad;
   for (int k = 0; k < kBitFrames; k += 10) {  // one NaN frame per 10 good ones: 9 %
     SensorFrame f = copy_after(at(1, k));
-    f.dp_pa = std::numeric_limits<double>::quiet_NaN();
+    f.value[ehsa::core::kChDp] = std::numeric_limits<double>::quiet_NaN();
     bad.push_back({at(1, k), f});
   }
   expect_tainted_then_recovered(with_inserted(bad), eng::kTaintBadShare);
@@ -509,7 +509,7 @@ TEST_F(PhmEngineBadInputTest, AUsageClockSetBackIsAcceptedAfterItsRejections) {
   // locked out for ever.
   const std::uint32_t k_after = config().checks.reanchor_after;
   HealthReport r;
-  SensorFrame f;
+  SensorFrame f = ehsa::test::ehsa_frame();
   f.time_us = 1000;
   f.usage_h = 100.0;
   ASSERT_EQ(dirty_->step(f, r), Status::kOk);
@@ -530,16 +530,16 @@ TEST_F(PhmEngineBadInputTest, AUsageClockSetBackIsAcceptedAfterItsRejections) {
 
 TEST_F(PhmEngineBadInputTest, BadOilTemperaturesLeaveTheCompensationMeanAndKeepTheFrame) {
   EngineConfig c = config();
-  c.temperature_exponent = 0.7;  // the indicator depends on the run's mean oil temperature
+  c.chains[0].temperature_exponent = 0.7;  // the indicator depends on the run's mean oil temperature
   ASSERT_EQ(clean_->init(c), Status::kOk);
   ASSERT_EQ(dirty_->init(c), Status::kOk);
   double usage_h = 0.0, gain = 0.0;
   prime(*clean_, usage_h, gain);
   prime(*dirty_, usage_h, gain);
   std::vector<SensorFrame> dirty = frames_;
-  dirty[at(1, 300)].oil_temp_k = 500.0;   // out of range
-  dirty[at(1, 301)].oil_temp_k = 352.5;   // a 20 K spike
-  dirty[at(1, 900)].oil_temp_k = std::numeric_limits<double>::quiet_NaN();
+  dirty[at(1, 300)].value[ehsa::core::kChOilTemp] = 500.0;   // out of range
+  dirty[at(1, 301)].value[ehsa::core::kChOilTemp] = 352.5;   // a 20 K spike
+  dirty[at(1, 900)].value[ehsa::core::kChOilTemp] = std::numeric_limits<double>::quiet_NaN();
   const auto a = run(*clean_, frames_);
   const auto b = run(*dirty_, dirty);
   ASSERT_EQ(a.size(), b.size());
@@ -548,7 +548,7 @@ TEST_F(PhmEngineBadInputTest, BadOilTemperaturesLeaveTheCompensationMeanAndKeepT
     EXPECT_EQ(b[i].status, a[i].status);  // every frame is used
     if (b[i].report.status & eng::kHealthOilTempRejected) {
       ++flagged;
-      EXPECT_EQ(b[i].report.channels, core::channel_bit(core::kChOilTemp));
+      EXPECT_EQ(b[i].report.channels, core::channel_bit(ehsa::core::kChOilTemp));
     }
   }
   EXPECT_EQ(flagged, 3u);
@@ -560,14 +560,14 @@ TEST_F(PhmEngineBadInputTest, BadOilTemperaturesLeaveTheCompensationMeanAndKeepT
 
 TEST_F(PhmEngineBadInputTest, CompensationWithoutAnyUsableTemperatureTaintsTheRun) {
   EngineConfig c = config();
-  c.temperature_exponent = 0.7;
+  c.chains[0].temperature_exponent = 0.7;
   ASSERT_EQ(clean_->init(c), Status::kOk);
   ASSERT_EQ(dirty_->init(c), Status::kOk);
   double usage_h = 0.0, gain = 0.0;
   prime(*clean_, usage_h, gain);
   prime(*dirty_, usage_h, gain);
   std::vector<SensorFrame> dirty = frames_;
-  for (int k = 0; k < kBitFrames; ++k) dirty[at(1, k)].oil_temp_k = 100.0;  // failed sensor
+  for (int k = 0; k < kBitFrames; ++k) dirty[at(1, k)].value[ehsa::core::kChOilTemp] = 100.0;  // failed sensor
   expect_tainted_then_recovered(dirty, eng::kTaintNoTemperature);
 }
 
@@ -589,13 +589,13 @@ TEST_F(PhmEngineBadInputTest, AShortCleanRunIsIncompleteNotTainted) {
 
 TEST_F(PhmEngineBadInputTest, InitRefusesInconsistentChecks) {
   EngineConfig c = config();
-  c.checks.dp.min = c.checks.dp.max;
+  ehsa::engine::find_channel(c.checks, ehsa::core::kChDp)->limits.min = ehsa::engine::find_channel(c.checks, ehsa::core::kChDp)->limits.max;
   EXPECT_EQ(dirty_->init(c), Status::kInvalidArgument);
   c = config();
-  c.checks.spool.max_step = 0.0;
+  ehsa::engine::find_channel(c.checks, ehsa::core::kChSpool)->limits.max_step = 0.0;
   EXPECT_EQ(dirty_->init(c), Status::kInvalidArgument);
   c = config();
-  c.checks.pos.max_rate_per_s = std::numeric_limits<double>::infinity();
+  ehsa::engine::find_channel(c.checks, ehsa::core::kChPos)->limits.max_rate_per_s = std::numeric_limits<double>::infinity();
   EXPECT_EQ(dirty_->init(c), Status::kInvalidArgument);
   c = config();
   c.checks.reanchor_after = 0;
@@ -610,7 +610,7 @@ TEST_F(PhmEngineBadInputTest, InitRefusesInconsistentChecks) {
   c.checks.usage_min_h = std::numeric_limits<double>::infinity();
   EXPECT_EQ(dirty_->init(c), Status::kInvalidArgument);
   // The refused configurations left the primed engine as it was.
-  EXPECT_TRUE(dirty_->last_report().prognosis_active);
+  EXPECT_TRUE(dirty_->last_report().chains[0].prognosis_active);
 }
 
 // The monitor on its own, against the closed forms of its limits.

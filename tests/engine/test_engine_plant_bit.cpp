@@ -58,9 +58,9 @@ TEST(PhmEnginePlantBitTest, HealthyPlantBitsTripNoInputCheckAtAnyOilTemperature)
   const ehsa::plant::EhsaParams base;
   const ehsa::campaign::BitConfig bit;
   eng::EngineConfig config = ehsa::campaign::bit_engine_config(bit);
-  config.failure.units = eng::ThresholdUnits::kIndicator;
-  config.failure.mean = config.failure.lower = config.failure.upper = 0.5;
-  config.temperature_exponent = 0.5;  // the oil temperature path in use too
+  config.chains[0].failure.units = eng::ThresholdUnits::kIndicator;
+  config.chains[0].failure.mean = config.chains[0].failure.lower = config.chains[0].failure.upper = 0.5;
+  config.chains[0].temperature_exponent = 0.5;  // the oil temperature path in use too
   const eng::FrameChecks& k = config.checks;
   ChannelStats pos, spool, dp, temp;
   int runs = 0;
@@ -85,15 +85,15 @@ TEST(PhmEnginePlantBitTest, HealthyPlantBitsTripNoInputCheckAtAnyOilTemperature)
               [&](const SensorFrame& f, const ehsa::plant::PlantTruth&) {
                 (void)engine->step(f, r);
                 seen |= r.status;
-                run_pos.add(f.pos_m);
-                run_spool.add(f.spool_m);
-                run_dp.add(f.dp_pa);
-                run_temp.add(f.oil_temp_k);
+                run_pos.add(f.value[ehsa::core::kChPos]);
+                run_spool.add(f.value[ehsa::core::kChSpool]);
+                run_dp.add(f.value[ehsa::core::kChDp]);
+                run_temp.add(f.value[ehsa::core::kChOilTemp]);
                 last = f;
               });
-          ehsa::campaign::close_bit(*engine, last, plant.sample_period_s(), r);
+          ehsa::campaign::close_bit(*engine, r);
           seen |= r.status;
-          EXPECT_TRUE(r.feature_new) << "no feature: seed " << seed << ", " << celsius << " C";
+          EXPECT_TRUE(r.chains[0].feature_new) << "no feature: seed " << seed << ", " << celsius << " C";
           pos.max_delta = std::max(pos.max_delta, run_pos.max_delta);
           spool.max_delta = std::max(spool.max_delta, run_spool.max_delta);
           dp.max_delta = std::max(dp.max_delta, run_dp.max_delta);
@@ -103,7 +103,7 @@ TEST(PhmEnginePlantBitTest, HealthyPlantBitsTripNoInputCheckAtAnyOilTemperature)
           ++runs;
         }
         EXPECT_EQ(seen & kInputBits, 0u) << "seed " << seed << ", " << celsius << " C, k1 " << k1;
-        EXPECT_EQ(r.feature_count, 2u);
+        EXPECT_EQ(r.chains[0].feature_count, 2u);
         EXPECT_EQ(r.bits_tainted, 0u);
         // The only frames dropped: the second run's first frame, which carries the time stamp
         // close_bit() gave its idle frame (the plant's clock continues from the last BIT frame).
@@ -113,12 +113,12 @@ TEST(PhmEnginePlantBitTest, HealthyPlantBitsTripNoInputCheckAtAnyOilTemperature)
     }
   }
   EXPECT_EQ(runs, 2 * 3 * 5 * 2);
-  EXPECT_LT(pos.max_delta, 0.5 * allowance_1ms(k.pos));
-  EXPECT_LT(spool.max_delta, 0.5 * allowance_1ms(k.spool));
-  EXPECT_LT(dp.max_delta, 0.5 * allowance_1ms(k.dp));
-  EXPECT_LT(temp.max_delta, 0.5 * allowance_1ms(k.oil_temp));
-  EXPECT_LT(spool.max_repeats, k.spool.stuck_frames / 5);
-  EXPECT_LT(dp.max_repeats, k.dp.stuck_frames / 5);
+  EXPECT_LT(pos.max_delta, 0.5 * allowance_1ms(ehsa::engine::find_channel(k, ehsa::core::kChPos)->limits));
+  EXPECT_LT(spool.max_delta, 0.5 * allowance_1ms(ehsa::engine::find_channel(k, ehsa::core::kChSpool)->limits));
+  EXPECT_LT(dp.max_delta, 0.5 * allowance_1ms(ehsa::engine::find_channel(k, ehsa::core::kChDp)->limits));
+  EXPECT_LT(temp.max_delta, 0.5 * allowance_1ms(ehsa::engine::find_channel(k, ehsa::core::kChOilTemp)->limits));
+  EXPECT_LT(spool.max_repeats, ehsa::engine::find_channel(k, ehsa::core::kChSpool)->limits.stuck_frames / 5);
+  EXPECT_LT(dp.max_repeats, ehsa::engine::find_channel(k, ehsa::core::kChDp)->limits.stuck_frames / 5);
   std::printf("healthy plant BITs (%d runs): max step pos %.3g m, spool %.3g m, dP %.3g Pa, "
               "oil %.3g K; longest identical run spool %u, dP %u\n",
               runs, pos.max_delta, spool.max_delta, dp.max_delta, temp.max_delta,

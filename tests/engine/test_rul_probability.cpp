@@ -11,7 +11,7 @@
 TEST(RulBeyondHorizonTest, IsAProbabilityWithFewParticles) {
   auto e = std::make_unique<ehsa::engine::PhmEngine>();
   ehsa::engine::EngineConfig c = ehsa::eval::synthetic_engine_config(2);
-  c.filter.particle_count = 32;
+  c.chains[0].filter.particle_count = 32;
   ASSERT_EQ(e->init(c), ehsa::core::Status::kOk);
   ehsa::eval::SyntheticHistoryConfig hc;
   hc.seed = 2;
@@ -22,11 +22,11 @@ TEST(RulBeyondHorizonTest, IsAProbabilityWithFewParticles) {
     for (int i = 0; i < 10000 && (r.status & ehsa::engine::kHealthPredictionPending); ++i) {
       (void)e->continue_prediction(r);
     }
-    if (!r.rul_valid) continue;
+    if (!r.chains[0].rul_valid) continue;
     ++predictions;
     // No tolerance: a probability must not exceed 1 at all.
-    ASSERT_LE(r.rul_beyond_horizon, 1.0) << "at " << p.usage_h << " h";
-    ASSERT_GE(r.rul_beyond_horizon, 0.0) << "at " << p.usage_h << " h";
+    ASSERT_LE(r.chains[0].rul_beyond_horizon, 1.0) << "at " << p.usage_h << " h";
+    ASSERT_GE(r.chains[0].rul_beyond_horizon, 0.0) << "at " << p.usage_h << " h";
   }
   EXPECT_GT(predictions, 0) << "no prediction: the test would prove nothing";
 }

@@ -18,6 +18,7 @@
 #include <cstring>
 
 #include "fuzz_check.hpp"
+#include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/engine/phm_engine.hpp"
 #include "ehsa/eval/synthetic_history.hpp"
 
@@ -58,15 +59,15 @@ eng::EngineConfig make_config(int which) {
   if (which == 1) {
     // The smallest baseline the 95 % empirical quantile accepts (N (1 - q) >= 1) and a short
     // window, so an alarm needs ~ 25 features.
-    c.detector.baseline_count = 20;
-    c.detector.window = 5;
-    c.filter.particle_count = 32;
-    c.horizon_steps = 20;
+    c.chains[0].detector.baseline_count = 20;
+    c.chains[0].detector.window = 5;
+    c.chains[0].filter.particle_count = 32;
+    c.chains[0].horizon_steps = 20;
     c.prediction_budget = 100;
-    c.bit_settle_s = 0.002;
-    c.feature.min_samples = 3;
-    c.feature.min_dp_spread_pa = 1.0;
-    c.rul_summary.histogram_bins = 10;
+    c.chains[0].pressure_gain.settle_s = 0.002;
+    c.chains[0].pressure_gain.gain.min_samples = 3;
+    c.chains[0].pressure_gain.gain.min_dp_spread_pa = 1.0;
+    c.chains[0].rul_summary.histogram_bins = 10;
   }
   return c;
 }
@@ -113,31 +114,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Status s = Status::kOk;
     bool frame_step = false;
     if (op == 0) {
-      SensorFrame f;
+      SensorFrame f = ehsa::core::pack(ehsa::core::EhsaSample{});
       time_us += 1000u + (in.u8() & 7u);
       f.time_us = time_us;
       const std::uint8_t ph = in.u8();
       f.phase = (ph & 1) ? ehsa::core::Phase::kBit : ehsa::core::Phase::kIdle;
-      f.bit_id = static_cast<std::uint16_t>(ph >> 4);
-      f.spool_m = 40e-6 * static_cast<std::int16_t>(in.u16()) / 32768.0;
-      f.dp_pa = 2e11 * f.spool_m + 1e3 * static_cast<std::int16_t>(in.u16());
-      f.pos_m = 0.01;
+      f.window_id = static_cast<std::uint16_t>(ph >> 4);
+      f.value[ehsa::core::kChSpool] = 40e-6 * static_cast<std::int16_t>(in.u16()) / 32768.0;
+      f.value[ehsa::core::kChDp] = 2e11 * f.value[ehsa::core::kChSpool] + 1e3 * static_cast<std::int16_t>(in.u16());
+      f.value[ehsa::core::kChPos] = 0.01;
       f.usage_h = usage_h;
       frame_step = true;
       s = g_engine.step(f, r);
     } else if (op == 1) {
-      SensorFrame f;
+      SensorFrame f = ehsa::core::pack(ehsa::core::EhsaSample{});
       f.time_us = in.u64();
-      f.pos_cmd_m = in.raw_double();
-      f.pos_m = in.raw_double();
-      f.spool_m = in.raw_double();
-      f.dp_pa = in.raw_double();
-      f.oil_temp_k = in.raw_double();
+      f.value[ehsa::core::kChPosCmd] = in.raw_double();
+      f.value[ehsa::core::kChPos] = in.raw_double();
+      f.value[ehsa::core::kChSpool] = in.raw_double();
+      f.value[ehsa::core::kChDp] = in.raw_double();
+      f.value[ehsa::core::kChOilTemp] = in.raw_double();
       f.usage_h = in.raw_double();
       f.valid = static_cast<std::uint32_t>(in.u16());
       const std::uint8_t ph = in.u8();
       f.phase = static_cast<ehsa::core::Phase>(ph % 3);
-      f.bit_id = static_cast<std::uint16_t>(ph >> 2);
+      f.window_id = static_cast<std::uint16_t>(ph >> 2);
       frame_step = true;
       s = g_engine.step(f, r);
     } else if (op == 2) {
@@ -149,12 +150,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       s = g_engine.continue_prediction(r);
     }
     EHSA_FUZZ_CHECK(valid_status(s));
-    EHSA_FUZZ_CHECK(r.frames_rejected >= rejected && r.feature_count >= features);
-    EHSA_FUZZ_CHECK(!(frame_step && (r.status & kDropBits)) || r.feature_count == features);
-    EHSA_FUZZ_CHECK(!alarm || r.alarm);  // latched until init
-    EHSA_FUZZ_CHECK(!r.rul_valid || in_unit_rounded(r.rul_beyond_horizon));
-    EHSA_FUZZ_CHECK(in_unit(r.confidence));
-    EHSA_FUZZ_CHECK(static_cast<int>(r.detector_state) <= 3);
+    EHSA_FUZZ_CHECK(r.frames_rejected >= rejected && r.chains[0].feature_count >= features);
+    EHSA_FUZZ_CHECK(!(frame_step && (r.status & kDropBits)) || r.chains[0].feature_count == features);
+    EHSA_FUZZ_CHECK(!alarm || r.chains[0].alarm);  // latched until init
+    EHSA_FUZZ_CHECK(!r.chains[0].rul_valid || in_unit_rounded(r.chains[0].rul_beyond_horizon));
+    EHSA_FUZZ_CHECK(in_unit(r.chains[0].confidence));
+    EHSA_FUZZ_CHECK(static_cast<int>(r.chains[0].detector_state) <= 3);
     // A dropped frame says so in its Status and is counted exactly once, under one cause.
     EHSA_FUZZ_CHECK(!(frame_step && (r.status & kDropBits)) ||
                     (s != Status::kOk && r.frames_rejected == rejected + 1));
@@ -169,13 +170,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // A tainted run gives no feature and is counted once; taint causes are known bits.
     EHSA_FUZZ_CHECK(r.bits_tainted >= tainted);
     EHSA_FUZZ_CHECK(!(r.status & eng::kHealthBitTainted) ||
-                    (!r.feature_new && r.feature_count == features &&
+                    (!r.chains[0].feature_new && r.chains[0].feature_count == features &&
                      r.bits_tainted == tainted + 1 && r.bit_taint != 0));
     EHSA_FUZZ_CHECK((r.bit_taint & ~kTaintBits) == 0);
     rejected = r.frames_rejected;
-    features = r.feature_count;
+    features = r.chains[0].feature_count;
     tainted = r.bits_tainted;
-    alarm = r.alarm;
+    alarm = r.chains[0].alarm;
   }
   return 0;
 }

@@ -1,5 +1,6 @@
 // The stand-in aircraft life: leakage schedule and failure time against the closed-form growth
 // law, truth RUL, validation messages, and the frame stream of LifeSource.
+#include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/hil/life.hpp"
 
 #include <gtest/gtest.h>
@@ -107,7 +108,7 @@ TEST_F(LifeSourceTest, StreamsEachFlightAsBitFramesThenIdleFramesWithItsUsageAnd
   while (src.next(f)) {
     const std::uint64_t flight = n / 130, in_flight = n % 130;
     EXPECT_EQ(f.phase, in_flight < 120 ? ehsa::core::Phase::kBit : ehsa::core::Phase::kIdle) << n;
-    EXPECT_EQ(f.bit_id, flight + 1) << n;
+    EXPECT_EQ(f.window_id, flight + 1) << n;
     EXPECT_EQ(f.usage_h, src.plan()[flight].usage_h) << n;
     if (n > 0) {
       EXPECT_GT(f.time_us, prev_time);  // one plant clock across flights
@@ -127,7 +128,7 @@ TEST_F(LifeSourceTest, IsBitReproducibleForASeedAndChangesWithIt) {
     ehsa::hil::LifeSource src(ehsa::plant::EhsaParams{}, c);
     ehsa::core::SensorFrame f;
     double sum = 0.0;
-    while (src.next(f)) sum += f.dp_pa;
+    while (src.next(f)) sum += f.value[ehsa::core::kChDp];
     return sum;
   };
   const double a = first_dp(3), b = first_dp(3), c = first_dp(4);

@@ -20,12 +20,13 @@ using ehsa::hil::ReportDigest;
 TEST(ReportDigestTest, IsTheCrcOfTheFramesWithoutTheirOwnCrcs) {
   HealthReport a, b;
   a.time_us = 1;
+  a.chain_count = b.chain_count = 1;
   b.time_us = 2;
-  b.feature = 3.5;
+  b.chains[0].feature = 3.5;
   // Independent computation: concatenate the encodings minus the 4 CRC bytes, CRC once.
   std::vector<std::uint8_t> all;
   for (auto [r, seq] : {std::pair<HealthReport, std::uint32_t>{a, 0}, {b, 1}}) {
-    std::uint8_t f[ehsa::link::kReportFrameSize];
+    std::uint8_t f[ehsa::link::kReportFrameSize(1)];
     ASSERT_EQ(ehsa::link::encode(r, seq, f, sizeof f), sizeof f);
     all.insert(all.end(), f, f + sizeof f - ehsa::link::kCrcSize);
   }
@@ -37,11 +38,12 @@ TEST(ReportDigestTest, IsTheCrcOfTheFramesWithoutTheirOwnCrcs) {
 
 TEST(ReportDigestTest, ChangesWithOneBitOfOneReportAndWithTheSequence) {
   HealthReport r;
-  r.rul_mean_h = 100.0;
+  r.chain_count = 1;
+  r.chains[0].rul_mean_h = 100.0;
   ReportDigest base, other_value, other_seq;
   base.add(r, 5);
   other_seq.add(r, 6);
-  r.rul_mean_h = std::nextafter(100.0, 200.0);  // one ulp
+  r.chains[0].rul_mean_h = std::nextafter(100.0, 200.0);  // one ulp
   other_value.add(r, 5);
   EXPECT_NE(base.value(), other_value.value());
   EXPECT_NE(base.value(), other_seq.value());
@@ -50,11 +52,11 @@ TEST(ReportDigestTest, ChangesWithOneBitOfOneReportAndWithTheSequence) {
 TEST(HealthLineTest, ShowsRulIntervalInfinityAndTruth) {
   HealthReport r;
   r.usage_h = 250.0;
-  r.feature = 2.5e12;
-  r.rul_valid = true;
-  r.rul_median_h = 40.0;
-  r.rul_lower_h = 10.0;
-  r.rul_upper_h = INFINITY;
+  r.chains[0].feature = 2.5e12;
+  r.chains[0].rul_valid = true;
+  r.chains[0].rul_median_h = 40.0;
+  r.chains[0].rul_lower_h = 10.0;
+  r.chains[0].rul_upper_h = INFINITY;
   ehsa::hil::FlightPlan truth;
   truth.index = 49;
   truth.k1_m3_s_pa = 1e-13;
@@ -63,7 +65,7 @@ TEST(HealthLineTest, ShowsRulIntervalInfinityAndTruth) {
   EXPECT_EQ(with.rfind("flight   50 usage    250.0 h", 0), 0u) << with;
   EXPECT_NE(with.find("RUL 40.0 h [10.0, inf]"), std::string::npos) << with;
   EXPECT_NE(with.find("| truth k1 1.000e-13 m^3/(s Pa) RUL 23.5 h"), std::string::npos) << with;
-  r.rul_valid = false;
+  r.chains[0].rul_valid = false;
   const std::string without = ehsa::hil::health_line(r, nullptr);
   EXPECT_EQ(without.rfind("usage ", 0), 0u) << without;
   EXPECT_NE(without.find("RUL -"), std::string::npos) << without;

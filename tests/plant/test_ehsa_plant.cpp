@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/plant/ehsa_model.hpp"
 #include "ehsa/plant/ehsa_plant.hpp"
 
@@ -347,13 +348,13 @@ TEST(EhsaPlantTest, SameSeedGivesBitIdenticalFramesAndAnotherSeedDiffers) {
   for (int k = 0; k < 500; ++k) {
     in.pos_cmd_m = 0.004 * std::sin(2.0 * kPi * 1.5 * k * 1e-3);
     const SensorFrame fa = a.step(in), fb = b.step(in), fc = c.step(in);
-    ASSERT_EQ(std::memcmp(&fa.pos_m, &fb.pos_m, sizeof(double)), 0);
-    ASSERT_EQ(std::memcmp(&fa.dp_pa, &fb.dp_pa, sizeof(double)), 0);
-    ASSERT_EQ(std::memcmp(&fa.spool_m, &fb.spool_m, sizeof(double)), 0);
-    ASSERT_EQ(std::memcmp(&fa.current_a, &fb.current_a, sizeof(double)), 0);
+    ASSERT_EQ(std::memcmp(&fa.value[ehsa::core::kChPos], &fb.value[ehsa::core::kChPos], sizeof(double)), 0);
+    ASSERT_EQ(std::memcmp(&fa.value[ehsa::core::kChDp], &fb.value[ehsa::core::kChDp], sizeof(double)), 0);
+    ASSERT_EQ(std::memcmp(&fa.value[ehsa::core::kChSpool], &fb.value[ehsa::core::kChSpool], sizeof(double)), 0);
+    ASSERT_EQ(std::memcmp(&fa.value[ehsa::core::kChCurrent], &fb.value[ehsa::core::kChCurrent], sizeof(double)), 0);
     ASSERT_EQ(fa.time_us, fb.time_us);
     ASSERT_EQ(fa.valid, fb.valid);
-    any_diff = any_diff || fa.pos_m != fc.pos_m;
+    any_diff = any_diff || fa.value[ehsa::core::kChPos] != fc.value[ehsa::core::kChPos];
   }
   EXPECT_TRUE(any_diff);
 }
@@ -367,12 +368,12 @@ TEST(EhsaPlantTest, FramesAdvanceOneSamplePeriodWithValidityBits) {
     const SensorFrame f = plant.step(in);
     EXPECT_EQ(f.time_us, static_cast<std::uint64_t>(k) * 1000u);
     using namespace ehsa::core;
-    EXPECT_EQ(f.valid, kAllChannels & ~(channel_bit(kChP1) | channel_bit(kChP2)));
-    EXPECT_NEAR(f.supply_pa, in.supply_pa, 1e6);  // noise 0.05 MPa + 12-bit LSB 8.5 kPa
+    EXPECT_EQ(f.valid, kEhsaAllChannels & ~(channel_bit(kChP1) | channel_bit(kChP2)));
+    EXPECT_NEAR(f.value[ehsa::core::kChSupply], in.supply_pa, 1e6);  // noise 0.05 MPa + 12-bit LSB 8.5 kPa
   }
   p.sensors.chamber_pressures_fitted = true;
   EhsaPlant fitted(p, 1);
-  EXPECT_EQ(fitted.step(in).valid, ehsa::core::kAllChannels);
+  EXPECT_EQ(fitted.step(in).valid, ehsa::core::kEhsaAllChannels);
 }
 
 TEST(EhsaPlantTest, RejectsNonFiniteAndOutOfRangeInputsNamingThem) {

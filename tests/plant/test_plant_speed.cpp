@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "alloc_counter.hpp"
+#include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/core/rng.hpp"
 #include "ehsa/plant/dense_lu.hpp"
 #include "ehsa/plant/ehsa_model.hpp"
@@ -167,7 +168,7 @@ TEST(EhsaPlantSpeedTest, StepAllocatesNothingAfterTheFirstSample) {
   for (int k = 0; k < 2000; ++k) {
     in.pos_cmd_m = 0.004 * std::sin(0.01 * k);
     in.altitude_m = 300.0 + 0.01 * k;  // the ISA density path
-    acc += plant.step(in).pos_m + plant.truth().q1_m3_s;
+    acc += plant.step(in).value[ehsa::core::kChPos] + plant.truth().q1_m3_s;
   }
   const auto stats = scope.stop();
   EXPECT_EQ(stats.allocations, 0u) << stats.bytes << " bytes";

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/core/rng.hpp"
 
 #include "ehsa/sim/config_error.hpp"
@@ -30,11 +31,11 @@ std::vector<Row> run(const ScenarioSpec& s, double duration_s, RunOptions option
   options.duration_s = duration_s;
   std::vector<Row> rows;
   (void)run_scenario(load_builtin_params(), s, options, [&rows](const SampleRecord& r) {
-    rows.push_back(Row{static_cast<double>(r.frame.time_us) * 1e-6, r.frame.pos_cmd_m,
-                       r.frame.oil_temp_k, r.frame.supply_pa, r.truth.p1_pa - r.truth.p2_pa,
+    rows.push_back(Row{static_cast<double>(r.frame.time_us) * 1e-6, r.frame.value[ehsa::core::kChPosCmd],
+                       r.frame.value[ehsa::core::kChOilTemp], r.frame.value[ehsa::core::kChSupply], r.truth.p1_pa - r.truth.p2_pa,
                        r.truth.pos_rel_m, r.truth.leak_m3_s, r.command.ext_force_n,
                        r.truth.current_cmd_a, r.frame.phase,
-                       r.frame.bit_id, r.command.segment});
+                       r.frame.window_id, r.command.segment});
   });
   return rows;
 }
@@ -70,7 +71,7 @@ TEST(CsvTest, RowPrintsRealsExactlyAsPrintfPercent9g) {
   plant::PlantTruth truth;
   CommandSample cmd;
   for (double v : values) {
-    frame.pos_m = v;
+    frame.value[ehsa::core::kChPos] = v;
     const std::string row = csv_row(SampleRecord{frame, truth, cmd});
     // pos_m is the third column.
     const auto c1 = row.find(',');

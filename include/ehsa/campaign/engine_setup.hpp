@@ -14,11 +14,9 @@ namespace ehsa::campaign {
 // (|dP rate| < 1 MPa/s after the 5 Hz low-pass) between 2.5 and 13.5 MPa with the rod still.
 engine::EngineConfig bit_engine_config(const BitConfig& bit);
 
-// Ends a BIT run in the engine: one idle frame a sample period after the last BIT frame (the
-// engine completes the feature when the phase leaves kBit), then runs a pending prediction to
+// Ends a BIT run in the engine (PhmEngine::end_window()), then runs a pending prediction to
 // completion. `report` holds the engine's report afterwards.
-void close_bit(engine::PhmEngine& engine, core::SensorFrame last, double sample_period_s,
-               engine::HealthReport& report);
+void close_bit(engine::PhmEngine& engine, engine::HealthReport& report);
 
 // One BIT on a fresh plant at leakage k1 in the given environment, its frames fed to a fresh
 // engine: the BIT's hold summary and the engine's feature (NaN when the BIT gave none, e.g.

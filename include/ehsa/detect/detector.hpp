@@ -97,6 +97,8 @@ class Detector {
   //   that could never alarm (P(K < M | M, p0) < level).
   // On failure the detector keeps its previous configuration and state.
   core::Status configure(const DetectorConfig& config) noexcept;
+  // The checks of configure() alone: the same status, nothing changes.
+  static core::Status validate(const DetectorConfig& config) noexcept;
 
   // One feature value. Non-finite: refused (status kNotFinite), counted, state unchanged.
   // Before a successful configure(): status kNotInitialized.

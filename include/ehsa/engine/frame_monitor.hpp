@@ -23,6 +23,9 @@
 #include <cstring>
 #include <limits>
 
+#include "ehsa/core/ehsa_channels.hpp"
+#include "ehsa/engine/capacity.hpp"
+
 namespace ehsa::engine {
 
 // Plausibility limits of one channel, in the channel's unit (m, Pa, K).
@@ -37,42 +40,78 @@ struct ChannelLimits {
   std::uint32_t stuck_frames = 0;    ///< more bit-identical BIT samples in a row: stuck; 0: off
 };
 
-// The engine's input checks. Range checks apply to every frame; jump and stuck-at checks to the
-// frames of a BIT run, against the run's own previous samples (outside a BIT nothing is
-// accumulated, and a new run has no reference yet).
+// The reference EHSA's channel limits (the defaults of FrameChecks below).
+//
+// Rod LVDT: stroke +/-25 mm (PHYSICS.md) plus 5 mm, the rod LVDT's ADC range in
+// config/ehsa_reference.yaml. Jump: no-load rate about 142 mm/s at rated current (PHYSICS.md),
+// 0.5 m/s allowed, plus 0.3 mm (10 sd of a sample-to-sample difference at 20 um rms noise,
+// PHYSICS.md's upper end). Stuck-at off: the BIT holds the rod on its stop, so a constant rod
+// reading is the expected value there, not evidence of a fault (a source without dither, e.g.
+// a digitally filtered LVDT or a rig replay, delivers exactly that).
+constexpr ChannelLimits kEhsaPosLimits{-0.030, 0.030, 3.0e-4, 0.5, 0};
+// Spool LVDT: +/-0.6 mm, the spool LVDT's ADC range (rated opening about 0.36 mm from
+// Q_R = 15 l/min at 7 MPa). Jump: a full rated step takes about 4 ms (PHYSICS.md), 0.2 m/s
+// allowed, plus 10 um (20 sd of its 0.5 um noise). Stuck-at after 50 identical samples (the
+// plant's longest healthy run is 5).
+constexpr ChannelLimits kEhsaSpoolLimits{-6.0e-4, 6.0e-4, 1.0e-5, 0.2, 50};
+// Differential pressure: +/- supply (20.7 MPa) + 25 %. Jump: 5 GPa/s (3.5 x the fastest
+// healthy BIT change) plus 0.5 MPa (25 sd of its 20 kPa noise): a spike of more than
+// 5.5 MPa in one 1 ms sample is caught. Stuck-at as for the spool.
+constexpr ChannelLimits kEhsaDpLimits{-25.875e6, 25.875e6, 5.0e5, 5.0e9, 50};
+// Oil temperature (only for the compensation): MIL-PRF-5606's -54..135 C with margin,
+// -60..160 C. Jump: 3 K (10 sd of a difference at 0.2 K noise) plus 1 K/s. A rejected oil
+// temperature only leaves the window's temperature mean; the frame is kept (its spool and dP
+// are good). Stuck-at off: over a few seconds of BIT a steady oil temperature is normal.
+constexpr ChannelLimits kEhsaOilTempLimits{213.15, 433.15, 3.0, 1.0, 0};
+
+// What a channel's failed check does.
+enum class ChannelRole : std::uint8_t {
+  kRequired = 0,   ///< the features need it: a frame with it invalid, non-finite, out of range,
+                   ///< jumping or stuck is dropped
+  kAuxiliary = 1,  ///< context only (oil temperature for the compensation): a doubtful value is
+                   ///< flagged and left out of the window's mean, the frame is kept
+};
+
+struct ScreenedChannel {
+  std::uint8_t channel = 0;  ///< channel id in the frame (< core::kMaxChannels)
+  ChannelRole role = ChannelRole::kRequired;
+  ChannelLimits limits{};
+};
+
+// The engine's input checks, per channel of a list (the default list is the reference EHSA's,
+// core/ehsa_channels.hpp). Range checks of required channels apply to every frame; jump and
+// stuck-at checks to the frames of a window, against the window's own previous samples
+// (outside a window nothing is accumulated, and a new window has no reference yet).
 struct FrameChecks {
-  // Rod LVDT: stroke +/-25 mm (PHYSICS.md) plus 5 mm, the rod LVDT's ADC range in
-  // config/ehsa_reference.yaml. Jump: no-load rate about 142 mm/s at rated current (PHYSICS.md),
-  // 0.5 m/s allowed, plus 0.3 mm (10 sd of a sample-to-sample difference at 20 um rms noise,
-  // PHYSICS.md's upper end). Stuck-at off: the BIT holds the rod on its stop, so a constant rod
-  // reading is the expected value there, not evidence of a fault (a source without dither, e.g.
-  // a digitally filtered LVDT or a rig replay, delivers exactly that).
-  ChannelLimits pos{-0.030, 0.030, 3.0e-4, 0.5, 0};
-  // Spool LVDT: +/-0.6 mm, the spool LVDT's ADC range (rated opening about 0.36 mm from
-  // Q_R = 15 l/min at 7 MPa). Jump: a full rated step takes about 4 ms (PHYSICS.md), 0.2 m/s
-  // allowed, plus 10 um (20 sd of its 0.5 um noise). Stuck-at after 50 identical samples (the
-  // plant's longest healthy run is 5).
-  ChannelLimits spool{-6.0e-4, 6.0e-4, 1.0e-5, 0.2, 50};
-  // Differential pressure: +/- supply (20.7 MPa) + 25 %. Jump: 5 GPa/s (3.5 x the fastest
-  // healthy BIT change) plus 0.5 MPa (25 sd of its 20 kPa noise): a spike of more than
-  // 5.5 MPa in one 1 ms sample is caught. Stuck-at as for the spool.
-  ChannelLimits dp{-25.875e6, 25.875e6, 5.0e5, 5.0e9, 50};
-  // Oil temperature (only for the compensation): MIL-PRF-5606's -54..135 C with margin,
-  // -60..160 C. Jump: 3 K (10 sd of a difference at 0.2 K noise) plus 1 K/s. A rejected oil
-  // temperature only leaves the BIT's temperature mean; the frame is kept (its spool and dP
-  // are good). Stuck-at off: over a few seconds of BIT a steady oil temperature is normal.
-  ChannelLimits oil_temp{213.15, 433.15, 3.0, 1.0, 0};
+  std::uint32_t channel_count = 4;  ///< entries of `channels` in use (<= kMaxScreenedChannels)
+  ScreenedChannel channels[kMaxScreenedChannels] = {
+      {core::kChPos, ChannelRole::kRequired, kEhsaPosLimits},
+      {core::kChSpool, ChannelRole::kRequired, kEhsaSpoolLimits},
+      {core::kChDp, ChannelRole::kRequired, kEhsaDpLimits},
+      {core::kChOilTemp, ChannelRole::kAuxiliary, kEhsaOilTempLimits},
+  };
   double usage_min_h = 0.0;           ///< usage clock: >= this and non-decreasing (h)
   // After this many consecutive jump rejections on a channel (or decreasing usage values) the
   // new level is accepted as the reference, so a genuine step cannot lock the engine out; the
-  // BIT run in progress is tainted.
+  // window in progress is tainted.
   std::uint32_t reanchor_after = 10;
-  // A BIT run is tainted (no feature) when no frame at all arrived for more than this, or when
+  // A window is tainted (no feature) when no frame at all arrived for more than this, or when
   // the share of its samples that were dropped or missing (inferred from the time stamps)
   // exceeds bit_max_bad_share: the conditioning filters assume a uniform sample grid.
   double bit_max_gap_s = 0.01;        ///< (s); +inf: off
   double bit_max_bad_share = 0.05;    ///< (0..1); 1: off
 };
+
+// The entry of `checks` for a channel id, or nullptr.
+inline ScreenedChannel* find_channel(FrameChecks& checks, std::uint8_t channel) noexcept {
+  for (std::uint32_t i = 0; i < checks.channel_count && i < kMaxScreenedChannels; ++i)
+    if (checks.channels[i].channel == channel) return &checks.channels[i];
+  return nullptr;
+}
+inline const ScreenedChannel* find_channel(const FrameChecks& checks,
+                                           std::uint8_t channel) noexcept {
+  return find_channel(const_cast<FrameChecks&>(checks), channel);
+}
 
 // Why a BIT run was tainted (HealthReport::bit_taint).
 enum BitTaint : std::uint32_t {
@@ -90,8 +129,8 @@ enum class ChannelVerdict : std::uint8_t {
   kReanchored,  ///< too far, but after reanchor_after jumps in a row: accept as the new level
 };
 
-// One channel's memory for the jump and stuck-at checks. start() at the first sample of a BIT
-// run; judge() every later sample; accept() when the sample was used.
+// One channel's memory for the jump and stuck-at checks. start() at the first sample of a
+// window; judge() every later sample; accept() when the sample was used.
 class ChannelMonitor {
  public:
   void configure(const ChannelLimits& limits, std::uint32_t reanchor_after) noexcept {

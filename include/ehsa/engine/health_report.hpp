@@ -3,7 +3,9 @@
 // (PX4 sample-struct style), units in trailing comments, problems as health bits.
 #include <cstdint>
 
+#include "ehsa/core/sensor_frame.hpp"
 #include "ehsa/detect/detector.hpp"
+#include "ehsa/engine/capacity.hpp"
 
 namespace ehsa::engine {
 
@@ -34,37 +36,23 @@ enum HealthBits : std::uint32_t {
   kHealthFrameUsageInvalid = 1u << 13, ///< usage_h below usage_min_h or decreasing: dropped
   kHealthFrameReanchored = 1u << 14,   ///< accepted as a new level after reanchor_after
                                        ///< consecutive jump (or usage) rejections: run tainted
-  kHealthOilTempRejected = 1u << 15,   ///< oil temperature (validity bit set) not finite, out of
-                                       ///< range or jumping: left out of the compensation mean,
-                                       ///< frame kept
+  kHealthOilTempRejected = 1u << 15,   ///< an auxiliary channel (the oil temperature; validity
+                                       ///< bit set) not finite, out of range or jumping: left
+                                       ///< out of the window's mean, frame kept
   kHealthBitTainted = 1u << 16,        ///< the BIT run that ended here was tainted: no feature
                                        ///< (HealthReport::bit_taint says why)
 };
 
-struct HealthReport {
-  std::uint64_t time_us = 0;        ///< time of the frame (or feature) that produced it (us)
-  double usage_h = 0.0;             ///< usage clock (flight hours)
-  std::uint32_t status = 0;         ///< HealthBits of this step
-  std::uint32_t frames_rejected = 0;  ///< frames dropped since init (sum of the next seven)
-  std::uint32_t rejected_invalid = 0;     ///< ... for kHealthFrameInvalid
-  std::uint32_t rejected_non_finite = 0;  ///< ... for kHealthFrameNonFinite
-  std::uint32_t rejected_time = 0;        ///< ... for kHealthFrameTimeBackwards
-  std::uint32_t rejected_usage = 0;       ///< ... for kHealthFrameUsageInvalid
-  std::uint32_t rejected_range = 0;       ///< ... for kHealthFrameOutOfRange
-  std::uint32_t rejected_jump = 0;        ///< ... for kHealthFrameJump
-  std::uint32_t rejected_stuck = 0;       ///< ... for kHealthFrameStuck (wins over a jump)
-  std::uint32_t channels = 0;       ///< core::channel_bit()s behind this step's range, jump,
-                                    ///< stuck, re-anchor or oil-temperature bits
+// One fault chain's part of the report (chain k of EngineConfig::chains).
+struct ChainReport {
+  std::uint32_t status = 0;         ///< this chain's HealthBits of this step (feature, filter,
+                                    ///< prediction bits; HealthReport::status has them too)
+  std::uint16_t window_id = 0;      ///< window (BIT run) id the last feature came from
+                                    ///< (0 for a feature given through step_feature())
 
-  // BIT run quality.
-  std::uint32_t bit_taint = 0;      ///< BitTaint causes (frame_monitor.hpp): of the run that
-                                    ///< ended on this step if one did, else of the run in
-                                    ///< progress, else of the last run
-  std::uint32_t bits_tainted = 0;   ///< BIT runs that ended tainted since init
-
-  // Feature (one per BIT run or per step_feature() call).
+  // Feature (one per window or per step_feature() call).
   bool feature_new = false;         ///< a feature value was completed on this step
-  double feature = 0.0;             ///< last feature value (feature unit, e.g. Pa/m)
+  double feature = 0.0;             ///< last feature value (feature unit, e.g. m/Pa)
   double indicator = 0.0;           ///< last fault indicator (dimensionless, 0 = baseline)
   std::uint32_t feature_count = 0;  ///< features accepted since init
 
@@ -88,7 +76,56 @@ struct HealthReport {
   double rul_lower_h = 0.0;         ///< interval lower bound (h)
   double rul_upper_h = 0.0;         ///< interval upper bound, +inf beyond the horizon (h)
   double rul_beyond_horizon = 0.0;  ///< probability mass of failure beyond the horizon
-  double rul_reference_usage_h = 0.0;  ///< usage time the RUL counts from (h)
+  double rul_reference_usage_h = 0.0;  ///< usage time of the filter update the RUL counts
+                                       ///< from (h): set at the update, before the
+                                       ///< prediction of that update completes
 };
+
+struct HealthReport {
+  std::uint64_t time_us = 0;        ///< time of the frame (or feature) that produced it (us)
+  double usage_h = 0.0;             ///< usage clock (flight hours)
+  std::uint32_t status = 0;         ///< HealthBits of this step: the frame's, and every
+                                    ///< chain's (ChainReport::status says whose)
+  std::uint32_t frames_rejected = 0;  ///< frames dropped since init (sum of the next seven)
+  std::uint32_t rejected_invalid = 0;     ///< ... for kHealthFrameInvalid
+  std::uint32_t rejected_non_finite = 0;  ///< ... for kHealthFrameNonFinite
+  std::uint32_t rejected_time = 0;        ///< ... for kHealthFrameTimeBackwards
+  std::uint32_t rejected_usage = 0;       ///< ... for kHealthFrameUsageInvalid
+  std::uint32_t rejected_range = 0;       ///< ... for kHealthFrameOutOfRange
+  std::uint32_t rejected_jump = 0;        ///< ... for kHealthFrameJump
+  std::uint32_t rejected_stuck = 0;       ///< ... for kHealthFrameStuck (wins over a jump)
+  core::ChannelMask channels = 0;   ///< core::channel_bit()s behind this step's range, jump,
+                                    ///< stuck, re-anchor or auxiliary-channel bits
+
+  // Window (BIT run) quality.
+  std::uint32_t bit_taint = 0;      ///< BitTaint causes (frame_monitor.hpp): of the window
+                                    ///< that ended on this step if one did, else of the one in
+                                    ///< progress, else of the last one
+  std::uint32_t bits_tainted = 0;   ///< windows that ended tainted since init
+
+  std::uint32_t chain_count = 0;    ///< entries of `chains` in use (EngineConfig::chain_count)
+  ChainReport chains[kMaxChains];  // each entry default-initialised by its members
+};
+
+// Copies the used part of a report (the header and chain_count chain entries).
+inline void copy_report(const HealthReport& from, HealthReport& to) noexcept {
+  to.time_us = from.time_us;
+  to.usage_h = from.usage_h;
+  to.status = from.status;
+  to.frames_rejected = from.frames_rejected;
+  to.rejected_invalid = from.rejected_invalid;
+  to.rejected_non_finite = from.rejected_non_finite;
+  to.rejected_time = from.rejected_time;
+  to.rejected_usage = from.rejected_usage;
+  to.rejected_range = from.rejected_range;
+  to.rejected_jump = from.rejected_jump;
+  to.rejected_stuck = from.rejected_stuck;
+  to.channels = from.channels;
+  to.bit_taint = from.bit_taint;
+  to.bits_tainted = from.bits_tainted;
+  to.chain_count = from.chain_count;
+  for (std::uint32_t k = 0; k < from.chain_count && k < kMaxChains; ++k)
+    to.chains[k] = from.chains[k];
+}
 
 }  // namespace ehsa::engine

@@ -59,21 +59,22 @@ inline std::vector<SyntheticPoint> make_synthetic_history(const SyntheticHistory
 inline engine::EngineConfig synthetic_engine_config(std::uint64_t seed = 7,
                                                     double healthy_feature = 2.0e11) {
   engine::EngineConfig c = engine::default_engine_config();
-  c.detector.direction = detect::Direction::kFalling;  // the synthetic feature falls
-  c.failure.units = engine::ThresholdUnits::kFeature;
-  c.failure.mean = c.failure.lower = c.failure.upper = 0.5 * healthy_feature;
-  c.failure.sd = 0.0;
-  c.growth_rate_prior_mean = 0.0;
-  c.growth_rate_prior_sd = 0.02;
-  c.indicator_noise_sd_per_sqrt_h = 5e-4;
-  c.growth_noise_sd_per_sqrt_h = 1e-4;
-  c.filter.particle_count = 1000;
-  c.filter.seed = seed;
-  c.prediction_dt_h = 5.0;
-  c.horizon_steps = 400;
+  engine::ChainConfig& ch = c.chains[0];
+  ch.detector.direction = detect::Direction::kFalling;  // the synthetic feature falls
+  ch.failure.units = engine::ThresholdUnits::kFeature;
+  ch.failure.mean = ch.failure.lower = ch.failure.upper = 0.5 * healthy_feature;
+  ch.failure.sd = 0.0;
+  ch.growth_rate_prior_mean = 0.0;
+  ch.growth_rate_prior_sd = 0.02;
+  ch.indicator_noise_sd_per_sqrt_h = 5e-4;
+  ch.growth_noise_sd_per_sqrt_h = 1e-4;
+  ch.filter.particle_count = 1000;
+  ch.filter.seed = seed;
+  ch.prediction_dt_h = 5.0;
+  ch.horizon_steps = 400;
   c.prediction_budget = 20000;
-  c.rul_summary.histogram_bin_width_s = 50.0;
-  c.rul_summary.histogram_bins = 40;
+  ch.rul_summary.histogram_bin_width = 50.0;
+  ch.rul_summary.histogram_bins = 40;
   return c;
 }
 

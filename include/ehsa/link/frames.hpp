@@ -9,63 +9,87 @@
 // Common header (20 bytes)
 //   off size type  field
 //     0    4 char  magic: "EHSF" (sensor frame, rig -> PHM) or "EHSR" (report frame, PHM -> rig)
-//     4    2 u16   version: kLinkVersion (1)
-//     6    2 u16   payload length in bytes: kSensorPayloadSize (88) or kReportPayloadSize (136)
+//     4    2 u16   version: kLinkVersion (2); a sensor frame of version 1 is still accepted
+//                  (the reference EHSA's fixed nine channels, below), a report must be 2
+//     6    2 u16   payload length in bytes (the frame is header + payload + 4 CRC bytes)
 //     8    4 u32   sequence number: sensor frames count up from 0 per run (wrapping at 2^32);
 //                  a report carries the sequence number of the sensor frame it answers
 //    12    8 u64   time_us: SensorFrame::time_us / HealthReport::time_us (us)
-// Sensor payload (88 bytes, offsets from the start of the frame)
+// Sensor payload, version 2 (24 + 8 n bytes, n = channel_count <= 64; offsets in the frame)
+//    20    8 f64   usage_h: must be finite and >= 0 (the prognosis clock)
+//    28    8 u64   valid: channel bits, only bits below channel_count may be set
+//    36    2 u16   window_id
+//    38    1 u8    phase: 0 idle, 1 BIT, 2 flight
+//    39    1 u8    flags: core::FrameFlags (bit 0 window end), others 0
+//    40    2 u16   channel_count n (payload length = 24 + 8 n)
+//    42    2 u16   reserved, 0
+//    44  8 n f64   value[0 .. n-1]
+//   then   4 u32   CRC-32 (crc32.hpp) of every byte before it
+//   = 48 + 8 n bytes (kSensorFrameSize(n); 120 for the EHSA's 9 channels, 560 at most). Channel
+//   values may be NaN/Inf: a failed sensor is data the engine must see (it flags and drops the
+//   frame itself); only the clock must be finite.
+// Sensor payload, version 1 (88 bytes: the reference EHSA, core/ehsa_channels.hpp)
 //    20    8 f64   pos_cmd_m       28  8 f64  pos_m         36  8 f64  spool_m
 //    44    8 f64   current_a       52  8 f64  dp_pa         60  8 f64  p1_pa
 //    68    8 f64   p2_pa           76  8 f64  oil_temp_k    84  8 f64  supply_pa
-//    92    8 f64   usage_h: must be finite and >= 0 (the prognosis clock)
-//   100    4 u32   valid: channel bits, only bits below kChannelCount may be set
-//   104    2 u16   bit_id
-//   106    1 u8    phase: 0 idle, 1 BIT, 2 flight
-//   107    1 u8    reserved, 0
-//   108    4 u32   CRC-32 (crc32.hpp) of bytes 0..107
-//   = 112 bytes (kSensorFrameSize). Channel values may be NaN/Inf: a failed sensor is data the
-//   engine must see (it flags and drops the frame itself); only the clock must be finite.
-// Report payload (136 bytes)
+//    92    8 f64   usage_h        100  4 u32  valid (bits below 9)
+//   104    2 u16   bit_id         106  1 u8   phase          107  1 u8  reserved, 0
+//   108    4 u32   CRC-32 of bytes 0..107   = 112 bytes. Decoded into the EHSA's channel layout.
+// Report payload, version 2 (36 + 124 c bytes, c = chain_count <= kMaxChains)
 //    20    8 f64   usage_h (finite)
 //    28    4 u32   status (engine::HealthBits)
 //    32    4 u32   frames_rejected
-//    36    4 u32   feature_count
-//    40    1 u8    flags: bit 0 feature_new, 1 alarm, 2 prognosis_active, 3 rul_valid; others 0
-//    41    1 u8    detector_state (detect::DetectorState, 0..3)
-//    42    2 u16   reserved, 0
-//    44    8 f64   feature          52  8 f64  indicator        60  8 f64  confidence
-//    68    8 f64   alarm_usage_h    76  8 f64  fault_mean       84  8 f64  fault_lower
-//    92    8 f64   fault_upper     100  8 f64  growth_rate_mean 108  8 f64  rul_mean_h
-//   116    8 f64   rul_median_h    124  8 f64  rul_lower_h      132  8 f64  rul_upper_h
-//   140    8 f64   rul_beyond_horizon                           148  8 f64  rul_reference_usage_h
-//   156    4 u32   CRC-32 of bytes 0..155
-//   = 160 bytes (kReportFrameSize). Report reals other than usage_h may be +-inf (RUL beyond
-//   the horizon) or NaN: they are the engine's output, passed on as they are.
+//    36    4 u32   bit_taint        40  4 u32  bits_tainted
+//    44    8 u64   channels
+//    52    1 u8    chain_count c    53  3      reserved, 0
+//   then per chain (124 bytes):
+//     +0   4 u32   status           +4  2 u16  window_id
+//     +6   1 u8    flags: bit 0 feature_new, 1 alarm, 2 prognosis_active, 3 rul_valid
+//     +7   1 u8    detector_state (detect::DetectorState, 0..3)
+//     +8   4 u32   feature_count   +12  8 f64  feature  +20 indicator  +28 confidence
+//    +36 alarm_usage_h  +44 fault_mean  +52 fault_lower  +60 fault_upper
+//    +68 growth_rate_mean  +76 rul_mean_h  +84 rul_median_h  +92 rul_lower_h
+//   +100 rul_upper_h  +108 rul_beyond_horizon  +116 rul_reference_usage_h   (all f64)
+//   then   4 u32   CRC-32   = 60 + 124 c bytes (kReportFrameSize(c)). Report reals other than
+//   usage_h may be +-inf (RUL beyond the horizon) or NaN: the engine's output, passed on.
 //
-// Decoding checks, in this order: magic (if at least 4 bytes), size (truncated / oversized),
-// version, payload length, CRC, field values. A frame is either decoded completely or `out` is
-// left untouched.
+// Decoding checks, in this order: magic (if at least 4 bytes), a whole header (truncated),
+// version, payload length (possible for the type and version), size against the header's
+// length (truncated / oversized), CRC, field values (counts agreeing with the length, bits,
+// enums, reserved bytes). A frame is either decoded completely or `out` is left untouched.
 #include <cstddef>
 #include <cstdint>
 
+#include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/core/sensor_frame.hpp"
+#include "ehsa/engine/capacity.hpp"
 #include "ehsa/engine/health_report.hpp"
 
 namespace ehsa::link {
 
-constexpr std::uint16_t kLinkVersion = 1;
+constexpr std::uint16_t kLinkVersion = 2;
+constexpr std::uint16_t kLinkVersionEhsaV1 = 1;  ///< sensor frames only, decoded as the EHSA's
 constexpr std::size_t kMagicSize = 4;
 constexpr std::uint8_t kSensorMagic[kMagicSize] = {'E', 'H', 'S', 'F'};
 constexpr std::uint8_t kReportMagic[kMagicSize] = {'E', 'H', 'S', 'R'};
 constexpr std::size_t kHeaderSize = 20;
 constexpr std::size_t kCrcSize = 4;
-constexpr std::size_t kSensorPayloadSize = 88;
-constexpr std::size_t kReportPayloadSize = 136;
-constexpr std::size_t kSensorFrameSize = kHeaderSize + kSensorPayloadSize + kCrcSize;  // 112
-constexpr std::size_t kReportFrameSize = kHeaderSize + kReportPayloadSize + kCrcSize;  // 160
-// Largest frame of this version: a receive buffer one byte larger detects oversized datagrams.
-constexpr std::size_t kMaxFrameSize = kReportFrameSize;
+constexpr std::size_t kSensorFixedPayload = 24;   ///< version 2, before the channel values
+constexpr std::size_t kReportFixedPayload = 36;   ///< version 2, before the chain entries
+constexpr std::size_t kReportChainSize = 124;     ///< version 2, one chain entry
+constexpr std::size_t kSensorPayloadSizeV1 = 88;
+constexpr std::size_t kSensorFrameSizeV1 = kHeaderSize + kSensorPayloadSizeV1 + kCrcSize;  // 112
+constexpr std::size_t kSensorFrameSize(std::size_t channels) noexcept {
+  return kHeaderSize + kSensorFixedPayload + 8 * channels + kCrcSize;
+}
+constexpr std::size_t kReportFrameSize(std::size_t chains) noexcept {
+  return kHeaderSize + kReportFixedPayload + kReportChainSize * chains + kCrcSize;
+}
+// Largest frame: a receive buffer one byte larger detects oversized datagrams.
+constexpr std::size_t kMaxFrameSize =
+    kSensorFrameSize(core::kMaxChannels) > kReportFrameSize(engine::kMaxChains)
+        ? kSensorFrameSize(core::kMaxChannels)
+        : kReportFrameSize(engine::kMaxChains);
 
 enum class FrameType : std::uint8_t { kUnknown = 0, kSensor = 1, kReport = 2 };
 
@@ -99,6 +123,7 @@ constexpr const char* to_string(DecodeStatus s) noexcept {
 
 struct SensorMessage {
   std::uint32_t sequence = 0;
+  std::uint16_t version = kLinkVersion;  ///< the frame's version (1: EHSA layout)
   core::SensorFrame frame{};  ///< frame.time_us is the header's time_us
 };
 
@@ -110,10 +135,13 @@ struct ReportMessage {
 // Frame type from the magic alone (kUnknown for fewer than 4 bytes or another magic).
 FrameType classify(const std::uint8_t* bytes, std::size_t length) noexcept;
 
-// Encoders: write exactly k*FrameSize bytes and return that count, or return 0 (nothing
-// written) when capacity is too small or out is null.
+// Encoders (version 2): write exactly the frame's size and return it, or return 0 (nothing
+// written) when capacity is too small, out is null, or a count exceeds its capacity.
 std::size_t encode(const core::SensorFrame& frame, std::uint32_t sequence, std::uint8_t* out,
                    std::size_t capacity) noexcept;
+// A version-1 sensor frame of the EHSA's channels (for rigs and tests of the old format).
+std::size_t encode_v1(const core::EhsaSample& sample, std::uint32_t sequence, std::uint8_t* out,
+                      std::size_t capacity) noexcept;
 std::size_t encode(const engine::HealthReport& report, std::uint32_t sequence, std::uint8_t* out,
                    std::size_t capacity) noexcept;
 

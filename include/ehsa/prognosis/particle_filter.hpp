@@ -37,23 +37,17 @@
 // is scaled up by up_factor per update, below `low` down by down_factor, within
 // [min_scale, max_scale].
 //
-// Prediction: each particle of a separate copy is propagated with the model (process noise
-// included, no measurements) for up to horizon_steps; with m_i(0) = w_i,
-//   P(T = k) = sum_i m_i(k) h(x_i(k)),  m_i(k+1) = m_i(k) (1 - h(x_i(k)))
-// which is sum_i w_i h_i(k) prod_{j<k} (1 - h_i(j)); k = 0 is the hazard at the current time.
-// sum_i m_i(K + 1) is the mass beyond the horizon. Particles with m_i = 0 are no longer
-// propagated. The work can be split: continue_prediction(budget) visits at most `budget`
-// (particle, step) pairs and returns kBudgetExhausted until done; the order of operations and
-// random draws does not depend on the split, so the result is bit-identical. update() may run
-// between the calls of a split prediction: the prediction has its own particle copy, model
-// copy (with the noise scale of its start) and random stream.
+// Prediction: the long-term failure prediction lives in Predictor (predictor.hpp), which
+// copies the filter's particle set, model and weights when it starts. An engine with several
+// filters shares one Predictor (one set of prediction buffers) among them.
 //
 // Randomness: the filter draws from Rng(seed, stream 0); a prediction started after u updates
-// draws from Rng(seed, kPredictionStreamBase + u), so running predictions or not never changes
-// the filter's own sequence. Same seed and inputs -> bit-identical outputs.
+// draws from Rng(seed, kPredictionStreamBase + u) (Predictor), so running predictions or not
+// never changes the filter's own sequence. Same seed and inputs -> bit-identical outputs.
 //
-// Memory: ParticleFilter<GrowthModel, 1000, 512> is 95,344 bytes (two particle buffers, the
-// prediction copy, log-weights, weights, scratch, indices, pmf).
+// Memory: ParticleFilter<GrowthModel, 1000> holds two particle buffers, log-weights, weights,
+// scratch and indices (sizeof, tests/prognosis/test_particle_filter.cpp prints it); the
+// prediction's buffers are in Predictor.
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -65,9 +59,7 @@
 #include "ehsa/core/rng.hpp"
 #include "ehsa/core/status.hpp"
 #include "ehsa/prognosis/det_math.hpp"
-#include "ehsa/prognosis/hazard_zone.hpp"
 #include "ehsa/prognosis/resampling.hpp"
-#include "ehsa/prognosis/rul_summary.hpp"
 
 namespace ehsa::prognosis {
 
@@ -111,24 +103,15 @@ struct FilterConfig {
   AdaptationConfig adaptation{};
 };
 
-struct PredictionConfig {
-  HazardZone hazard{};
-  double dt = 0.0;                // prediction step (> 0), the unit of the RUL
-  std::size_t horizon_steps = 0;  // 1 .. kMaxHorizon
-  RulSummaryConfig summary{};
-};
-
-template <typename Model, std::size_t kMaxParticles, std::size_t kMaxHorizon = 512>
+template <typename Model, std::size_t kMaxParticles>
 class ParticleFilter {
   static_assert(kMaxParticles >= 1, "capacity must be at least one particle");
-  static_assert(kMaxHorizon >= 1, "horizon capacity must be at least one step");
 
  public:
   using State = typename Model::State;
   static constexpr std::size_t kCapacity = kMaxParticles;
-  static constexpr std::size_t kHorizonCapacity = kMaxHorizon;
-  // Random streams: the filter's draws and each prediction's draws are separate sequences of
-  // the same seed, so predictions do not change the filter's future.
+  // Random streams: the filter's draws and each prediction's draws (Predictor) are separate
+  // sequences of the same seed, so predictions do not change the filter's future.
   static constexpr std::uint64_t kFilterStream = 0;
   static constexpr std::uint64_t kPredictionStreamBase = 0x9000000000000000ULL;
 
@@ -234,89 +217,6 @@ class ParticleFilter {
     return core::Status::kOk;
   }
 
-  // --- prediction -----------------------------------------------------------------------
-  core::Status start_prediction(const PredictionConfig& config) noexcept {
-    if (!initialized_) return core::Status::kNotInitialized;
-    if (!config.hazard.configured() || !std::isfinite(config.dt) || !(config.dt > 0.0) ||
-        config.horizon_steps == 0)
-      return core::Status::kInvalidArgument;
-    if (config.horizon_steps > kMaxHorizon) return core::Status::kCapacityExceeded;
-    const core::Status s = validate(config.summary);
-    if (s != core::Status::kOk) return s;
-    pred_config_ = config;
-    pred_model_ = model_;
-    pred_rng_.reseed(config_.seed, kPredictionStreamBase + update_count_);
-    const State* src = particles_[cur_].data();
-    for (std::size_t i = 0; i < n_; ++i) {
-      pred_[i] = src[i];
-      alive_mass_[i] = w_[i];
-    }
-    pred_n_ = n_;
-    for (std::size_t k = 0; k <= config.horizon_steps; ++k) pmf_[k] = 0.0;
-    pred_step_ = 0;
-    pred_index_ = 0;
-    pred_alive_ = 0;
-    pred_active_ = true;
-    pred_done_ = false;
-    return core::Status::kOk;
-  }
-
-  // Visits at most `budget` (particle, step) pairs; kBudgetExhausted until the prediction is
-  // complete, then kOk (and rul() is valid).
-  core::Status continue_prediction(std::size_t budget) noexcept {
-    if (!pred_active_) return pred_done_ ? core::Status::kOk : core::Status::kNotReady;
-    if (budget == 0) return core::Status::kInvalidArgument;
-    const HazardZone& hz = pred_config_.hazard;
-    const double dt = pred_config_.dt;
-    const std::size_t horizon = pred_config_.horizon_steps;
-    // Local copies for the inner loop (see update()); written back on every exit.
-    core::Rng rng = pred_rng_;
-    const Model model = pred_model_;
-    while (pred_step_ <= horizon) {
-      double p_k = pmf_[pred_step_];
-      std::size_t alive = pred_alive_;
-      std::size_t i = pred_index_;
-      for (; i < pred_n_ && budget > 0; ++i, --budget) {
-        const double mass = alive_mass_[i];
-        if (!(mass > 0.0)) continue;
-        if (pred_step_ > 0) pred_[i] = model.transition(pred_[i], dt, rng);
-        const double h = hz.probability(model.indicator(pred_[i]));
-        p_k += mass * h;
-        const double left = mass * (1.0 - h);
-        alive_mass_[i] = left;
-        if (left > 0.0) ++alive;
-      }
-      pmf_[pred_step_] = p_k;
-      if (i < pred_n_) {  // budget ran out inside this step
-        pred_index_ = i;
-        pred_alive_ = alive;
-        pred_rng_ = rng;
-        return core::Status::kBudgetExhausted;
-      }
-      pred_index_ = 0;
-      pred_alive_ = 0;
-      ++pred_step_;
-      if (alive == 0) break;  // every particle has failed: later pmf entries stay 0
-      if (budget == 0 && pred_step_ <= horizon) {
-        pred_rng_ = rng;
-        return core::Status::kBudgetExhausted;
-      }
-    }
-    pred_rng_ = rng;
-    double beyond = 0.0;
-    for (std::size_t i = 0; i < pred_n_; ++i) beyond += alive_mass_[i];
-    pred_active_ = false;
-    pred_done_ = true;
-    return summarize_failure_pmf(pmf_.data(), horizon + 1, beyond, dt, pred_config_.summary,
-                                 rul_);
-  }
-
-  core::Status predict(const PredictionConfig& config) noexcept {
-    const core::Status s = start_prediction(config);
-    if (s != core::Status::kOk) return s;
-    return continue_prediction(std::numeric_limits<std::size_t>::max());
-  }
-
   // --- observers --------------------------------------------------------------------------
   bool initialized() const noexcept { return initialized_; }
   std::size_t size() const noexcept { return n_; }
@@ -348,14 +248,6 @@ class ParticleFilter {
     return s;
   }
 
-  bool prediction_done() const noexcept { return pred_done_; }
-  const RulSummary& rul() const noexcept { return rul_; }
-  // P(T = k), k = 0 .. horizon_steps (valid once prediction_done()).
-  std::size_t pmf_size() const noexcept { return pred_config_.horizon_steps + 1; }
-  double pmf(std::size_t k) const noexcept { return pmf_[k]; }
-  const double* pmf_data() const noexcept { return pmf_.data(); }
-  double prediction_dt() const noexcept { return pred_config_.dt; }
-
  private:
   static core::Status check_config(const Model& model, const FilterConfig& c) noexcept {
     if (!model.configured()) return core::Status::kNotInitialized;
@@ -382,8 +274,6 @@ class ParticleFilter {
     update_count_ = 0;
     degenerate_count_ = 0;
     innovation_ewma_ = 1.0;
-    pred_active_ = false;
-    pred_done_ = false;
   }
 
   // tmp_ holds unnormalised log-weights with maximum m (finite): log-sum-exp normalisation.
@@ -476,20 +366,6 @@ class ParticleFilter {
   std::uint64_t degenerate_count_ = 0;
   double innovation_ewma_ = 1.0;
 
-  // Prediction: its own particle copy, model copy and random stream.
-  PredictionConfig pred_config_{};
-  Model pred_model_{};
-  core::Rng pred_rng_{};
-  std::array<State, kMaxParticles> pred_{};
-  std::array<double, kMaxParticles> alive_mass_{};
-  std::array<double, kMaxHorizon + 1> pmf_{};
-  std::size_t pred_n_ = 0;
-  std::size_t pred_step_ = 0;
-  std::size_t pred_index_ = 0;
-  std::size_t pred_alive_ = 0;
-  bool pred_active_ = false;
-  bool pred_done_ = false;
-  RulSummary rul_{};
 };
 
 }  // namespace ehsa::prognosis

@@ -1,0 +1,184 @@
+#pragma once
+// FaultChain: everything the engine does for one monitored fault once its window gave a
+// feature value (ARCHITECTURE.md, data flow 2-3):
+//   feature -> detector (raw feature) -> indicator mapping -> temperature compensation
+//   -> (after detection) particle filter -> request for a RUL prediction
+// and, when the engine's shared Predictor has run the request, the RUL summary.
+//
+// Fault indicator. The filter and the hazard zone work on a dimensionless indicator that is 0
+// at the healthy baseline and grows with the fault:
+//   rising feature:  indicator = feature / baseline_mean - 1
+//   falling feature: indicator = 1 - feature / baseline_mean
+// The failure threshold is configured in feature units (the only prior knowledge, seed 000
+// sec. 1) and mapped to the indicator when the baseline completes.
+//
+// The filter model is a template parameter: ChainModelTraits<Model> says how the chain's
+// configuration and the baseline build the model's prior and which state components are the
+// indicator and its growth parameter. GrowthModel (prognosis/growth_model.hpp) is the one used
+// now; a physical-state model with a non-linear measurement (seed 001's clogging ratio) adds a
+// traits specialisation and touches neither the filter nor this class.
+//
+// No heap, no exceptions, no clock; configure() validates everything and may refuse.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "ehsa/core/status.hpp"
+#include "ehsa/detect/detector.hpp"
+#include "ehsa/engine/capacity.hpp"
+#include "ehsa/engine/health_report.hpp"
+#include "ehsa/features/extractor.hpp"
+#include "ehsa/features/viscosity.hpp"
+#include "ehsa/features/window_extractors.hpp"
+#include "ehsa/prognosis/growth_model.hpp"
+#include "ehsa/prognosis/particle_filter.hpp"
+#include "ehsa/prognosis/predictor.hpp"
+
+namespace ehsa::engine {
+
+enum class ThresholdUnits : std::uint8_t {
+  kFeature = 0,    ///< in feature units (mapped from the physical failure definition)
+  kIndicator = 1,  ///< directly in indicator units (relative change from the baseline)
+};
+
+// Failure threshold: a truncated normal on [lower, upper], or uniform when sd == 0
+// (lower == upper: a crisp threshold). There is no default: the threshold is the one piece of
+// prior knowledge the filter has (seed 000 sec. 1), and it must come from the physical failure
+// definition, so an unset threshold (lower == upper == 0) fails init().
+struct FailureThreshold {
+  ThresholdUnits units = ThresholdUnits::kFeature;
+  double mean = 0.0;
+  double sd = 0.0;
+  double lower = 0.0;
+  double upper = 0.0;
+};
+
+enum class MeasurementNoise : std::uint8_t {
+  kFromBaseline = 0,  ///< sd of the indicator over the healthy baseline (data-driven)
+  kFixed = 1,         ///< ChainConfig::measurement_sd (indicator units)
+};
+
+// One fault chain: its window, its feature extractor and its detection and prognosis.
+struct ChainConfig {
+  // Window and feature.
+  core::Phase window_phase = core::Phase::kBit;  ///< the windows this chain's feature comes from
+  features::FeatureKind feature_kind = features::FeatureKind::kPressureGain;
+  features::PressureGainExtractorConfig pressure_gain{};  ///< for kPressureGain
+  features::ChannelMeanConfig channel_mean{};             ///< for kChannelMean
+
+  // Temperature compensation of the fault indicator (prognosis): indicator * (nu40/nu(T))^p,
+  // T the mean temperature of the window (or the one given to step_feature()). The leak term
+  // of the BIT feature is read through the valve's near-null flow gain, which is
+  // viscosity-dependent there; p is identified on the model (campaign's threshold sweep).
+  // 0 = off. The detector sees the raw feature (its healthy level barely depends on T).
+  double temperature_exponent = 0.0;  ///< p (>= 0, <= 3)
+  features::VogelFit viscosity{};     ///< oil viscosity law for nu(T)
+
+  // Detection.
+  detect::DetectorConfig detector{};  ///< direction: kRising for the spool-per-pressure feature
+
+  // Prognosis.
+  FailureThreshold failure{};         ///< feature units; required (lower > 0)
+  prognosis::GrowthForm growth_form = prognosis::GrowthForm::kExponential;
+  double growth_rate_prior_mean = 0.0;   ///< a0 (1/h for exponential), broad prior
+  double growth_rate_prior_sd = 0.02;    ///< (1/h)
+  double indicator_noise_sd_per_sqrt_h = 0.0;  ///< process noise on the indicator
+  double growth_noise_sd_per_sqrt_h = 1e-3;    ///< random walk of a (1/h per sqrt(h))
+  MeasurementNoise measurement_noise = MeasurementNoise::kFromBaseline;
+  double measurement_sd = 0.0;        ///< used with kFixed (indicator units, > 0)
+  double measurement_sd_relative = 0.0;  ///< noise growth with the fault: sd = r0 + this |x|
+  prognosis::FilterConfig filter{1000, prognosis::ResamplingScheme::kSystematic,
+                                 prognosis::ResamplingPolicy::kWhenEssBelow, 0.5, 1, {}};
+  double prediction_dt_h = 10.0;      ///< prediction step (h)
+  std::uint32_t horizon_steps = 500;  ///< prediction horizon in steps (<= kMaxHorizonSteps)
+  prognosis::RulSummaryConfig rul_summary{0.05, 0.95, 100.0, 50};
+};
+
+// How a chain builds its filter model (see the header comment).
+template <typename Model>
+struct ChainModelTraits;
+
+template <>
+struct ChainModelTraits<prognosis::GrowthModel> {
+  static constexpr std::size_t kIndicator = prognosis::GrowthModel::kX;
+  static constexpr std::size_t kGrowth = prognosis::GrowthModel::kA;
+  // x0 = the indicator at detection, sd = the measurement noise.
+  static prognosis::GrowthModelConfig model_config(const ChainConfig& c, double x0,
+                                                   double measurement_sd) noexcept {
+    prognosis::GrowthModelConfig mc;
+    mc.form = c.growth_form;
+    mc.x0_mean = x0;
+    mc.x0_sd = measurement_sd;
+    mc.a0_mean = c.growth_rate_prior_mean;
+    mc.a0_sd = c.growth_rate_prior_sd;
+    mc.x_noise_sd_per_sqrt_time = c.indicator_noise_sd_per_sqrt_h;
+    mc.a_noise_sd_per_sqrt_time = c.growth_noise_sd_per_sqrt_h;
+    mc.measurement_sd = measurement_sd;
+    mc.measurement_sd_relative = c.measurement_sd_relative;
+    return mc;
+  }
+};
+
+template <typename Model>
+class FaultChain {
+ public:
+  using Traits = ChainModelTraits<Model>;
+  using Filter = prognosis::ParticleFilter<Model, kMaxParticles>;
+  using Predictor = prognosis::Predictor<Model, kMaxParticles, kMaxHorizonSteps>;
+
+  // Everything of the chain's configuration except the feature extractor (the engine's).
+  static core::Status validate(const ChainConfig& c) noexcept;
+  // Validates; the detector is the last fallible step (it keeps its state when it refuses).
+  core::Status configure(const ChainConfig& c) noexcept;
+  void reset() noexcept;
+
+  // A feature value at usage time usage_h from window window_id (0: none). oil_temp_k: for
+  // the compensation (NaN: none applied). Fills the chain's report entry; a filter update
+  // raises a prediction request (prediction_wanted()).
+  core::Status on_feature(double usage_h, double feature, double oil_temp_k,
+                          std::uint16_t window_id, ChainReport& report) noexcept;
+  // The window the chain consumes ended without a feature: why (HealthBits).
+  void on_no_feature(std::uint32_t health_bits, ChainReport& report) noexcept {
+    report.status |= health_bits;
+  }
+
+  bool prediction_wanted() const noexcept { return prediction_wanted_; }
+  // Starts the requested prediction in the shared predictor (clears the request).
+  core::Status start_prediction(Predictor& p) noexcept {
+    prediction_wanted_ = false;
+    return p.start(filter_, prediction_);
+  }
+  // The predictor finished this chain's prediction with status s.
+  void complete_prediction(const Predictor& p, core::Status s, ChainReport& report) noexcept;
+
+  const Filter& filter() const noexcept { return filter_; }
+  const detect::Detector& detector() const noexcept { return detector_; }
+  const ChainConfig& config() const noexcept { return config_; }
+  bool prognosis_active() const noexcept { return prognosis_active_; }
+  double last_feature_usage_h() const noexcept { return last_feature_usage_h_; }
+
+ private:
+  double to_indicator(double feature) const noexcept;
+  double compensation(double oil_temp_k) const noexcept;
+  core::Status start_prognosis(double indicator, double usage_h, ChainReport& report) noexcept;
+  void publish_filter(ChainReport& report) const noexcept;
+
+  ChainConfig config_{};
+  detect::Detector detector_{};
+  Model model_{};
+  Filter filter_{};
+  prognosis::PredictionConfig prediction_{};
+  double last_feature_usage_h_ = 0.0;
+  bool have_feature_time_ = false;
+  double baseline_mean_ = 0.0;
+  double baseline_sd_ = 0.0;
+  bool baseline_ready_ = false;
+  bool prognosis_active_ = false;
+  bool prediction_wanted_ = false;
+};
+
+// The chain type of the engine today (GrowthModel); fault_chain.cpp instantiates it.
+using GrowthChain = FaultChain<prognosis::GrowthModel>;
+extern template class FaultChain<prognosis::GrowthModel>;
+
+}  // namespace ehsa::engine

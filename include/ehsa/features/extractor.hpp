@@ -1,0 +1,42 @@
+#pragma once
+// The feature-extractor interface of the PHM engine: one feature value per window (a BIT run,
+// a flight segment) from the frames the engine's screen accepted.
+//
+//   core::Status configure(const Config&, double sample_hz);  // init: may refuse, never later
+//   void begin(const core::SensorFrame& first);  // a window starts (first is then add()ed too)
+//   void add(const core::SensorFrame& frame);    // one accepted frame of the window
+//   FeatureResult finish() const;                // the window ended: a value, or why not
+//
+// add() reads only the channels its configuration names; the engine has checked those that
+// the screen lists (finite, valid, in range, no jump, not stuck) before it calls add(). The
+// extractors are a small closed set, dispatched by FeatureKind in the engine
+// (engine/feature_slot.hpp): the configuration stays plain data (YAML, C API, link), the
+// engine's storage is fixed at compile time, and no virtual call or RTTI is needed on the
+// Cortex-M7. A new extractor is a new class with these four members, a FeatureKind and one
+// case per member in the slot.
+#include <cstdint>
+
+#include "ehsa/core/status.hpp"
+
+namespace ehsa::features {
+
+enum class FeatureKind : std::uint8_t {
+  kPressureGain = 0,  ///< blocked-load pressure gain of a BIT run (pressure_gain.hpp)
+  kChannelMean = 1,   ///< mean of one channel over the window's settled samples
+};
+
+// Why a window gave no feature (FeatureResult::reason).
+enum class NoFeature : std::uint8_t {
+  kNone = 0,          ///< a value was produced
+  kTooFewSamples,     ///< fewer accepted samples than the extractor's minimum
+  kTooLittleSpread,   ///< the regressor did not move enough for a slope
+  kNotConfigured,
+};
+
+struct FeatureResult {
+  core::Status status = core::Status::kNotReady;  ///< kOk with a value, else kNotReady
+  double value = 0.0;                             ///< the feature (extractor's unit)
+  NoFeature reason = NoFeature::kNotConfigured;
+};
+
+}  // namespace ehsa::features

@@ -1,0 +1,77 @@
+#pragma once
+// The engine's feature extractors (interface: extractor.hpp).
+//
+// PressureGainExtractor: seed 000's leakage feature. The BIT holds the rod still and steps the
+// differential pressure; dP and the spool position are low-passed (2nd order, cutoff_hz), the
+// rod speed and the dP rate come from filtered derivatives (speed_bandwidth_hz), and after the
+// first settle_s of the window the conditioned samples go to PressureGainFeature, whose slope
+// is the feature (pressure_gain.hpp). The filters start at the window's first sample (no
+// start-up transient).
+//
+// ChannelMeanExtractor: the mean of one channel over the window's samples after settle_s, e.g.
+// a filter's differential pressure over a flight segment, or a synthetic drifting channel in a
+// test. Sums in the order of the samples.
+#include <cstdint>
+
+#include "ehsa/core/ehsa_channels.hpp"
+#include "ehsa/core/sensor_frame.hpp"
+#include "ehsa/core/status.hpp"
+#include "ehsa/features/extractor.hpp"
+#include "ehsa/features/pressure_gain.hpp"
+#include "ehsa/signal/derivative.hpp"
+#include "ehsa/signal/low_pass.hpp"
+
+namespace ehsa::features {
+
+struct PressureGainExtractorConfig {
+  std::uint8_t pos_channel = core::kChPos;      ///< rod LVDT (m)
+  std::uint8_t spool_channel = core::kChSpool;  ///< spool LVDT (m)
+  std::uint8_t dp_channel = core::kChDp;        ///< differential pressure (Pa)
+  double cutoff_hz = 5.0;          ///< 2nd-order low-pass on dP and spool (Hz)
+  double speed_bandwidth_hz = 5.0; ///< rod-speed and dP-rate derivative bandwidth (Hz)
+  double settle_s = 0.2;           ///< samples ignored at the start of the window (s)
+  PressureGainConfig gain{};
+};
+
+class PressureGainExtractor {
+ public:
+  core::Status configure(const PressureGainExtractorConfig& config, double sample_hz) noexcept;
+  void begin(const core::SensorFrame& first) noexcept;
+  void add(const core::SensorFrame& frame) noexcept;
+  FeatureResult finish() const noexcept;
+
+  const PressureGainFeature& gain() const noexcept { return gain_; }
+
+ private:
+  PressureGainExtractorConfig config_{};
+  std::uint32_t settle_samples_ = 0;
+  std::uint32_t samples_ = 0;
+  signal::LowPass2 lp_dp_{};
+  signal::LowPass2 lp_spool_{};
+  signal::Derivative speed_{};
+  signal::Derivative dp_rate_{};
+  PressureGainFeature gain_{};
+};
+
+struct ChannelMeanConfig {
+  std::uint8_t channel = 0;        ///< the channel averaged
+  double settle_s = 0.0;           ///< samples ignored at the start of the window (s)
+  std::uint32_t min_samples = 1;   ///< fewer samples after settling: no feature
+};
+
+class ChannelMeanExtractor {
+ public:
+  core::Status configure(const ChannelMeanConfig& config, double sample_hz) noexcept;
+  void begin(const core::SensorFrame& first) noexcept;
+  void add(const core::SensorFrame& frame) noexcept;
+  FeatureResult finish() const noexcept;
+
+ private:
+  ChannelMeanConfig config_{};
+  std::uint32_t settle_samples_ = 0;
+  std::uint32_t samples_ = 0;
+  std::uint32_t used_ = 0;
+  double sum_ = 0.0;
+};
+
+}  // namespace ehsa::features

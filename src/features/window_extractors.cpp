@@ -1,0 +1,111 @@
+#include "ehsa/features/window_extractors.hpp"
+
+#include <cmath>
+
+namespace ehsa::features {
+
+using core::Status;
+
+namespace {
+bool channel_ok(std::uint8_t c) noexcept { return c < core::kMaxChannels; }
+bool settle_ok(double settle_s) noexcept { return std::isfinite(settle_s) && settle_s >= 0.0; }
+std::uint32_t settle_count(double settle_s, double sample_hz) noexcept {
+  return static_cast<std::uint32_t>(std::ceil(settle_s * sample_hz));
+}
+}  // namespace
+
+Status PressureGainExtractor::configure(const PressureGainExtractorConfig& config,
+                                        double sample_hz) noexcept {
+  if (!(std::isfinite(sample_hz) && sample_hz > 0.0)) return Status::kInvalidArgument;
+  if (!channel_ok(config.pos_channel) || !channel_ok(config.spool_channel) ||
+      !channel_ok(config.dp_channel) || !settle_ok(config.settle_s))
+    return Status::kInvalidArgument;
+  Status s = signal::validate_cutoff(config.cutoff_hz, sample_hz);
+  if (s != Status::kOk) return s;
+  s = signal::validate_cutoff(config.speed_bandwidth_hz, sample_hz);
+  if (s != Status::kOk) return s;
+  PressureGainFeature probe;
+  s = probe.configure(config.gain);
+  if (s != Status::kOk) return s;
+  // Validated above: these cannot fail.
+  (void)lp_dp_.configure(config.cutoff_hz, sample_hz);
+  (void)lp_spool_.configure(config.cutoff_hz, sample_hz);
+  (void)speed_.configure(config.speed_bandwidth_hz, sample_hz);
+  (void)dp_rate_.configure(config.speed_bandwidth_hz, sample_hz);
+  (void)gain_.configure(config.gain);
+  config_ = config;
+  settle_samples_ = settle_count(config.settle_s, sample_hz);
+  samples_ = 0;
+  return Status::kOk;
+}
+
+void PressureGainExtractor::begin(const core::SensorFrame& first) noexcept {
+  const double dp = first.value[config_.dp_channel];
+  const double spool = first.value[config_.spool_channel];
+  samples_ = 0;
+  lp_dp_.reset(dp);
+  lp_spool_.reset(spool);
+  speed_.reset(first.value[config_.pos_channel], 0.0);
+  dp_rate_.reset(dp, 0.0);
+  gain_.begin(0.0);
+}
+
+void PressureGainExtractor::add(const core::SensorFrame& frame) noexcept {
+  // Finite by the engine's screen: these updates cannot refuse.
+  (void)lp_dp_.update(frame.value[config_.dp_channel]);
+  (void)lp_spool_.update(frame.value[config_.spool_channel]);
+  (void)speed_.update(frame.value[config_.pos_channel]);
+  (void)dp_rate_.update(lp_dp_.value());
+  if (++samples_ > settle_samples_)
+    (void)gain_.add(lp_spool_.value(), lp_dp_.value(), speed_.value(), dp_rate_.value());
+}
+
+FeatureResult PressureGainExtractor::finish() const noexcept {
+  FeatureResult r;
+  if (!gain_.configured()) return r;
+  if (gain_.finish(r.value) == Status::kOk) {
+    r.status = Status::kOk;
+    r.reason = NoFeature::kNone;
+    return r;
+  }
+  r.reason = gain_.accepted() < config_.gain.min_samples ? NoFeature::kTooFewSamples
+                                                           : NoFeature::kTooLittleSpread;
+  return r;
+}
+
+Status ChannelMeanExtractor::configure(const ChannelMeanConfig& config,
+                                       double sample_hz) noexcept {
+  if (!(std::isfinite(sample_hz) && sample_hz > 0.0) || !channel_ok(config.channel) ||
+      !settle_ok(config.settle_s) || config.min_samples == 0)
+    return Status::kInvalidArgument;
+  config_ = config;
+  settle_samples_ = settle_count(config.settle_s, sample_hz);
+  samples_ = used_ = 0;
+  sum_ = 0.0;
+  return Status::kOk;
+}
+
+void ChannelMeanExtractor::begin(const core::SensorFrame&) noexcept {
+  samples_ = used_ = 0;
+  sum_ = 0.0;
+}
+
+void ChannelMeanExtractor::add(const core::SensorFrame& frame) noexcept {
+  if (++samples_ <= settle_samples_) return;
+  sum_ += frame.value[config_.channel];
+  ++used_;
+}
+
+FeatureResult ChannelMeanExtractor::finish() const noexcept {
+  FeatureResult r;
+  if (used_ < config_.min_samples || used_ == 0) {
+    r.reason = NoFeature::kTooFewSamples;
+    return r;
+  }
+  r.status = Status::kOk;
+  r.reason = NoFeature::kNone;
+  r.value = sum_ / static_cast<double>(used_);
+  return r;
+}
+
+}  // namespace ehsa::features
