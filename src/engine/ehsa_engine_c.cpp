@@ -218,6 +218,7 @@ void to_c(const eng::HealthReport& r, ehsa_health_report& o) noexcept {
   o.channels = r.channels;
   o.bit_taint = r.bit_taint;
   o.bits_tainted = r.bits_tainted;
+  o.prediction_steps = r.prediction_steps;
   o.chain_count = r.chain_count;
   for (std::uint32_t k = 0; k < r.chain_count && k < EHSA_MAX_CHAINS; ++k)
     to_c(r.chains[k], o.chains[k]);

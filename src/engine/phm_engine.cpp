@@ -72,6 +72,7 @@ template <std::size_t N>
 void PhmEngineT<N>::begin_report() noexcept {
   report_.status = 0;
   report_.channels = 0;
+  report_.prediction_steps = 0;
   for (std::uint32_t k = 0; k < config_.chain_count; ++k) {
     report_.chains[k].status = 0;
     report_.chains[k].feature_new = false;
@@ -245,6 +246,7 @@ void PhmEngineT<N>::advance_predictions() noexcept {
     std::size_t used = 0;
     const Status s = predictor_.continue_prediction(budget, &used);
     budget = used < budget ? budget - used : 0;
+    report_.prediction_steps += static_cast<std::uint32_t>(used);
     if (s == Status::kBudgetExhausted) break;
     chains_[predicting_].complete_prediction(predictor_, s, report_.chains[predicting_]);
   }

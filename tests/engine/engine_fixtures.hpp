@@ -19,7 +19,8 @@ inline engine::EngineConfig synthetic_engine_config(std::uint64_t seed = 7) {
 }
 
 // Runs a pending prediction to completion (bounded: the budget guarantees progress).
-inline void finish_prediction(engine::PhmEngine& e, engine::HealthReport& r) {
+template <typename Engine>
+void finish_prediction(Engine& e, engine::HealthReport& r) {
   for (int i = 0; i < 10000 && (r.status & engine::kHealthPredictionPending); ++i) {
     (void)e.continue_prediction(r);
   }
@@ -49,7 +50,8 @@ inline bool reports_bit_identical(const engine::HealthReport& a, const engine::H
         a.rejected_usage == b.rejected_usage && a.rejected_range == b.rejected_range &&
         a.rejected_jump == b.rejected_jump && a.rejected_stuck == b.rejected_stuck &&
         a.channels == b.channels && a.bit_taint == b.bit_taint &&
-        a.bits_tainted == b.bits_tainted && a.chain_count == b.chain_count))
+        a.bits_tainted == b.bits_tainted && a.prediction_steps == b.prediction_steps &&
+        a.chain_count == b.chain_count))
     return false;
   for (std::uint32_t k = 0; k < a.chain_count && k < engine::kMaxChains; ++k)
     if (!chain_reports_bit_identical(a.chains[k], b.chains[k])) return false;

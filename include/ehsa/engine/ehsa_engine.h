@@ -112,6 +112,7 @@ typedef struct ehsa_health_report {
   uint64_t channels;     /* channel bits behind this step's range/jump/stuck bits */
   uint32_t bit_taint;    /* EHSA_TAINT_* of the current or last window */
   uint32_t bits_tainted; /* tainted windows since init */
+  uint32_t prediction_steps; /* particle-steps predicted in this call (<= prediction_budget) */
   uint32_t chain_count;
   ehsa_chain_report chains[EHSA_MAX_CHAINS];
 } ehsa_health_report;

@@ -156,6 +156,8 @@ class FaultChain {
   const ChainConfig& config() const noexcept { return config_; }
   bool prognosis_active() const noexcept { return prognosis_active_; }
   double last_feature_usage_h() const noexcept { return last_feature_usage_h_; }
+  // The hazard zone, step and horizon of the chain's predictions (set when prognosis starts).
+  const prognosis::PredictionConfig& prediction_config() const noexcept { return prediction_; }
 
  private:
   double to_indicator(double feature) const noexcept;

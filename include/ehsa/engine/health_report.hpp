@@ -103,6 +103,9 @@ struct HealthReport {
                                     ///< progress, else of the last one
   std::uint32_t bits_tainted = 0;   ///< windows that ended tainted since init
 
+  std::uint32_t prediction_steps = 0;  ///< (particle, step) pairs the shared predictor visited
+                                       ///< in this call, all chains (<= prediction_budget;
+                                       ///< engine-side telemetry, not in the link frame)
   std::uint32_t chain_count = 0;    ///< entries of `chains` in use (EngineConfig::chain_count)
   ChainReport chains[kMaxChains];  // each entry default-initialised by its members
 };
@@ -123,6 +126,7 @@ inline void copy_report(const HealthReport& from, HealthReport& to) noexcept {
   to.channels = from.channels;
   to.bit_taint = from.bit_taint;
   to.bits_tainted = from.bits_tainted;
+  to.prediction_steps = from.prediction_steps;
   to.chain_count = from.chain_count;
   for (std::uint32_t k = 0; k < from.chain_count && k < kMaxChains; ++k)
     to.chains[k] = from.chains[k];
