@@ -15,6 +15,7 @@
 #include <cstring>
 #include <type_traits>
 
+#include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/core/rng.hpp"
 #include "ehsa/engine/phm_engine.hpp"
 // Only the header's configuration and closed forms (synthetic_engine_config,
@@ -115,17 +116,17 @@ bool run_frames(HealthReport& r) {
     const double gain_pa_m = 2.0e11 * (1.0 - 0.02 * bit);
     const int n = 2000;
     for (int i = 0; i <= n; ++i, ++k) {
-      ehsa::core::SensorFrame f;
+      ehsa::core::SensorFrame f = ehsa::core::pack(ehsa::core::EhsaSample{});
       f.time_us = (time_us += 1000);
       f.usage_h = 2.0 * bit;
-      f.pos_m = 0.01;
+      f.value[ehsa::core::kChPos] = 0.01;
       if (i < n) {
         const double phase = static_cast<double>(i) / n;
         const double tri = phase < 0.5 ? 4 * phase - 1 : 3 - 4 * phase;
         f.phase = ehsa::core::Phase::kBit;
         f.window_id = bit;
-        f.spool_m = 40e-6 * tri;
-        f.dp_pa = gain_pa_m * f.spool_m + 2e4 * rng.normal();
+        f.value[ehsa::core::kChSpool] = 40e-6 * tri;
+        f.value[ehsa::core::kChDp] = gain_pa_m * f.value[ehsa::core::kChSpool] + 2e4 * rng.normal();
       }
       const auto s = g_engine.step(f, r);
       if (i % 250 == 0 || i == n) {

@@ -306,3 +306,20 @@ TEST(EngineChainsTest, AnEndMarkerOrEndWindowClosesTheWindowLikeAPhaseChange) {
   EXPECT_EQ(rm.chains[0].window_id, 1u);
   EXPECT_FALSE(rm.chains[1].feature_new);  // the flight chain's window has not run yet
 }
+
+// Static memory: each chain adds its filter (and detector, extractor); the predictor and the
+// screen are shared. Printed for the notes; bounded so that a change that duplicates the shared
+// parts per chain fails here.
+TEST(EngineChainsTest, StaticSizeGrowsByOneChainPerChainAndSharesThePredictor) {
+  const std::size_t one = sizeof(eng::PhmEngine), four = sizeof(eng::MultiChainEngine);
+  const std::size_t chain = sizeof(eng::GrowthChain) + sizeof(eng::FeatureSlot);
+  const std::size_t predictor = sizeof(eng::PhmEngine::Predictor);
+  std::printf("sizeof: PhmEngine (1 chain) %zu B, MultiChainEngine (4 chains) %zu B, chain %zu B "
+              "(filter %zu B), shared predictor %zu B\n",
+              one, four, chain, sizeof(eng::PhmEngine::Filter), predictor);
+  ::testing::Test::RecordProperty("sizeof_engine_1_chain", static_cast<int>(one));
+  ::testing::Test::RecordProperty("sizeof_engine_4_chains", static_cast<int>(four));
+  EXPECT_GE(four - one, 3 * chain);
+  EXPECT_LE(four - one, 3 * chain + 64);  // alignment padding at most
+  EXPECT_LT(four, 4 * one);               // the predictor is not per chain
+}
