@@ -14,33 +14,36 @@ namespace ehsa::engine {
 // filter state (only counters, the input checks' memory and the report); its step returns a
 // non-kOk Status. Limits: FrameChecks (frame_monitor.hpp), EngineConfig::checks.
 enum HealthBits : std::uint32_t {
-  kHealthFrameNonFinite = 1u << 0,     ///< a used channel or usage_h held NaN/Inf: frame dropped
-  kHealthFrameInvalid = 1u << 1,       ///< a used channel's validity bit was clear: dropped
+  kHealthFrameNonFinite = 1u << 0,     ///< a required channel or usage_h held NaN/Inf: dropped
+  kHealthFrameInvalid = 1u << 1,       ///< a required channel's validity bit was clear: dropped
   kHealthFrameTimeBackwards = 1u << 2, ///< time_us did not increase: frame dropped
   kHealthFrameTimeGap = 1u << 3,       ///< no frame at all (dropped ones count as frames) for
                                        ///< more than max_time_gap_factor sample periods before
-                                       ///< this one (accepted; inside a BIT, above
-                                       ///< bit_max_gap_s, it taints the run)
+                                       ///< this one (accepted; inside a window, above
+                                       ///< bit_max_gap_s, it taints the window)
   kHealthFeatureRejected = 1u << 4,    ///< a feature value was not finite or had no data
   kHealthFeatureTimeInvalid = 1u << 5, ///< usage time did not advance between features
   kHealthFilterDegenerate = 1u << 6,   ///< every particle weight underflowed: update skipped
   kHealthPredictionPending = 1u << 7,  ///< a RUL prediction is being computed in slices
-  kHealthBitIncomplete = 1u << 8,      ///< a BIT run ended without enough data for a feature
+  kHealthBitIncomplete = 1u << 8,      ///< a window (BIT run) ended without enough data for
+                                       ///< a chain's feature (ChainReport::status says whose)
   kHealthFilterRejected = 1u << 9,     ///< the particle filter refused the update (see step())
-  kHealthFrameOutOfRange = 1u << 10,   ///< pos, spool or dP outside its valid range: dropped
+  kHealthFrameOutOfRange = 1u << 10,   ///< a required channel (the EHSA's pos, spool, dP)
+                                       ///< outside its valid range: dropped
                                        ///< (HealthReport::channels says which)
-  kHealthFrameJump = 1u << 11,         ///< pos, spool or dP jumped from the run's last accepted
-                                       ///< sample by more than its limit: dropped
-  kHealthFrameStuck = 1u << 12,        ///< spool or dP bit-identical for more than
-                                       ///< stuck_frames BIT samples: dropped, run tainted
+  kHealthFrameJump = 1u << 11,         ///< a required channel jumped from the window's last
+                                       ///< accepted sample by more than its limit: dropped
+  kHealthFrameStuck = 1u << 12,        ///< a required channel bit-identical for more than
+                                       ///< stuck_frames window samples: dropped, window tainted
   kHealthFrameUsageInvalid = 1u << 13, ///< usage_h below usage_min_h or decreasing: dropped
   kHealthFrameReanchored = 1u << 14,   ///< accepted as a new level after reanchor_after
-                                       ///< consecutive jump (or usage) rejections: run tainted
+                                       ///< consecutive jump (or usage) rejections: window
+                                       ///< tainted
   kHealthOilTempRejected = 1u << 15,   ///< an auxiliary channel (the oil temperature; validity
                                        ///< bit set) not finite, out of range or jumping: left
                                        ///< out of the window's mean, frame kept
-  kHealthBitTainted = 1u << 16,        ///< the BIT run that ended here was tainted: no feature
-                                       ///< (HealthReport::bit_taint says why)
+  kHealthBitTainted = 1u << 16,        ///< the window (BIT run) that ended here was tainted: no
+                                       ///< feature for its chains (HealthReport::bit_taint)
 };
 
 // One fault chain's part of the report (chain k of EngineConfig::chains).
