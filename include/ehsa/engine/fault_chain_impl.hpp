@@ -1,0 +1,222 @@
+#pragma once
+// The member definitions of FaultChain<Model> (fault_chain.hpp). fault_chain.cpp instantiates
+// them for GrowthModel; a project that adds a model (and its ChainModelTraits) includes this
+// file in one translation unit and instantiates FaultChain<ItsModel> there.
+#include <cmath>
+#include <limits>
+
+#include "ehsa/engine/fault_chain.hpp"
+
+namespace ehsa::engine {
+
+namespace chain_detail {
+// Two-sided 90 % interval of a normal: the fault estimate's band.
+constexpr double kZ90 = 1.6448536269514722;
+// Floor of the data-driven measurement noise (indicator units): a baseline of identical
+// values would otherwise give sd = 0, which the growth model refuses.
+constexpr double kMinMeasurementSd = 1e-6;
+
+inline bool finite_positive(double v) noexcept { return std::isfinite(v) && v > 0.0; }
+}  // namespace chain_detail
+
+template <typename Model>
+core::Status FaultChain<Model>::validate(const ChainConfig& c) noexcept {
+  if (c.window_phase != core::Phase::kBit && c.window_phase != core::Phase::kFlight)
+    return core::Status::kInvalidArgument;
+  if (!(c.temperature_exponent >= 0.0 && c.temperature_exponent <= 3.0))
+    return core::Status::kInvalidArgument;
+  if (!std::isfinite(features::viscosity_ratio_to_40c(313.15 + 30.0, c.viscosity)))
+    return core::Status::kInvalidArgument;
+  const FailureThreshold& t = c.failure;
+  if (!std::isfinite(t.mean) || !std::isfinite(t.sd) || !std::isfinite(t.lower) ||
+      !std::isfinite(t.upper) || t.sd < 0.0 || t.lower > t.upper ||
+      (t.lower == 0.0 && t.upper == 0.0))
+    return core::Status::kInvalidArgument;
+  if (t.sd > 0.0 && !(t.lower < t.upper)) return core::Status::kInvalidArgument;
+  if (t.units == ThresholdUnits::kFeature && !(t.lower > 0.0)) return core::Status::kInvalidArgument;
+  core::Status s = detect::Detector::validate(c.detector);
+  if (s != core::Status::kOk) return s;
+
+  const double probe_sd = c.measurement_noise == MeasurementNoise::kFixed ? c.measurement_sd : 1.0;
+  Model probe_model;
+  s = probe_model.configure(Traits::model_config(c, 0.0, probe_sd));
+  if (s != core::Status::kOk) return s;
+  const prognosis::FilterConfig& f = c.filter;
+  if (f.particle_count == 0) return core::Status::kInvalidArgument;
+  if (f.particle_count > kMaxParticles) return core::Status::kCapacityExceeded;
+  if (!(f.ess_threshold >= 0.0 && f.ess_threshold <= 1.0)) return core::Status::kInvalidArgument;
+  if (!chain_detail::finite_positive(c.prediction_dt_h) || c.horizon_steps == 0)
+    return core::Status::kInvalidArgument;
+  if (c.horizon_steps > kMaxHorizonSteps) return core::Status::kCapacityExceeded;
+  return prognosis::validate(c.rul_summary);
+}
+
+template <typename Model>
+core::Status FaultChain<Model>::configure(const ChainConfig& c) noexcept {
+  core::Status s = validate(c);
+  if (s != core::Status::kOk) return s;
+  s = detector_.configure(c.detector);  // validated: cannot refuse
+  if (s != core::Status::kOk) return s;
+  config_ = c;
+  reset();
+  return core::Status::kOk;
+}
+
+template <typename Model>
+void FaultChain<Model>::reset() noexcept {
+  last_feature_usage_h_ = 0.0;
+  have_feature_time_ = false;
+  baseline_mean_ = 0.0;
+  baseline_sd_ = 0.0;
+  baseline_ready_ = false;
+  prognosis_active_ = false;
+  prediction_wanted_ = false;
+}
+
+template <typename Model>
+double FaultChain<Model>::to_indicator(double feature) const noexcept {
+  if (!baseline_ready_ || !(baseline_mean_ != 0.0)) return 0.0;
+  const double r = feature / baseline_mean_ - 1.0;
+  switch (config_.detector.direction) {
+    case detect::Direction::kRising: return r;
+    case detect::Direction::kFalling: return -r;
+    case detect::Direction::kTwoSided: return std::fabs(r);
+  }
+  return r;
+}
+
+template <typename Model>
+double FaultChain<Model>::compensation(double oil_temp_k) const noexcept {
+  if (!(config_.temperature_exponent > 0.0) || !std::isfinite(oil_temp_k)) return 1.0;
+  const double r = features::viscosity_ratio_to_40c(oil_temp_k, config_.viscosity);
+  return std::isfinite(r) && r > 0.0 ? std::pow(r, config_.temperature_exponent) : 1.0;
+}
+
+template <typename Model>
+core::Status FaultChain<Model>::on_feature(double usage_h, double feature, double oil_temp_k,
+                                     std::uint16_t window_id, ChainReport& report) noexcept {
+  if (!std::isfinite(feature) || !std::isfinite(usage_h)) {
+    report.status |= kHealthFeatureRejected;
+    return core::Status::kNotFinite;
+  }
+  if (have_feature_time_ && !(usage_h > last_feature_usage_h_)) {
+    report.status |= kHealthFeatureTimeInvalid;
+    return core::Status::kOutOfRange;
+  }
+  const detect::DetectionResult det = detector_.update(feature);
+  if (det.status != core::Status::kOk) {
+    report.status |= kHealthFeatureRejected;
+    return det.status;
+  }
+  const double dt_h = usage_h - last_feature_usage_h_;
+  const bool first_feature = !have_feature_time_;
+  last_feature_usage_h_ = usage_h;
+  have_feature_time_ = true;
+
+  if (!baseline_ready_ && det.state != detect::DetectorState::kCollectingBaseline) {
+    baseline_ready_ = true;
+    baseline_mean_ = det.baseline_mean;
+    baseline_sd_ = det.baseline_sd;
+  }
+  const double indicator =
+      baseline_ready_ ? to_indicator(feature) * compensation(oil_temp_k) : 0.0;
+
+  report.window_id = window_id;
+  report.feature_new = true;
+  report.feature = feature;
+  report.indicator = indicator;
+  ++report.feature_count;
+  report.detector_state = det.state;
+  report.confidence = det.confidence;
+  if (det.latched_now) {
+    report.alarm = true;
+    report.alarm_usage_h = usage_h;
+  }
+
+  core::Status s = core::Status::kOk;
+  if (report.alarm && !prognosis_active_) {
+    s = start_prognosis(indicator, usage_h, report);
+  } else if (prognosis_active_ && !first_feature) {
+    s = filter_.update(indicator, dt_h);
+    if (s == core::Status::kDegenerate) report.status |= kHealthFilterDegenerate;
+    else if (s != core::Status::kOk) report.status |= kHealthFilterRejected;
+    if (s == core::Status::kOk) {
+      prediction_wanted_ = true;
+      report.rul_reference_usage_h = usage_h;
+    }
+  }
+  publish_filter(report);
+  return s;
+}
+
+template <typename Model>
+core::Status FaultChain<Model>::start_prognosis(double indicator, double usage_h,
+                                          ChainReport& report) noexcept {
+  if (!(baseline_mean_ > 0.0)) return core::Status::kDegenerate;  // ratio indicator undefined
+  // Failure threshold into indicator units.
+  const FailureThreshold& t = config_.failure;
+  double lo = t.lower, hi = t.upper, mean = t.mean, sd = t.sd;
+  if (t.units == ThresholdUnits::kFeature) {
+    lo = to_indicator(t.lower);
+    hi = to_indicator(t.upper);
+    mean = to_indicator(t.mean);
+    sd = t.sd / baseline_mean_;
+    if (lo > hi) {
+      const double tmp = lo;
+      lo = hi;
+      hi = tmp;
+    }
+  }
+  core::Status s = sd > 0.0 ? prediction_.hazard.set_truncated_normal(mean, sd, lo, hi)
+                      : prediction_.hazard.set_uniform(lo, hi);
+  if (s != core::Status::kOk) return s;
+  prediction_.dt = config_.prediction_dt_h;
+  prediction_.horizon_steps = config_.horizon_steps;
+  prediction_.summary = config_.rul_summary;
+
+  double meas_sd = config_.measurement_sd;
+  if (config_.measurement_noise == MeasurementNoise::kFromBaseline) {
+    meas_sd = baseline_sd_ / baseline_mean_;
+    if (!(meas_sd >= chain_detail::kMinMeasurementSd))
+      meas_sd = chain_detail::kMinMeasurementSd;
+  }
+  s = model_.configure(Traits::model_config(config_, indicator, meas_sd));
+  if (s != core::Status::kOk) return s;
+  s = filter_.init(model_, config_.filter);
+  if (s != core::Status::kOk) return s;
+  prognosis_active_ = true;
+  prediction_wanted_ = true;
+  report.rul_reference_usage_h = usage_h;
+  return core::Status::kOk;
+}
+
+template <typename Model>
+void FaultChain<Model>::complete_prediction(const Predictor& p, core::Status s,
+                                            ChainReport& report) noexcept {
+  if (s != core::Status::kOk) return;
+  const prognosis::RulSummary& r = p.rul();
+  report.rul_valid = true;
+  report.rul_mean_h = r.mean;
+  report.rul_median_h = r.median;
+  report.rul_lower_h = r.interval_lower;
+  report.rul_upper_h = r.interval_upper;
+  // Normalised by the total mass: a sum of normalised weights can round 1-3 ulp above 1 (found
+  // by the engine fuzzer with 32 particles); beyond / (within + beyond) cannot exceed 1 under
+  // IEEE rounding (the rounded sum of non-negative terms is at least each term).
+  const double total = r.mass_within_horizon + r.mass_beyond_horizon;
+  report.rul_beyond_horizon = total > 0.0 ? r.mass_beyond_horizon / total : 0.0;
+}
+
+template <typename Model>
+void FaultChain<Model>::publish_filter(ChainReport& report) const noexcept {
+  report.prognosis_active = prognosis_active_;
+  if (!prognosis_active_) return;
+  const double m = filter_.mean(Traits::kIndicator);
+  const double sd = std::sqrt(filter_.variance(Traits::kIndicator));
+  report.fault_mean = m;
+  report.fault_lower = m - chain_detail::kZ90 * sd;
+  report.fault_upper = m + chain_detail::kZ90 * sd;
+  report.growth_rate_mean = filter_.mean(Traits::kGrowth);
+}
+
+}  // namespace ehsa::engine
