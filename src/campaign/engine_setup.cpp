@@ -29,7 +29,8 @@ engine::EngineConfig bit_engine_config(const BitConfig& bit) {
   // Rod LVDT stuck-at check (off in the engine's defaults, whose synthetic frames hold the rod
   // exactly still): the plant's noisy LVDT repeats a value at most 5 samples in a row over
   // healthy BITs (tests/engine/test_engine_plant_bit.cpp), so 50 leaves a wide margin.
-  engine::find_channel(c.checks, core::kChPos)->limits.stuck_frames = 50;
+  if (engine::ScreenedChannel* pos = engine::find_channel(c.checks, core::kChPos))
+    pos->limits.stuck_frames = 50;
   return c;
 }
 

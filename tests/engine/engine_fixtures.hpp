@@ -1,6 +1,7 @@
 #pragma once
 // Shared set-up for the engine tests: a configuration for the synthetic pressure-gain history
 // of ehsa/eval/synthetic_history.hpp, and helpers to drive the engine.
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 
@@ -13,6 +14,18 @@ namespace ehsa::test {
 // A frame of the reference EHSA's nine channels, all valid, at the EhsaSample defaults (oil at
 // 40 C, supply 20.7 MPa, everything else 0).
 inline core::SensorFrame ehsa_frame() { return core::pack(core::EhsaSample{}); }
+
+// The limits of a channel the test knows is screened (aborts otherwise: a broken test set-up).
+inline engine::ChannelLimits& limits(engine::FrameChecks& k, std::uint8_t channel) {
+  engine::ScreenedChannel* c = engine::find_channel(k, channel);
+  if (c == nullptr) std::abort();
+  return c->limits;
+}
+inline const engine::ChannelLimits& limits(const engine::FrameChecks& k, std::uint8_t channel) {
+  const engine::ScreenedChannel* c = engine::find_channel(k, channel);
+  if (c == nullptr) std::abort();
+  return c->limits;
+}
 
 inline engine::EngineConfig synthetic_engine_config(std::uint64_t seed = 7) {
   return eval::synthetic_engine_config(seed);

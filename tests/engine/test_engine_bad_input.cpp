@@ -269,10 +269,10 @@ TEST_F(PhmEngineBadInputTest, OutOfRangeValuesAreDroppedWithTheirChannelNamed) {
   const eng::FrameChecks& k = config().checks;
   std::vector<std::pair<std::size_t, SensorFrame>> bad;
   SensorFrame f = copy_after(at(1, 200));
-  f.value[ehsa::core::kChPos] = ehsa::engine::find_channel(k, ehsa::core::kChPos)->limits.max + 0.02;  // 20 mm beyond the stroke margin
+  f.value[ehsa::core::kChPos] = ehsa::test::limits(k, ehsa::core::kChPos).max + 0.02;  // 20 mm beyond the stroke margin
   bad.push_back({at(1, 200), f});
   f = copy_after(at(1, 900));
-  f.value[ehsa::core::kChSpool] = ehsa::engine::find_channel(k, ehsa::core::kChSpool)->limits.min * 2.0;
+  f.value[ehsa::core::kChSpool] = ehsa::test::limits(k, ehsa::core::kChSpool).min * 2.0;
   bad.push_back({at(1, 900), f});
   f = copy_after(at(1, 2000));  // an idle frame: the check is not only for BIT frames
   f.value[ehsa::core::kChDp] = -40e6;              // beyond any supply pressure
@@ -282,7 +282,7 @@ TEST_F(PhmEngineBadInputTest, OutOfRangeValuesAreDroppedWithTheirChannelNamed) {
   bad.push_back({at(2, 1500), f});
   const auto dirty = with_inserted(bad);
   HealthReport r;
-  std::vector<std::uint32_t> channels;
+  std::vector<ehsa::core::ChannelMask> channels;
   for (const auto& fr : dirty) {
     const Status s = dirty_->step(fr, r);
     if (fr.time_us % 1000 == 1) {  // an inserted one (the clean ones are on a 1 ms grid)
@@ -291,7 +291,7 @@ TEST_F(PhmEngineBadInputTest, OutOfRangeValuesAreDroppedWithTheirChannelNamed) {
       channels.push_back(r.channels);
     }
   }
-  const std::vector<std::uint32_t> want = {
+  const std::vector<ehsa::core::ChannelMask> want = {
       core::channel_bit(ehsa::core::kChPos), core::channel_bit(ehsa::core::kChSpool),
       core::channel_bit(ehsa::core::kChDp), core::channel_bit(ehsa::core::kChDp)};
   EXPECT_EQ(channels, want);
@@ -307,14 +307,14 @@ TEST_F(PhmEngineBadInputTest, RangeLimitsAreInclusive) {
   const eng::FrameChecks& k = config().checks;
   SensorFrame f = ehsa::test::ehsa_frame();  // idle: no jump check, only the range
   f.time_us = 1000;
-  f.value[ehsa::core::kChPos] = ehsa::engine::find_channel(k, ehsa::core::kChPos)->limits.min;
-  f.value[ehsa::core::kChSpool] = ehsa::engine::find_channel(k, ehsa::core::kChSpool)->limits.max;
-  f.value[ehsa::core::kChDp] = ehsa::engine::find_channel(k, ehsa::core::kChDp)->limits.max;
+  f.value[ehsa::core::kChPos] = ehsa::test::limits(k, ehsa::core::kChPos).min;
+  f.value[ehsa::core::kChSpool] = ehsa::test::limits(k, ehsa::core::kChSpool).max;
+  f.value[ehsa::core::kChDp] = ehsa::test::limits(k, ehsa::core::kChDp).max;
   HealthReport r;
   EXPECT_EQ(dirty_->step(f, r), Status::kOk);
   EXPECT_EQ(r.status & kInputBits, 0u);
   f.time_us += 1000;
-  f.value[ehsa::core::kChDp] = std::nextafter(ehsa::engine::find_channel(k, ehsa::core::kChDp)->limits.max, 1e300);  // one ulp beyond
+  f.value[ehsa::core::kChDp] = std::nextafter(ehsa::test::limits(k, ehsa::core::kChDp).max, 1e300);  // one ulp beyond
   EXPECT_EQ(dirty_->step(f, r), Status::kOutOfRange);
   EXPECT_EQ(r.channels, core::channel_bit(ehsa::core::kChDp));
 }
@@ -365,7 +365,7 @@ TEST_F(PhmEngineBadInputTest, AStepIsReanchoredAfterItsJumpLimitAndTaintsOnlyIts
 }
 
 TEST_F(PhmEngineBadInputTest, AStuckChannelIsDroppedWhileStuckAndTaintsTheRun) {
-  const std::uint32_t m = ehsa::engine::find_channel(config().checks, ehsa::core::kChDp)->limits.stuck_frames;
+  const std::uint32_t m = ehsa::test::limits(config().checks, ehsa::core::kChDp).stuck_frames;
   ASSERT_GT(m, 0u);
   std::vector<SensorFrame> dirty = frames_;
   const int k0 = 800, k1 = 900;  // dP frozen at frame k0's value up to frame k1 (excluded)
@@ -589,13 +589,13 @@ TEST_F(PhmEngineBadInputTest, AShortCleanRunIsIncompleteNotTainted) {
 
 TEST_F(PhmEngineBadInputTest, InitRefusesInconsistentChecks) {
   EngineConfig c = config();
-  ehsa::engine::find_channel(c.checks, ehsa::core::kChDp)->limits.min = ehsa::engine::find_channel(c.checks, ehsa::core::kChDp)->limits.max;
+  ehsa::test::limits(c.checks, ehsa::core::kChDp).min = ehsa::test::limits(c.checks, ehsa::core::kChDp).max;
   EXPECT_EQ(dirty_->init(c), Status::kInvalidArgument);
   c = config();
-  ehsa::engine::find_channel(c.checks, ehsa::core::kChSpool)->limits.max_step = 0.0;
+  ehsa::test::limits(c.checks, ehsa::core::kChSpool).max_step = 0.0;
   EXPECT_EQ(dirty_->init(c), Status::kInvalidArgument);
   c = config();
-  ehsa::engine::find_channel(c.checks, ehsa::core::kChPos)->limits.max_rate_per_s = std::numeric_limits<double>::infinity();
+  ehsa::test::limits(c.checks, ehsa::core::kChPos).max_rate_per_s = std::numeric_limits<double>::infinity();
   EXPECT_EQ(dirty_->init(c), Status::kInvalidArgument);
   c = config();
   c.checks.reanchor_after = 0;

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <memory>
 
+#include "engine_fixtures.hpp"
 #include "ehsa/campaign/bit.hpp"
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/engine/phm_engine.hpp"
@@ -113,12 +114,12 @@ TEST(PhmEnginePlantBitTest, HealthyPlantBitsTripNoInputCheckAtAnyOilTemperature)
     }
   }
   EXPECT_EQ(runs, 2 * 3 * 5 * 2);
-  EXPECT_LT(pos.max_delta, 0.5 * allowance_1ms(ehsa::engine::find_channel(k, ehsa::core::kChPos)->limits));
-  EXPECT_LT(spool.max_delta, 0.5 * allowance_1ms(ehsa::engine::find_channel(k, ehsa::core::kChSpool)->limits));
-  EXPECT_LT(dp.max_delta, 0.5 * allowance_1ms(ehsa::engine::find_channel(k, ehsa::core::kChDp)->limits));
-  EXPECT_LT(temp.max_delta, 0.5 * allowance_1ms(ehsa::engine::find_channel(k, ehsa::core::kChOilTemp)->limits));
-  EXPECT_LT(spool.max_repeats, ehsa::engine::find_channel(k, ehsa::core::kChSpool)->limits.stuck_frames / 5);
-  EXPECT_LT(dp.max_repeats, ehsa::engine::find_channel(k, ehsa::core::kChDp)->limits.stuck_frames / 5);
+  EXPECT_LT(pos.max_delta, 0.5 * allowance_1ms(ehsa::test::limits(k, ehsa::core::kChPos)));
+  EXPECT_LT(spool.max_delta, 0.5 * allowance_1ms(ehsa::test::limits(k, ehsa::core::kChSpool)));
+  EXPECT_LT(dp.max_delta, 0.5 * allowance_1ms(ehsa::test::limits(k, ehsa::core::kChDp)));
+  EXPECT_LT(temp.max_delta, 0.5 * allowance_1ms(ehsa::test::limits(k, ehsa::core::kChOilTemp)));
+  EXPECT_LT(spool.max_repeats, ehsa::test::limits(k, ehsa::core::kChSpool).stuck_frames / 5);
+  EXPECT_LT(dp.max_repeats, ehsa::test::limits(k, ehsa::core::kChDp).stuck_frames / 5);
   std::printf("healthy plant BITs (%d runs): max step pos %.3g m, spool %.3g m, dP %.3g Pa, "
               "oil %.3g K; longest identical run spool %u, dP %u\n",
               runs, pos.max_delta, spool.max_delta, dp.max_delta, temp.max_delta,

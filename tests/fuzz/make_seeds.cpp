@@ -1,5 +1,6 @@
 // Writes the seed corpora of the fuzz targets (tests/fuzz/corpus/<target>/): valid frames from
-// the real encoder (so the fuzzer starts past the CRC), and engine programs that run BIT
+// the real encoder (so the fuzzer starts past the CRC: version-2 sensor frames of 9, 0 and 64
+// channels, one version-1 EHSA sensor frame, reports of 1 and 4 chains), and engine programs that run BIT
 // sequences and feature histories far enough to reach detection and prognosis. The committed
 // corpora were produced by
 //   ./build/h6-fuzz/fuzz_make_seeds tests/fuzz/corpus
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/link/frames.hpp"
 
 namespace {
@@ -24,34 +26,71 @@ void write(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   std::fclose(f);
 }
 
-std::vector<std::uint8_t> sensor(std::uint32_t seq, double dp, ehsa::core::Phase phase) {
-  ehsa::core::SensorFrame f;
-  f.time_us = 1000u * seq;
-  f.dp_pa = dp;
-  f.spool_m = dp / 2e11;
-  f.phase = phase;
-  f.bit_id = 3;
-  f.usage_h = 12.5;
-  std::vector<std::uint8_t> b(ehsa::link::kSensorFrameSize);
-  (void)ehsa::link::encode(f, seq, b.data(), b.size());
+ehsa::core::EhsaSample ehsa_sample(std::uint32_t seq, double dp, ehsa::core::Phase phase) {
+  ehsa::core::EhsaSample s;
+  s.time_us = 1000u * seq;
+  s.dp_pa = dp;
+  s.spool_m = dp / 2e11;
+  s.phase = phase;
+  s.bit_id = 3;
+  s.usage_h = 12.5;
+  return s;
+}
+
+// Version 2, the EHSA's nine channels (window end flag on request).
+std::vector<std::uint8_t> sensor(std::uint32_t seq, double dp, ehsa::core::Phase phase,
+                                 bool window_end = false) {
+  ehsa::core::SensorFrame f = ehsa::core::pack(ehsa_sample(seq, dp, phase));
+  if (window_end) f.flags = ehsa::core::kFrameWindowEnd;
+  std::vector<std::uint8_t> b(ehsa::link::kSensorFrameSize(f.channel_count));
+  b.resize(ehsa::link::encode(f, seq, b.data(), b.size()));
   return b;
 }
 
-std::vector<std::uint8_t> report(bool rul) {
+// Version 2 with `channels` channels (every other one valid).
+std::vector<std::uint8_t> sensor_wide(std::uint32_t seq, std::uint16_t channels) {
+  ehsa::core::SensorFrame f;
+  f.time_us = 1000u * seq;
+  f.usage_h = 250.0;
+  f.phase = ehsa::core::Phase::kFlight;
+  f.window_id = 9;
+  f.channel_count = channels;
+  for (std::size_t c = 0; c < channels; ++c) {
+    f.value[c] = 1.0e5 * static_cast<double>(c) - 3.0;
+    if (c % 2 == 0) f.valid |= ehsa::core::channel_bit(c);
+  }
+  std::vector<std::uint8_t> b(ehsa::link::kSensorFrameSize(channels));
+  b.resize(ehsa::link::encode(f, seq, b.data(), b.size()));
+  return b;
+}
+
+// Version 1 (the reference EHSA's nine named fields).
+std::vector<std::uint8_t> sensor_v1(std::uint32_t seq, double dp, ehsa::core::Phase phase) {
+  std::vector<std::uint8_t> b(ehsa::link::kSensorFrameSizeV1);
+  b.resize(ehsa::link::encode_v1(ehsa_sample(seq, dp, phase), seq, b.data(), b.size()));
+  return b;
+}
+
+std::vector<std::uint8_t> report(bool rul, std::uint32_t chains) {
   ehsa::engine::HealthReport r;
   r.time_us = 123456;
   r.usage_h = 400.0;
-  r.feature_new = true;
-  r.feature = 1.9e11;
-  r.feature_count = 200;
-  r.detector_state = ehsa::detect::DetectorState::kAlarm;
-  r.alarm = true;
-  r.prognosis_active = rul;
-  r.rul_valid = rul;
-  r.rul_median_h = rul ? 210.0 : std::numeric_limits<double>::infinity();
-  r.rul_upper_h = std::numeric_limits<double>::infinity();
-  std::vector<std::uint8_t> b(ehsa::link::kReportFrameSize);
-  (void)ehsa::link::encode(r, 77, b.data(), b.size());
+  r.chain_count = chains;
+  for (std::uint32_t k = 0; k < chains; ++k) {
+    ehsa::engine::ChainReport& c = r.chains[k];
+    c.window_id = static_cast<std::uint16_t>(3 + k);
+    c.feature_new = true;
+    c.feature = 1.9e11 + static_cast<double>(k);
+    c.feature_count = 200 + k;
+    c.detector_state = ehsa::detect::DetectorState::kAlarm;
+    c.alarm = true;
+    c.prognosis_active = rul;
+    c.rul_valid = rul;
+    c.rul_median_h = rul ? 210.0 : std::numeric_limits<double>::infinity();
+    c.rul_upper_h = std::numeric_limits<double>::infinity();
+  }
+  std::vector<std::uint8_t> b(ehsa::link::kReportFrameSize(chains));
+  b.resize(ehsa::link::encode(r, 77, b.data(), b.size()));
   return b;
 }
 
@@ -96,9 +135,14 @@ int main(int argc, char** argv) {
   const std::string root = argc > 1 ? argv[1] : "tests/fuzz/corpus";
   const std::string dec = root + "/fuzz_frame_decoder/";
   write(dec + "sensor_bit", sensor(5, 4e6, ehsa::core::Phase::kBit));
+  write(dec + "sensor_bit_window_end", sensor(6, 4e6, ehsa::core::Phase::kBit, true));
   write(dec + "sensor_flight", sensor(90000, -1e5, ehsa::core::Phase::kFlight));
-  write(dec + "report_rul", report(true));
-  write(dec + "report_no_rul", report(false));
+  write(dec + "sensor_no_channels", sensor_wide(7, 0));
+  write(dec + "sensor_64_channels", sensor_wide(8, 64));
+  write(dec + "sensor_v1_bit", sensor_v1(5, 4e6, ehsa::core::Phase::kBit));
+  write(dec + "report_rul", report(true, 1));
+  write(dec + "report_no_rul", report(false, 1));
+  write(dec + "report_four_chains", report(true, 4));
   auto truncated = sensor(1, 1.0, ehsa::core::Phase::kIdle);
   truncated.resize(50);
   write(dec + "sensor_truncated", truncated);

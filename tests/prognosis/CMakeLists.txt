@@ -8,5 +8,7 @@ ehsa_add_gtest(test_prognosis_particle_filter SOURCES test_particle_filter.cpp
   LIBS ehsa::core ehsa::eval LABELS prognosis)
 ehsa_add_gtest(test_prognosis_particle_filter_alloc SOURCES test_particle_filter_alloc.cpp
   LIBS ehsa::core ehsa_test_alloc_counter LABELS prognosis)
+ehsa_add_gtest(test_prognosis_predictor SOURCES test_predictor.cpp
+  LIBS ehsa::core LABELS prognosis)
 ehsa_add_gtest(test_prognosis_ziggurat SOURCES test_ziggurat.cpp LIBS ehsa::core LABELS prognosis)
 ehsa_add_gtest(test_prognosis_det_math SOURCES test_det_math.cpp LIBS ehsa::core LABELS prognosis)

@@ -1,18 +1,23 @@
 // SIR particle filter: the weight-update traps of PHM.md, bad input, determinism, the
-// first-passage prediction against an independent computation, and the synthetic
-// exponential degradation scored with the Saxena alpha-lambda metric (ehsa::eval).
+// first-passage prediction (Predictor, predictor.hpp) against an independent computation, and
+// the synthetic exponential degradation scored with the Saxena alpha-lambda metric
+// (ehsa::eval). The predictor's own contract (slicing, stream keying, errors) is in
+// test_predictor.cpp.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "ehsa/eval/prognostic_metrics.hpp"
 #include "ehsa/prognosis/growth_model.hpp"
 #include "ehsa/prognosis/particle_filter.hpp"
+#include "ehsa/prognosis/predictor.hpp"
 #include "synthetic.hpp"
 
 namespace ehsa::prognosis {
@@ -41,7 +46,8 @@ struct TableModel {
   double noise_scale() const noexcept { return 1.0; }
 };
 
-using GrowthFilter = ParticleFilter<GrowthModel, 2000, 512>;
+using GrowthFilter = ParticleFilter<GrowthModel, 2000>;
+using GrowthPredictor = Predictor<GrowthModel, 2000, 512>;
 
 GrowthModel make_model(const GrowthModelConfig& c) {
   GrowthModel m;
@@ -59,8 +65,10 @@ GrowthModelConfig noiseless_linear(double measurement_sd) {
 
 class ParticleFilterTest : public ::testing::Test {
  protected:
-  // Heap-held: the filter holds every buffer inline (about 200 kB at this capacity).
+  // Heap-held: the filter and the predictor hold every buffer inline (about 128 kB and
+  // 55 kB at this capacity).
   std::unique_ptr<GrowthFilter> pf_ = std::make_unique<GrowthFilter>();
+  std::unique_ptr<GrowthPredictor> pred_ = std::make_unique<GrowthPredictor>();
 };
 
 TEST_F(ParticleFilterTest, MultipliesWeightsWhenNotResampling) {
@@ -252,7 +260,8 @@ TEST_F(ParticleFilterTest, RejectsBadInputAndLeavesStateUnchanged) {
 }
 
 // Runs the synthetic case for `steps` updates then predicts; returns the pmf.
-std::vector<double> run_synthetic(GrowthFilter& pf, std::uint64_t seed, std::size_t steps) {
+std::vector<double> run_synthetic(GrowthFilter& pf, GrowthPredictor& pred, std::uint64_t seed,
+                                  std::size_t steps) {
   const test::Synthetic syn;
   FilterConfig fc;
   fc.particle_count = 500;
@@ -265,52 +274,53 @@ std::vector<double> run_synthetic(GrowthFilter& pf, std::uint64_t seed, std::siz
   EXPECT_EQ(pc.hazard.set_uniform(syn.threshold, syn.threshold), Status::kOk);
   pc.dt = syn.dt;
   pc.horizon_steps = 400;
-  pc.summary.histogram_bin_width_s = 5.0;
+  pc.summary.histogram_bin_width = 5.0;
   pc.summary.histogram_bins = 32;
-  EXPECT_EQ(pf.predict(pc), Status::kOk);
-  return std::vector<double>(pf.pmf_data(), pf.pmf_data() + pf.pmf_size());
+  EXPECT_EQ(pred.predict(pf, pc), Status::kOk);
+  return std::vector<double>(pred.pmf_data(), pred.pmf_data() + pred.pmf_size());
 }
 
 TEST_F(ParticleFilterTest, SameSeedIsBitIdenticalAndDifferentSeedDiffers) {
   auto other = std::make_unique<GrowthFilter>();
-  const std::vector<double> a = run_synthetic(*pf_, 7, 60);
-  const std::vector<double> b = run_synthetic(*other, 7, 60);
+  auto other_pred = std::make_unique<GrowthPredictor>();
+  const std::vector<double> a = run_synthetic(*pf_, *pred_, 7, 60);
+  const std::vector<double> b = run_synthetic(*other, *other_pred, 7, 60);
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
   for (std::size_t i = 0; i < pf_->size(); ++i) {
     ASSERT_EQ(std::memcmp(&pf_->particle(i), &other->particle(i), sizeof(State)), 0);
-    ASSERT_EQ(std::memcmp(&pf_->rul().mean_s, &other->rul().mean_s, sizeof(double)), 0);
+    ASSERT_EQ(std::memcmp(&pred_->rul().mean, &other_pred->rul().mean, sizeof(double)), 0);
   }
-  const std::vector<double> c = run_synthetic(*other, 8, 60);
+  const std::vector<double> c = run_synthetic(*other, *other_pred, 8, 60);
   EXPECT_NE(std::memcmp(a.data(), c.data(), a.size() * sizeof(double)), 0);
   EXPECT_NE(pf_->particle(0)[0], other->particle(0)[0]);
 }
 
 TEST_F(ParticleFilterTest, SplitPredictionIsBitIdenticalToUnsplit) {
-  const std::vector<double> whole = run_synthetic(*pf_, 3, 90);
-  const RulSummary ref = pf_->rul();
+  const std::vector<double> whole = run_synthetic(*pf_, *pred_, 3, 90);
+  const RulSummary ref = pred_->rul();
   PredictionConfig pc;
   ASSERT_EQ(pc.hazard.set_uniform(1.0, 1.0), Status::kOk);
   pc.dt = 0.5;
   pc.horizon_steps = 400;
-  pc.summary.histogram_bin_width_s = 5.0;
+  pc.summary.histogram_bin_width = 5.0;
   pc.summary.histogram_bins = 32;
   for (std::size_t budget : {1u, 7u, 499u, 500u, 501u, 12345u}) {
-    ASSERT_EQ(pf_->start_prediction(pc), Status::kOk);
+    ASSERT_EQ(pred_->start(*pf_, pc), Status::kOk);
     Status s = Status::kBudgetExhausted;
     std::size_t calls = 0;
     while (s == Status::kBudgetExhausted) {
-      s = pf_->continue_prediction(budget);
+      s = pred_->continue_prediction(budget);
       ++calls;
     }
     ASSERT_EQ(s, Status::kOk) << budget;
     if (budget < 500) {
       EXPECT_GT(calls, 1u);
     }
-    ASSERT_EQ(pf_->pmf_size(), whole.size());
-    EXPECT_EQ(std::memcmp(pf_->pmf_data(), whole.data(), whole.size() * sizeof(double)), 0)
+    ASSERT_EQ(pred_->pmf_size(), whole.size());
+    EXPECT_EQ(std::memcmp(pred_->pmf_data(), whole.data(), whole.size() * sizeof(double)), 0)
         << budget;
-    EXPECT_EQ(std::memcmp(&pf_->rul(), &ref, sizeof(RulSummary)), 0) << budget;
+    EXPECT_EQ(std::memcmp(&pred_->rul(), &ref, sizeof(RulSummary)), 0) << budget;
   }
 }
 
@@ -328,9 +338,9 @@ TEST_F(ParticleFilterTest, PredictionMatchesFirstPassageFormulaForKnownTrajector
   ASSERT_EQ(pc.hazard.set_uniform(1.0, 2.0), Status::kOk);
   pc.dt = 1.0;
   pc.horizon_steps = 20;  // particle 2 does not reach 2 by k = 20 -> mass beyond the horizon
-  pc.summary.histogram_bin_width_s = 1.0;
+  pc.summary.histogram_bin_width = 1.0;
   pc.summary.histogram_bins = 64;
-  ASSERT_EQ(pf_->predict(pc), Status::kOk);
+  ASSERT_EQ(pred_->predict(*pf_, pc), Status::kOk);
   std::vector<double> expected(21, 0.0);
   double beyond = 0.0;
   for (int i = 0; i < 3; ++i) {
@@ -345,12 +355,12 @@ TEST_F(ParticleFilterTest, PredictionMatchesFirstPassageFormulaForKnownTrajector
   }
   double total = 0.0;
   for (std::size_t k = 0; k <= 20; ++k) {
-    EXPECT_NEAR(pf_->pmf(k), expected[k], 1e-15) << k;
-    total += pf_->pmf(k);
+    EXPECT_NEAR(pred_->pmf(k), expected[k], 1e-15) << k;
+    total += pred_->pmf(k);
   }
-  EXPECT_NEAR(pf_->rul().mass_beyond_horizon, beyond, 1e-15);
-  EXPECT_GT(pf_->rul().mass_beyond_horizon, 0.0);
-  EXPECT_NEAR(total + pf_->rul().mass_beyond_horizon, 1.0, 1e-15);
+  EXPECT_NEAR(pred_->rul().mass_beyond_horizon, beyond, 1e-15);
+  EXPECT_GT(pred_->rul().mass_beyond_horizon, 0.0);
+  EXPECT_NEAR(total + pred_->rul().mass_beyond_horizon, 1.0, 1e-15);
 }
 
 TEST_F(ParticleFilterTest, RulStatisticsFollowFromThePmf) {
@@ -368,16 +378,16 @@ TEST_F(ParticleFilterTest, RulStatisticsFollowFromThePmf) {
   pc.horizon_steps = 6;  // the last particle (k = 8) is beyond the horizon
   pc.summary.interval_lower_quantile = 0.05;
   pc.summary.interval_upper_quantile = 0.95;
-  pc.summary.histogram_bin_width_s = 1.5;
+  pc.summary.histogram_bin_width = 1.5;
   pc.summary.histogram_bins = 2;
-  ASSERT_EQ(pf_->predict(pc), Status::kOk);
-  const RulSummary& r = pf_->rul();
+  ASSERT_EQ(pred_->predict(*pf_, pc), Status::kOk);
+  const RulSummary& r = pred_->rul();
   EXPECT_NEAR(r.mass_beyond_horizon, 0.2, 1e-15);
   EXPECT_NEAR(r.mass_within_horizon, 0.8, 1e-15);
-  EXPECT_NEAR(r.mean_s, (0.1 * 1 + 0.4 * 2 + 0.3 * 3) / 0.8, 1e-14);
-  EXPECT_EQ(r.median_s, 2.0);          // cumulative 0.1, 0.5 -> reaches 0.5 at RUL 2
-  EXPECT_EQ(r.interval_lower_s, 1.0);  // 0.1 >= 0.05
-  EXPECT_TRUE(std::isinf(r.interval_upper_s));  // 0.95 needs the mass beyond the horizon
+  EXPECT_NEAR(r.mean, (0.1 * 1 + 0.4 * 2 + 0.3 * 3) / 0.8, 1e-14);
+  EXPECT_EQ(r.median, 2.0);          // cumulative 0.1, 0.5 -> reaches 0.5 at RUL 2
+  EXPECT_EQ(r.interval_lower, 1.0);  // 0.1 >= 0.05
+  EXPECT_TRUE(std::isinf(r.interval_upper));  // 0.95 needs the mass beyond the horizon
   EXPECT_NEAR(r.histogram[0], 0.1, 1e-15);  // RUL 1 in [0, 1.5)
   EXPECT_NEAR(r.histogram[1], 0.4, 1e-15);  // RUL 2 in [1.5, 3)
   EXPECT_NEAR(r.histogram_overflow, 0.3, 1e-15);
@@ -385,22 +395,22 @@ TEST_F(ParticleFilterTest, RulStatisticsFollowFromThePmf) {
 
 TEST_F(ParticleFilterTest, RejectsInvalidPredictionConfig) {
   PredictionConfig pc;
-  EXPECT_EQ(pf_->start_prediction(pc), Status::kNotInitialized);
+  EXPECT_EQ(pred_->start(*pf_, pc), Status::kNotInitialized);
   FilterConfig fc;
   fc.particle_count = 10;
   ASSERT_EQ(pf_->init(make_model(noiseless_linear(0.1)), fc), Status::kOk);
   pc.dt = 1.0;
   pc.horizon_steps = 10;
-  pc.summary.histogram_bin_width_s = 1.0;
+  pc.summary.histogram_bin_width = 1.0;
   pc.summary.histogram_bins = 8;
-  EXPECT_EQ(pf_->start_prediction(pc), Status::kInvalidArgument);  // no hazard zone
+  EXPECT_EQ(pred_->start(*pf_, pc), Status::kInvalidArgument);  // no hazard zone
   ASSERT_EQ(pc.hazard.set_uniform(1.0, 1.0), Status::kOk);
-  pc.horizon_steps = GrowthFilter::kHorizonCapacity + 1;
-  EXPECT_EQ(pf_->start_prediction(pc), Status::kCapacityExceeded);
+  pc.horizon_steps = GrowthPredictor::kHorizonCapacity + 1;
+  EXPECT_EQ(pred_->start(*pf_, pc), Status::kCapacityExceeded);
   pc.horizon_steps = 10;
   pc.summary.histogram_bins = RulSummary::kMaxHistogramBins + 1;
-  EXPECT_EQ(pf_->start_prediction(pc), Status::kCapacityExceeded);
-  EXPECT_EQ(pf_->continue_prediction(10), Status::kNotReady);
+  EXPECT_EQ(pred_->start(*pf_, pc), Status::kCapacityExceeded);
+  EXPECT_EQ(pred_->continue_prediction(10), Status::kNotReady);
 }
 
 TEST_F(ParticleFilterTest, RulConvergesAndPassesAlphaLambdaOnSyntheticExponential) {
@@ -417,7 +427,7 @@ TEST_F(ParticleFilterTest, RulConvergesAndPassesAlphaLambdaOnSyntheticExponentia
   ASSERT_EQ(pc.hazard.set_uniform(syn.threshold, syn.threshold), Status::kOk);
   pc.dt = syn.dt;
   pc.horizon_steps = 512;
-  pc.summary.histogram_bin_width_s = 5.0;
+  pc.summary.histogram_bin_width = 5.0;
   pc.summary.histogram_bins = 64;
   core::Rng noise(99);
   std::vector<eval::RulPrediction> predictions;
@@ -425,20 +435,20 @@ TEST_F(ParticleFilterTest, RulConvergesAndPassesAlphaLambdaOnSyntheticExponentia
   for (std::size_t k = 1; k < eol; ++k) {
     ASSERT_EQ(pf_->update(syn.truth(k) + noise.normal(0.0, syn.sigma), syn.dt), Status::kOk);
     if (k % 10 != 0) continue;
-    ASSERT_EQ(pf_->predict(pc), Status::kOk);
+    ASSERT_EQ(pred_->predict(*pf_, pc), Status::kOk);
     // Early on, with the wrong prior rate, more than half the mass can lie beyond the
     // 256-unit horizon: the median is then +inf (reported, not invented) and the prediction
     // has no finite point estimate to score.
-    if (!std::isfinite(pf_->rul().median_s)) {
+    if (!std::isfinite(pred_->rul().median)) {
       ++skipped;
       continue;
     }
     eval::RulPrediction p;
     p.time = static_cast<double>(k) * syn.dt;
-    p.rul = pf_->rul().median_s;
+    p.rul = pred_->rul().median;
     p.distribution = eval::RulDistribution::from_step_pmf(
-        std::vector<double>(pf_->pmf_data(), pf_->pmf_data() + pf_->pmf_size()), syn.dt,
-        pf_->rul().mass_beyond_horizon);
+        std::vector<double>(pred_->pmf_data(), pred_->pmf_data() + pred_->pmf_size()), syn.dt,
+        pred_->rul().mass_beyond_horizon);
     predictions.push_back(p);
   }
   EXPECT_LE(skipped, 2u);
@@ -463,6 +473,16 @@ TEST_F(ParticleFilterTest, RulConvergesAndPassesAlphaLambdaOnSyntheticExponentia
   EXPECT_LT(err.back(), err.front());
   // And the rate estimate converged to the truth (within 10 %).
   EXPECT_NEAR(pf_->mean(GrowthModel::kA), syn.rate, 0.1 * syn.rate);
+}
+
+TEST(ParticleFilterMemoryTest, ReportsItsSize) {
+  // The prediction's buffers are in Predictor (test_predictor.cpp prints its size).
+  constexpr std::size_t kBytes = sizeof(ParticleFilter<GrowthModel, 1000>);
+  ::testing::Test::RecordProperty("sizeof_ParticleFilter_GrowthModel_1000",
+                                  std::to_string(kBytes));
+  std::printf("sizeof(ParticleFilter<GrowthModel, 1000>) = %zu bytes\n", kBytes);
+  // Two particle buffers, log-weights, weights, scratch and indices.
+  EXPECT_GE(kBytes, 1000 * (2 * sizeof(State) + 3 * sizeof(double) + sizeof(std::size_t)));
 }
 
 struct TrackingError {

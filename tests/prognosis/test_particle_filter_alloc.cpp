@@ -1,6 +1,7 @@
 // Allocation proof for the onboard prognoser: 10^4 updates (every resampling scheme and both
-// policies, adaptation on) plus complete and split predictions inside an AllocScope make zero
-// heap allocations. The filter lives in static storage, like on the target. (No Eigen is used
+// policies, adaptation on) plus complete and split predictions (Predictor) inside an AllocScope
+// make zero heap allocations. The filter and the predictor live in static storage, like on the
+// target. (No Eigen is used
 // by ehsa::prognosis, so EIGEN_RUNTIME_NO_MALLOC has nothing to guard here.)
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include "alloc_counter.hpp"
 #include "ehsa/prognosis/growth_model.hpp"
 #include "ehsa/prognosis/particle_filter.hpp"
+#include "ehsa/prognosis/predictor.hpp"
 #include "synthetic.hpp"
 
 namespace ehsa::prognosis {
@@ -16,7 +18,8 @@ namespace {
 
 using core::Status;
 
-ParticleFilter<GrowthModel, 1000, 512> g_filter;
+ParticleFilter<GrowthModel, 1000> g_filter;
+Predictor<GrowthModel, 1000, 512> g_predictor;
 
 TEST(ParticleFilterAllocTest, UpdatesAndPredictionMakeNoHeapAllocation) {
   const test::Synthetic syn;
@@ -26,7 +29,7 @@ TEST(ParticleFilterAllocTest, UpdatesAndPredictionMakeNoHeapAllocation) {
   ASSERT_EQ(pc.hazard.set_truncated_normal(1.0, 0.05, 0.9, 1.1), Status::kOk);
   pc.dt = syn.dt;
   pc.horizon_steps = 512;
-  pc.summary.histogram_bin_width_s = 5.0;
+  pc.summary.histogram_bin_width = 5.0;
   pc.summary.histogram_bins = 64;
 
   const ResamplingScheme schemes[] = {ResamplingScheme::kSystematic, ResamplingScheme::kStratified,
@@ -50,9 +53,9 @@ TEST(ParticleFilterAllocTest, UpdatesAndPredictionMakeNoHeapAllocation) {
       ++updates;
     }
   }
-  predicted = g_filter.predict(pc);
-  if (g_filter.start_prediction(pc) != Status::kOk) ++failures;
-  while (split == Status::kBudgetExhausted) split = g_filter.continue_prediction(777);
+  predicted = g_predictor.predict(g_filter, pc);
+  if (g_predictor.start(g_filter, pc) != Status::kOk) ++failures;
+  while (split == Status::kBudgetExhausted) split = g_predictor.continue_prediction(777);
   const ehsa::test::AllocStats stats = scope.stop();
 
   EXPECT_EQ(stats.allocations, 0u) << stats.bytes << " bytes";
@@ -60,8 +63,9 @@ TEST(ParticleFilterAllocTest, UpdatesAndPredictionMakeNoHeapAllocation) {
   EXPECT_EQ(failures, 0u);
   EXPECT_EQ(predicted, Status::kOk);
   EXPECT_EQ(split, Status::kOk);
-  EXPECT_TRUE(g_filter.prediction_done());
-  EXPECT_NEAR(g_filter.rul().mass_within_horizon + g_filter.rul().mass_beyond_horizon, 1.0, 1e-12);
+  EXPECT_TRUE(g_predictor.done());
+  EXPECT_NEAR(g_predictor.rul().mass_within_horizon + g_predictor.rul().mass_beyond_horizon, 1.0,
+              1e-12);
 }
 
 }  // namespace

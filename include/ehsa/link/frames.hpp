@@ -1,6 +1,6 @@
 #pragma once
 // Wire format between a rig (or the plant that plays it) and the PHM engine: one UDP datagram
-// carries exactly one frame. Two frame types, fixed sizes, every field serialised explicitly
+// carries exactly one frame. Two frame types whose sizes follow from their counts, every field serialised explicitly
 // little-endian, byte by byte (never a memcpy of a struct: padding and host byte order are not
 // part of the contract). Reals are IEEE-754 binary64 bit patterns, sent as the u64 of their
 // bits, so every value (including -0.0, denormals, infinities and NaN payloads) crosses the
@@ -98,8 +98,9 @@ enum class [[nodiscard]] DecodeStatus : std::uint8_t {
   kTruncated,     ///< fewer bytes than the frame type's size (or than a magic)
   kOversized,     ///< more bytes than the frame type's size
   kBadMagic,      ///< not the expected frame type
-  kBadVersion,    ///< version field != kLinkVersion
-  kBadLength,     ///< payload length field does not match the frame type
+  kBadVersion,    ///< version not kLinkVersion (nor kLinkVersionEhsaV1 for a sensor frame)
+  kBadLength,     ///< payload length impossible for the frame type and version, or a channel
+                  ///< or chain count that disagrees with it
   kBadCrc,        ///< CRC-32 mismatch
   kInvalidValue,  ///< CRC-valid but a field outside its domain (clock NaN, enum, flags...)
   kCount
@@ -139,7 +140,8 @@ FrameType classify(const std::uint8_t* bytes, std::size_t length) noexcept;
 // written) when capacity is too small, out is null, or a count exceeds its capacity.
 std::size_t encode(const core::SensorFrame& frame, std::uint32_t sequence, std::uint8_t* out,
                    std::size_t capacity) noexcept;
-// A version-1 sensor frame of the EHSA's channels (for rigs and tests of the old format).
+// A version-1 sensor frame of the EHSA's channels (for rigs and tests of the old format). The
+// version-1 layout has no flags: sample.flags (a window-end marker) is not sent.
 std::size_t encode_v1(const core::EhsaSample& sample, std::uint32_t sequence, std::uint8_t* out,
                       std::size_t capacity) noexcept;
 std::size_t encode(const engine::HealthReport& report, std::uint32_t sequence, std::uint8_t* out,

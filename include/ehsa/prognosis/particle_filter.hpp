@@ -365,7 +365,6 @@ class ParticleFilter {
   std::uint64_t update_count_ = 0;
   std::uint64_t degenerate_count_ = 0;
   double innovation_ewma_ = 1.0;
-
 };
 
 }  // namespace ehsa::prognosis

@@ -53,7 +53,8 @@ class Predictor {
 
   // Starts a prediction from the filter's current posterior (any filter type with the
   // ParticleFilter observers: initialized(), size(), particle(i), weight(i), model(), config(),
-  // update_count(), kPredictionStreamBase). A prediction in progress is abandoned.
+  // update_count(), kPredictionStreamBase). On success a prediction in progress is abandoned
+  // (and the pmf of the last completed one is overwritten); a refused start changes nothing.
   template <typename Filter>
   core::Status start(const Filter& filter, const PredictionConfig& config) noexcept {
     if (!filter.initialized()) return core::Status::kNotInitialized;
@@ -144,7 +145,8 @@ class Predictor {
     return continue_prediction(std::numeric_limits<std::size_t>::max());
   }
 
-  // Abandons a prediction in progress (the last completed result stays readable).
+  // Abandons a prediction in progress. rul() keeps the last completed summary; the pmf, dt()
+  // and pmf_size() belong to the abandoned prediction's start (read them only when done()).
   void cancel() noexcept { active_ = false; }
 
   bool active() const noexcept { return active_; }
