@@ -97,6 +97,41 @@ TEST(ResamplingTest, SystematicBlocksHandOverEveryPointExactlyOnce) {
   }
 }
 
+// The systematic offset u0 must be uniform on [0, 1): a fixed or biased offset (e.g. 0.5, the
+// "deterministic" variant) keeps every count floor or ceil of its share, which the tests above
+// check, but rounds the shares the same way at every resampling. The weights are chosen so the
+// indices reveal u0: with K particles, step = 1 and cumulative boundaries b_j = j + (j + 1) / K
+// (j < K - 1), particle j's cumulative count is j + 1 when u0 < (j + 1) / K, else j, so the
+// number of boundaries with that extra point gives the bin floor(K u0) of each draw. Chi-square
+// of the bin counts over D draws against uniform, K - 1 = 99 degrees of freedom: P(chi2 > 181)
+// = 9.5e-7 under uniformity (the false-failure probability over seeds); with u0 fixed at 0.5
+// every draw falls in one bin and chi2 = D (K - 1).
+TEST(ResamplingTest, SystematicOffsetIsUniformOverDraws) {
+  constexpr std::size_t K = 100;
+  constexpr std::size_t D = 20000;
+  std::vector<double> w(K, 1.0 + 1.0 / static_cast<double>(K));
+  w[0] = 1.0 / static_cast<double>(K);  // b_0 = 1/K; b_j - b_{j-1} = 1 + 1/K; b_{K-1} = K
+  std::vector<std::size_t> idx(K);
+  std::vector<double> bins(K, 0.0);
+  Rng rng(20240611);
+  for (std::size_t d = 0; d < D; ++d) {
+    ASSERT_EQ(resample(ResamplingScheme::kSystematic, w.data(), K, rng, idx.data(), nullptr),
+              Status::kOk);
+    const std::vector<std::size_t> c = counts_of(idx, K);
+    std::size_t cumulative = 0, above = 0;  // above: boundaries j < K - 1 with u0 < (j + 1)/K
+    for (std::size_t j = 0; j + 1 < K; ++j) {
+      cumulative += c[j];
+      ASSERT_TRUE(cumulative == j || cumulative == j + 1) << "draw " << d << " particle " << j;
+      if (cumulative == j + 1) ++above;
+    }
+    bins[K - 1 - above] += 1.0;
+  }
+  const double expected = static_cast<double>(D) / static_cast<double>(K);
+  double chi2 = 0.0;
+  for (double b : bins) chi2 += (b - expected) * (b - expected) / expected;
+  EXPECT_LT(chi2, 181.0) << "systematic offset not uniform (99 dof; bound at p = 9.5e-7)";
+}
+
 TEST(ResamplingTest, ResidualKeepsAtLeastTheIntegerPartOfEveryShare) {
   const std::size_t n = 64;
   Rng gen(3);
