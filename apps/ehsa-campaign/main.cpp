@@ -112,9 +112,16 @@ int main(int argc, char** argv) {
                   "%.1f ms per flight BIT, %ld plant samples\n",
                   r.histories.size(), flights, wall, cc.jobs,
                   flights > 0 ? 1e3 * wall * cc.jobs / flights : 0.0, r.plant_samples);
-      std::printf("failure threshold (feature units, m/Pa): mean %.4g sd %.3g [%.4g, %.4g]; "
-                  "healthy mean %.4g sd %.3g\n\n",
-                  r.threshold.threshold.mean, r.threshold.threshold.sd,
+      // The mapped threshold is what EngineConfig::failure gets: in indicator units (the
+      // temperature-compensated fault indicator, dimensionless) as map_failure_to_feature()
+      // produces it; the healthy mean and sd are of the feature itself (m/Pa).
+      char units[96] = "feature units, m/Pa";
+      if (r.threshold.threshold.units == ehsa::engine::ThresholdUnits::kIndicator)
+        std::snprintf(units, sizeof units, "fault indicator, temperature-compensated, p = %.3g",
+                      r.threshold.temperature_exponent);
+      std::printf("failure threshold (%s): mean %.4g sd %.3g [%.4g, %.4g]; "
+                  "healthy feature (m/Pa) mean %.4g sd %.3g\n\n",
+                  units, r.threshold.threshold.mean, r.threshold.threshold.sd,
                   r.threshold.threshold.lower, r.threshold.threshold.upper,
                   r.threshold.healthy_mean, r.threshold.healthy_sd);
       std::printf("%s", ehsa::campaign::results_markdown(r, cc).c_str());

@@ -35,7 +35,7 @@ add_test(NAME ehsa_campaign_e2e.SolverFailureOfOneHistoryExitsWith3AndKeepsTheOt
           "-DARGS=run|--histories|2|--healthy|1|--particles|100|--jobs|2|--no-plots|--out|${_e2e_dir}/failure|--history-param|degraded:1@5:integrator.max_steps_per_sample=1"
           -DEXPECT_CODE=3
           "-DEXPECT_STDERR=^ehsa-campaign: error: degraded history 1: CVode failed with CV_TOO_MUCH_WORK [^\n]* at t = [^\n]* s; state = \\[[^\n]*\\]\nehsa-campaign: error: 1 of 3 histories stopped by a solver error; the others ran to the end [^\n]*\n$"
-          "-DEXPECT_STDOUT=histories stopped by a solver error \\| 1 \\|"
+          "-DEXPECT_STDOUT=failure threshold \\(fault indicator, temperature-compensated, p = [^\n]*\\): mean [^\n]*healthy feature \\(m/Pa\\) mean .*histories stopped by a solver error \\| 1 \\|"
           -DEXPECT_FILE=${_e2e_dir}/failure/summary.json
           -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
 set_tests_properties(ehsa_campaign_e2e.SolverFailureOfOneHistoryExitsWith3AndKeepsTheOthers

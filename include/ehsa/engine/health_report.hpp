@@ -64,7 +64,7 @@ struct HealthReport {
 
   // Feature (one per BIT run or per step_feature() call).
   bool feature_new = false;         ///< a feature value was completed on this step
-  double feature = 0.0;             ///< last feature value (feature unit, e.g. Pa/m)
+  double feature = 0.0;             ///< last feature value (feature unit, e.g. m/Pa)
   double indicator = 0.0;           ///< last fault indicator (dimensionless, 0 = baseline)
   std::uint32_t feature_count = 0;  ///< features accepted since init
 

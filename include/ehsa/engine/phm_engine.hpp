@@ -71,7 +71,8 @@ struct EngineConfig {
   features::VogelFit viscosity{};     ///< oil viscosity law for nu(T)
 
   // Detection.
-  detect::DetectorConfig detector{};  ///< direction: kFalling for the pressure gain
+  detect::DetectorConfig detector{};  ///< direction: kRising for the default feature (spool
+                                      ///< per pressure, m/Pa); kFalling for K_p (Pa/m)
 
   // Prognosis.
   FailureThreshold failure{};         ///< feature units; required (lower > 0)
