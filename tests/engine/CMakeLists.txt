@@ -28,5 +28,5 @@ ehsa_add_gtest(test_engine_bad_input SOURCES test_engine_bad_input.cpp
 # The checks' defaults on healthy plant BIT frames (needs the plant: host builds only).
 if(TARGET ehsa_campaign)
   ehsa_add_gtest(test_engine_plant_bit SOURCES test_engine_plant_bit.cpp LIBS ehsa::campaign
-    LABELS campaign)
+    LABELS core campaign)
 endif()

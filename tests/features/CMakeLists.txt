@@ -1,2 +1,2 @@
 ehsa_add_gtest(test_features_pressure_gain SOURCES test_pressure_gain.cpp
-  LIBS ehsa::core ehsa_test_alloc_counter LABELS core)
+  LIBS ehsa::core ehsa_test_alloc_counter LABELS core features)

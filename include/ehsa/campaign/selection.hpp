@@ -1,7 +1,7 @@
 #pragma once
 // Feature selection for the leakage BIT (PHM.md "Features"): sweep internal leakage from healthy
-// to failure over the environment's range (oil temperature, supply pressure, sensor noise
-// seeds), run the BIT on the plant for each point, compute every candidate feature, and rank
+// to failure over the environment's range (oil temperature, supply pressure; a sensor-noise seed
+// per BIT, the noise levels being the parameter file's), run the BIT on the plant for each point, compute every candidate feature, and rank
 // the candidates by correlation with leakage, monotonicity, signal-to-noise ratio and
 // prognosability.
 #include <cstdint>
