@@ -2,12 +2,13 @@
 // in the reference configuration (N = 1000 particles, eval::synthetic_engine_config(7)) in
 // static storage, driven by an engine step loop:
 //   1. six BIT runs of 2001 frames through PhmEngine::step (conditioning, pressure gain),
-//   2. re-init, then the synthetic feature history (history seed 3) through step_feature with
-//      each pending RUL prediction run to completion (PF update plus prediction slices),
-//      until the first kPredictions RUL predictions are done.
-// Every report line printed through semihosting has exactly the format of
-// tests/golden/determinism_{frames,engine_h3_f7}.txt (recorded on x86-64 with glibc), so
-// .ci/embedded compares the target's bits with the host's (newlib's libm instead of glibc's).
+//   2. re-init, then the whole synthetic feature history (history seed 3, up to its end of
+//      life) through step_feature with each pending RUL prediction run to completion (PF
+//      update plus prediction slices).
+// Every line of tests/golden/determinism_{frames,engine_h3_f7}.txt (recorded on x86-64 with
+// glibc) is printed through semihosting in exactly that format: the frame reports, and per
+// feature the history point ("in") and the report ("out"), so .ci/embedded compares the whole
+// vectors, line for line, the target's bits with the host's (newlib's libm instead of glibc's).
 // No heap, no stdio, no exceptions: the link map is checked for malloc/free/new/delete and the
 // unwinder by .ci/embedded.
 #include <cmath>
@@ -31,8 +32,6 @@ using ehsa::engine::PhmEngine;
 // exit machinery is linked); this is what lets it live in .bss.
 static_assert(std::is_trivially_destructible_v<PhmEngine>, "engine must not need atexit");
 PhmEngine g_engine;
-
-constexpr int kPredictions = 5;  // RUL predictions to complete before exiting (qemu run time)
 
 // Line buffer and formatting without stdio (newlib's printf family may allocate).
 char g_line[1024];
@@ -150,13 +149,19 @@ bool run_features(HealthReport& r) {
   const double onset_h = c.healthy_flights * c.hours_per_flight;
   const double eol_h = ehsa::eval::synthetic_eol_h(c);
   int predictions = 0;
-  for (int k = 1; predictions < kPredictions; ++k) {
+  for (int k = 1;; ++k) {
     const double t = k * c.hours_per_flight;
     if (t >= eol_h) break;
     const double d =
         t <= onset_h ? 0.0 : c.initial_indicator * std::exp(c.growth_per_h * (t - onset_h));
     const double feature =
         c.healthy_feature * (1.0 - d) * (1.0 + c.noise_relative_sd * rng.normal());
+    put("in ");
+    put_u(static_cast<std::uint64_t>(k - 1));
+    field_r("usage_h", t);
+    field_r("feature", feature);
+    field_r("true_indicator", d);
+    flush();
     const auto s = g_engine.step_feature(t, feature, r);
     for (int i = 0; i < 10000 && (r.status & ehsa::engine::kHealthPredictionPending); ++i) {
       (void)g_engine.continue_prediction(r);
@@ -168,7 +173,7 @@ bool run_features(HealthReport& r) {
     put_report(r);
     flush();
   }
-  return predictions == kPredictions;
+  return predictions > 0;  // the vectors must cover prognosis
 }
 
 }  // namespace
