@@ -1,21 +1,58 @@
 // Zero heap allocation after init: >= 10^4 engine steps including BIT feature extraction, the
 // input checks (range, jump, stuck-at, gap, a tainted run), particle-filter updates and
-// complete RUL predictions, under a global operator new / malloc
-// counter and Eigen's run-time malloc guard.
+// complete RUL predictions, then BIT runs through step() after detection (their features
+// update the filter, the prediction slices advance inside step()), and the same through the C
+// API; under the global allocation counter (operator new/delete and the malloc family, also
+// under ASan: tests/support/alloc_counter.hpp) and Eigen's run-time malloc guard. Every test
+// first proves the counter counts in this build.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <vector>
 
 #include "alloc_counter.hpp"
+#include "ehsa/engine/ehsa_engine.h"
 #include "engine_fixtures.hpp"
 
 using ehsa::core::SensorFrame;
 using ehsa::core::Status;
 namespace eng = ehsa::engine;
+
+namespace {
+
+// One BIT run of 2000 frames (spool sine, dP = gain x_s + noise: feature gain with
+// kPressureOnSpool, 1/gain with the default kSpoolOnPressure), then `idle` idle frames; each
+// frame goes to step(frame). Allocation-free itself (frames on the stack).
+template <class Step>
+void bit_run(std::uint16_t id, double usage_h, double gain, int idle, std::uint64_t& t,
+             ehsa::core::Rng& rng, Step&& step) {
+  for (int i = 0; i < 2000 + idle; ++i) {
+    SensorFrame f;
+    f.time_us = (t += 1000);
+    f.usage_h = usage_h;
+    if (i < 2000) {
+      f.phase = ehsa::core::Phase::kBit;
+      f.bit_id = id;
+      f.spool_m = 40e-6 * std::sin(0.003 * i);
+      f.dp_pa = gain * f.spool_m + 1e4 * rng.normal();
+    } else {
+      f.dp_pa = 1e4 * rng.normal();
+    }
+    step(f);
+  }
+}
+
+}  // namespace
+
+TEST(AllocCounterTest, CountsMallocCallocReallocNewAndTheirFrees) {
+  // If this fails, the counter cannot see allocations in this build (e.g. a sanitizer runtime
+  // without allocator hooks) and every zero-allocation assertion here would be meaningless.
+  ASSERT_TRUE(ehsa::test::alloc_counter_self_test());
+}
 
 TEST(PhmEngineAllocationTest, StepsUpdatesAndPredictionsAllocateNothing) {
   ehsa::eval::SyntheticHistoryConfig hc;
@@ -64,6 +101,7 @@ TEST(PhmEngineAllocationTest, StepsUpdatesAndPredictionsAllocateNothing) {
   eng::HealthReport r;
 
   std::size_t steps = 0, pf_updates = 0, predictions = 0;
+  ASSERT_TRUE(ehsa::test::alloc_counter_self_test());
   ehsa::test::AllocScope scope;
   Eigen::internal::set_is_malloc_allowed(false);
   for (const auto& f : frames) {
@@ -79,10 +117,37 @@ TEST(PhmEngineAllocationTest, StepsUpdatesAndPredictionsAllocateNothing) {
     }
     if (r.prognosis_active) ++pf_updates;
     if (r.rul_valid) ++predictions;
+    if (pf_updates >= 40) break;  // the rest of the life comes as BIT frames below
+  }
+  // After detection, through frames: BIT runs whose features (slightly below the last one, the
+  // fault growing) update the filter inside step(), and the prediction they restart advances
+  // by the budget in the following step() calls (idle frames and the next run's).
+  const bool active_before_frames = r.prognosis_active;
+  const std::uint64_t updates_before_frames = engine->filter().update_count();
+  const double last_feature = r.feature;
+  const double last_usage = r.usage_h;
+  std::size_t frame_slices = 0, frame_predictions = 0;
+  bool pending = false;
+  for (std::uint16_t b = 1; b <= 4; ++b) {
+    bit_run(static_cast<std::uint16_t>(100 + b), last_usage + 2.0 * b,
+            last_feature * (1.0 - 0.003 * b), 300, t, rng, [&](const SensorFrame& f) {
+              (void)engine->step(f, r);
+              ++steps;
+              const bool now_pending = (r.status & eng::kHealthPredictionPending) != 0;
+              if (now_pending) ++frame_slices;
+              if (pending && !now_pending && r.rul_valid) ++frame_predictions;
+              pending = now_pending;
+            });
   }
   Eigen::internal::set_is_malloc_allowed(true);
   const auto stats = scope.stop();
   EXPECT_EQ(stats.allocations, 0u) << stats.bytes << " bytes";
+  EXPECT_EQ(stats.frees, 0u);
+  // The frame path really ran the filter and the predictions.
+  EXPECT_TRUE(active_before_frames);
+  EXPECT_EQ(engine->filter().update_count(), updates_before_frames + 4);
+  EXPECT_GE(frame_slices, 4u);
+  EXPECT_EQ(frame_predictions, 4u);
   EXPECT_GE(steps, 10000u);
   EXPECT_GE(engine->filter().update_count(), 20u);  // the PF really ran
   EXPECT_GE(predictions, 20u);
@@ -93,4 +158,88 @@ TEST(PhmEngineAllocationTest, StepsUpdatesAndPredictionsAllocateNothing) {
   EXPECT_GE(r.rejected_non_finite, 1u);
   EXPECT_EQ(r.bits_tainted, 1u);
   (void)pf_updates;
+}
+
+// The C API's step path (ehsa_engine_step, ehsa_engine_step_feature,
+// ehsa_engine_continue_prediction) with the engine in caller storage: a feature history to
+// detection and prognosis, then BIT runs as frames with the filter and the predictions active.
+TEST(PhmEngineAllocationTest, CApiStepPathAllocatesNothing) {
+  alignas(64) static unsigned char storage[1 << 21];
+  ASSERT_LE(ehsa_engine_storage_size(), sizeof storage);
+  ASSERT_LE(ehsa_engine_storage_align(), 64u);
+  ehsa_engine_config cfg;
+  ASSERT_EQ(ehsa_engine_default_config(&cfg), EHSA_OK);
+  // The default feature (spool per pressure, m/Pa) rises with the fault: the synthetic history
+  // of K_p is fed as 1/K_p, failure at 1/(0.5 K_p healthy).
+  cfg.direction = EHSA_DIRECTION_RISING;
+  cfg.failure_in_feature_units = 1;
+  cfg.failure_mean = cfg.failure_lower = cfg.failure_upper = 1.0 / 1.0e11;
+  cfg.failure_sd = 0.0;
+  cfg.growth_rate_prior_sd = 0.02;
+  cfg.indicator_noise_sd_per_sqrt_h = 5e-4;
+  cfg.growth_noise_sd_per_sqrt_h = 1e-4;
+  cfg.particle_count = 500;
+  cfg.horizon_steps = 400;
+  cfg.prediction_dt_h = 5.0;
+  cfg.prediction_budget = 20000;
+  ehsa_engine* engine = nullptr;
+  ASSERT_EQ(ehsa_engine_create(storage, sizeof storage, &cfg, &engine), EHSA_OK);
+  ehsa::eval::SyntheticHistoryConfig hc;
+  hc.seed = 5;
+  const auto history = ehsa::eval::make_synthetic_history(hc);
+  ehsa::core::Rng rng(8);
+  ehsa_health_report r;
+  std::memset(&r, 0, sizeof r);
+  std::size_t pf_features = 0, frame_slices = 0, frame_predictions = 0;
+  int bad_status = 0;
+  bool pending = false;
+  std::uint64_t t = 0;
+  double last_usage = 0.0, last_gain = 0.0;
+
+  ASSERT_TRUE(ehsa::test::alloc_counter_self_test());
+  ehsa::test::AllocScope scope;
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (const auto& p : history) {
+    if (ehsa_engine_step_feature(engine, p.usage_h, 1.0 / p.feature, &r) != EHSA_OK) ++bad_status;
+    while (r.status & EHSA_HEALTH_PREDICTION_PENDING)
+      if (ehsa_engine_continue_prediction(engine, &r) != EHSA_OK) ++bad_status;
+    last_usage = p.usage_h;
+    last_gain = p.feature;
+    if (r.prognosis_active && ++pf_features >= 40) break;
+  }
+  const int active_before_frames = r.prognosis_active;
+  for (std::uint16_t b = 1; b <= 3; ++b) {
+    bit_run(b, last_usage + 2.0 * b, last_gain * (1.0 - 0.003 * b), 300, t, rng,
+            [&](const SensorFrame& f) {
+              ehsa_sensor_frame c;
+              std::memset(&c, 0, sizeof c);
+              c.time_us = f.time_us;
+              c.pos_m = f.pos_m;
+              c.spool_m = f.spool_m;
+              c.dp_pa = f.dp_pa;
+              c.oil_temp_k = f.oil_temp_k;
+              c.supply_pa = f.supply_pa;
+              c.usage_h = f.usage_h;
+              c.valid = f.valid;
+              c.phase = static_cast<std::uint8_t>(f.phase);
+              c.bit_id = f.bit_id;
+              (void)ehsa_engine_step(engine, &c, &r);
+              const bool now_pending = (r.status & EHSA_HEALTH_PREDICTION_PENDING) != 0;
+              if (now_pending) ++frame_slices;
+              if (pending && !now_pending && r.rul_valid) ++frame_predictions;
+              pending = now_pending;
+            });
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  const auto stats = scope.stop();
+  ehsa_engine_destroy(engine);
+  EXPECT_EQ(stats.allocations, 0u) << stats.bytes << " bytes";
+  EXPECT_EQ(stats.frees, 0u);
+  EXPECT_EQ(bad_status, 0);
+  EXPECT_TRUE(active_before_frames);
+  EXPECT_EQ(r.alarm, 1);
+  EXPECT_GE(frame_slices, 3u);
+  EXPECT_EQ(frame_predictions, 3u);  // each BIT run's feature updated the filter and predicted
+  // The last feature is the third run's, from the frames: 1/K_p of that run.
+  EXPECT_NEAR(r.feature * last_gain * (1.0 - 0.009), 1.0, 0.02);
 }
