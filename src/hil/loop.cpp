@@ -487,15 +487,25 @@ void print_summary(std::FILE* out, const RunConfig& cfg, const RunResult& r,
                  fmt1(r.last_feature.rul_upper_h).c_str(), r.last_feature.usage_h);
   }
   std::fprintf(out, "timing:\n");
+  // Jitter (period - nominal) and deadline misses exist only against a deadline: when this
+  // side paces the loop (--realtime, local or rig). As fast as possible there is no deadline,
+  // and the external side has no pacer of its own.
+  const bool paced = cfg.realtime && cfg.mode != Mode::kExternal;
   const Percentiles per = r.stats.period();
   print_percentiles(out, "loop period", per, 1e6, "us");
-  print_percentiles(out, "jitter", r.stats.jitter(), 1e6, "us");
+  if (paced) print_percentiles(out, "jitter", r.stats.jitter(), 1e6, "us");
   print_percentiles(out, cfg.mode == Mode::kRig ? "send+report" : "engine step", r.stats.step(),
                     1e6, "us");
-  std::fprintf(out, "  deadline misses %" PRIu64 " (late wakes %" PRIu64 ", overruns %" PRIu64
-                    ", skipped periods %" PRIu64 ")\n",
-               r.pacer.deadline_misses(), r.pacer.late_wakes, r.pacer.overruns,
-               r.pacer.skipped_periods);
+  if (paced) {
+    std::fprintf(out, "  deadline misses %" PRIu64 " (late wakes %" PRIu64 ", overruns %" PRIu64
+                      ", skipped periods %" PRIu64 ")\n",
+                 r.pacer.deadline_misses(), r.pacer.late_wakes, r.pacer.overruns,
+                 r.pacer.skipped_periods);
+  } else {
+    std::fprintf(out, "  (no jitter or deadline misses: %s)\n",
+                 cfg.mode == Mode::kExternal ? "paced by the rig, no local deadline"
+                                             : "not paced, no deadline; see --realtime");
+  }
   if (cfg.mode != Mode::kLocal) {
     const LinkCounters& l = r.link;
     std::fprintf(out, "link:\n  datagrams sent %" PRIu64 " (dropped at send %" PRIu64

@@ -44,7 +44,7 @@ endfunction()
 
 # Healthy plant frames of a whole life trip none of the engine's input checks.
 ehsa_hil_e2e(DefaultRunIsOneLifeWithAHealthLinePerFlightAndASummary 0
-  STDOUT "flight +1 usage .*\nflight +60 usage [^\n]*truth[^\n]*\nsummary \\(local, as fast as possible\\):\n[^\n]*, features 60, [^\n]*\n  engine input checks: 0 frames dropped \\([^\n]*\\), 0 BIT runs tainted\n.*detection: .*deadline misses")
+  STDOUT "flight +1 usage .*\nflight +60 usage [^\n]*truth[^\n]*\nsummary \\(local, as fast as possible\\):\n[^\n]*, features 60, [^\n]*\n  engine input checks: 0 frames dropped \\([^\n]*\\), 0 BIT runs tainted\n.*detection: .*\ntiming:\n  loop period [^\n]*\n  engine step [^\n]*\n  \\(no jitter or deadline misses: not paced")
 ehsa_hil_e2e(DurationLimitsTheSimulatedTime 0 ARGS --duration-s 2.5 --quiet
   STDOUT "frames 2500, reports 2500, .*simulated 2\\.500 s")
 ehsa_hil_e2e(UnknownModeExitsWith2 2 ARGS --mode bogus STDERR "^ehsa-hil: error: --mode")

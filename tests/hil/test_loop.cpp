@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "ehsa/link/crc32.hpp"
@@ -99,6 +101,41 @@ TEST(LocalLoopTest, GivesBitIdenticalReportsForTheSameSeed) {
   EXPECT_NE(a.report_digest, c.report_digest);
   EXPECT_EQ(a.stats.iterations(), a.frames);
   EXPECT_EQ(a.pacer.deadline_misses(), 0u);  // as fast as possible: nothing can be missed
+}
+
+// The summary's timing block: jitter and deadline misses only when this side paces the loop.
+std::string summary_text(ehsa::hil::Mode mode, bool realtime) {
+  ehsa::hil::RunConfig rc;
+  rc.mode = mode;
+  rc.realtime = realtime;
+  ehsa::hil::RunResult r;
+  char* buf = nullptr;
+  std::size_t len = 0;
+  std::FILE* f = open_memstream(&buf, &len);
+  if (f == nullptr) return {};
+  ehsa::hil::print_summary(f, rc, r, nullptr);
+  std::fclose(f);
+  std::string text(buf, len);
+  std::free(buf);
+  return text;
+}
+
+TEST(SummaryTest, PrintsJitterAndDeadlineMissesOnlyWhenPaced) {
+  using ehsa::hil::Mode;
+  for (Mode m : {Mode::kLocal, Mode::kRig}) {
+    const std::string fast = summary_text(m, false);
+    EXPECT_NE(fast.find("loop period"), std::string::npos) << fast;
+    EXPECT_EQ(fast.find("\n  jitter "), std::string::npos) << fast;
+    EXPECT_EQ(fast.find("\n  deadline misses "), std::string::npos) << fast;
+    const std::string paced = summary_text(m, true);
+    EXPECT_NE(paced.find("\n  jitter "), std::string::npos) << paced;
+    EXPECT_NE(paced.find("\n  deadline misses "), std::string::npos) << paced;
+  }
+  for (bool realtime : {false, true}) {
+    const std::string ext = summary_text(Mode::kExternal, realtime);
+    EXPECT_EQ(ext.find("\n  jitter "), std::string::npos) << ext;
+    EXPECT_EQ(ext.find("\n  deadline misses "), std::string::npos) << ext;
+  }
 }
 
 }  // namespace
