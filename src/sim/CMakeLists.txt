@@ -2,7 +2,6 @@
 # table), scenarios and command generators, the run loop and CSV output behind ehsa-sim.
 # Allocates, throws (typed ConfigError / the plant's errors) and does I/O: never on target.
 find_package(yaml-cpp REQUIRED)
-find_package(spdlog REQUIRED)
 include(EhsaEmbed)
 
 add_library(ehsa_sim STATIC
@@ -16,7 +15,7 @@ set_target_properties(ehsa_sim PROPERTIES OUTPUT_NAME ehsa_sim POSITION_INDEPEND
 target_compile_features(ehsa_sim PUBLIC cxx_std_17)
 target_include_directories(ehsa_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 # SensorFrame (core, plain data) is how the plant's output reaches the CSV.
-target_link_libraries(ehsa_sim PUBLIC ehsa::core PRIVATE yaml-cpp spdlog::spdlog)
+target_link_libraries(ehsa_sim PUBLIC ehsa::core PRIVATE yaml-cpp)
 if(TARGET ehsa_plant)
   target_sources(ehsa_sim PRIVATE params_config.cpp run.cpp)
   target_link_libraries(ehsa_sim PUBLIC ehsa::plant)
