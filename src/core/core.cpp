@@ -4,10 +4,8 @@
 #include "ehsa/core/ring_buffer.hpp"
 #include "ehsa/core/rng.hpp"
 #include "ehsa/core/sensor_frame.hpp"
-#include "ehsa/core/static_vector.hpp"
 #include "ehsa/core/status.hpp"
 
 namespace ehsa::core {
-template class StaticVector<double, 16>;
 template class RingBuffer<double, 16>;
 }  // namespace ehsa::core

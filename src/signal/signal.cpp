@@ -3,8 +3,3 @@
 #include "ehsa/signal/derivative.hpp"
 #include "ehsa/signal/low_pass.hpp"
 #include "ehsa/signal/running_stats.hpp"
-#include "ehsa/signal/windowed_mean.hpp"
-
-namespace ehsa::signal {
-template class WindowedMean<256>;
-}  // namespace ehsa::signal

@@ -1,18 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <vector>
 
 #include "alloc_counter.hpp"
 #include "ehsa/core/rng.hpp"
 #include "ehsa/signal/running_stats.hpp"
-#include "ehsa/signal/windowed_mean.hpp"
 
 using ehsa::core::Status;
 using ehsa::signal::RunningStats;
-using ehsa::signal::WindowedMean;
 
 namespace {
 
@@ -122,64 +119,4 @@ TEST(RunningStatsTest, MakesNoHeapAllocationPerSample) {
   EXPECT_EQ(scope.stop().allocations, 0u);
   EXPECT_EQ(refused, 0);
   EXPECT_EQ(s.count(), 20000u);
-}
-
-// ------------------------------------------------------------------------------ WindowedMean
-TEST(WindowedMeanTest, EqualsTheDirectMeanOfTheLastMSamples) {
-  WindowedMean<64> wm;
-  ASSERT_EQ(wm.configure(37), Status::kOk);
-  ehsa::core::Rng rng(23);
-  std::deque<double> ref;
-  double max_err = 0.0;
-  // 2e5 updates on a 1e6 offset: the compensated sum must not drift with the update count.
-  for (int n = 0; n < 200000; ++n) {
-    const double x = 1e6 + rng.normal(0.0, 1.0);
-    ASSERT_EQ(wm.update(x), Status::kOk);
-    ref.push_back(x);
-    if (ref.size() > 37) ref.pop_front();
-    double sum = 0.0;
-    for (double v : ref) sum += v;
-    ASSERT_EQ(wm.size(), ref.size());
-    max_err = std::max(max_err, std::fabs(wm.mean() - sum / static_cast<double>(ref.size())));
-  }
-  // The reference's own plain sum of 37 values ~3.7e7 rounds at ~37 ulp(3.7e7) / 37 ~ 1e-8.
-  EXPECT_LT(max_err, 1e-8);
-  EXPECT_TRUE(wm.full());
-}
-
-TEST(WindowedMeanTest, ReportsMeanOfPartialWindowWhileFilling) {
-  WindowedMean<8> wm;
-  ASSERT_EQ(wm.configure(4), Status::kOk);
-  EXPECT_EQ(wm.mean(), 0.0);
-  ASSERT_EQ(wm.update(1.0), Status::kOk);
-  ASSERT_EQ(wm.update(3.0), Status::kOk);
-  EXPECT_EQ(wm.size(), 2u);
-  EXPECT_EQ(wm.mean(), 2.0);
-  for (double v : {5.0, 7.0, 9.0}) ASSERT_EQ(wm.update(v), Status::kOk);
-  EXPECT_EQ(wm.mean(), 6.0);  // 3, 5, 7, 9
-}
-
-TEST(WindowedMeanTest, RejectsBadWindowAndNonFiniteSamples) {
-  WindowedMean<8> wm;
-  EXPECT_EQ(wm.update(1.0), Status::kNotInitialized);
-  EXPECT_EQ(wm.configure(0), Status::kInvalidArgument);
-  EXPECT_EQ(wm.configure(9), Status::kCapacityExceeded);
-  ASSERT_EQ(wm.configure(8), Status::kOk);
-  ASSERT_EQ(wm.update(2.0), Status::kOk);
-  EXPECT_EQ(wm.configure(9), Status::kCapacityExceeded);
-  EXPECT_EQ(wm.update(std::numeric_limits<double>::quiet_NaN()), Status::kNotFinite);
-  EXPECT_EQ(wm.window(), 8u);
-  EXPECT_EQ(wm.size(), 1u);
-  EXPECT_EQ(wm.mean(), 2.0);
-}
-
-TEST(WindowedMeanTest, MakesNoHeapAllocationPerSample) {
-  WindowedMean<256> wm;
-  ASSERT_EQ(wm.configure(200), Status::kOk);
-  ehsa::core::Rng rng(24);
-  ehsa::test::AllocScope scope;
-  int refused = 0;
-  for (int n = 0; n < 20000; ++n) refused += wm.update(rng.normal()) == Status::kOk ? 0 : 1;
-  EXPECT_EQ(scope.stop().allocations, 0u);
-  EXPECT_EQ(refused, 0);
 }

@@ -2,12 +2,11 @@
 #include <cstdio>
 
 #include "ehsa/core/rng.hpp"
-#include "ehsa/core/static_vector.hpp"
 
 int main() {
   ehsa::core::Rng rng(1);
-  ehsa::core::StaticVector<double, 4> v;
-  if (!ehsa::core::ok(v.push_back(rng.uniform()))) return 1;
-  std::printf("consumer: ok (%zu value)\n", v.size());
+  const double u = rng.uniform();
+  if (!(u >= 0.0 && u < 1.0)) return 1;
+  std::printf("consumer: ok (%g)\n", u);
   return 0;
 }
