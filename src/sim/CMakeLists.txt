@@ -13,7 +13,9 @@ add_library(ehsa_sim STATIC
 add_library(ehsa::sim ALIAS ehsa_sim)
 set_target_properties(ehsa_sim PROPERTIES OUTPUT_NAME ehsa_sim POSITION_INDEPENDENT_CODE ON)
 target_compile_features(ehsa_sim PUBLIC cxx_std_17)
-target_include_directories(ehsa_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_include_directories(ehsa_sim PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # SensorFrame (core, plain data) is how the plant's output reaches the CSV.
 target_link_libraries(ehsa_sim PUBLIC ehsa::core PRIVATE yaml-cpp)
 if(TARGET ehsa_plant)

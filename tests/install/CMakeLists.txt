@@ -1,5 +1,6 @@
 # Installs this build into a scratch prefix, then configures, builds and runs a separate
-# consumer project that does find_package(ehsa_phm CONFIG REQUIRED) and links ehsa::core.
+# consumer project that does find_package(ehsa_phm CONFIG REQUIRED), links every exported
+# library (ehsa::core, ehsa::eval, ehsa::plant, ehsa::sim) and calls compiled code of each.
 # Proves the exported package works from outside the source tree.
 if(NOT EHSA_INSTALL)
   return()
