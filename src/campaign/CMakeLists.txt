@@ -11,3 +11,6 @@ target_link_libraries(ehsa_campaign PUBLIC ehsa_core ehsa_eval ehsa_plant ehsa_s
 ehsa_target_defaults(ehsa_campaign)
 find_package(Threads REQUIRED)
 target_link_libraries(ehsa_campaign PUBLIC Threads::Threads)
+# summary.json is built as a JSON value (campaign.cpp); header-only, Debian nlohmann-json3-dev.
+find_package(nlohmann_json 3.2 REQUIRED)
+target_link_libraries(ehsa_campaign PRIVATE nlohmann_json::nlohmann_json)

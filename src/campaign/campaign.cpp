@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/eval/detection_metrics.hpp"
 #include "ehsa/eval/prognostic_metrics.hpp"
@@ -229,30 +231,74 @@ AggregateMetrics aggregate(const std::vector<HistoryResult>& hs) {
   return a;
 }
 
-// Minimal JSON output: numbers with 17 significant digits, non-finite as null.
+// summary.json. The document is built as a JSON value (nlohmann::ordered_json: members keep
+// the order they are set in); the writer below keeps the file's established layout (one line
+// per top-level member, objects inline, one line per history) and number format (integers as
+// such, reals with 17 significant digits, round-trip exact; non-finite reals as null).
+using Json = nlohmann::ordered_json;
+
 std::string num(double v) {
   if (!std::isfinite(v)) return "null";
   char b[40];
   std::snprintf(b, sizeof b, "%.17g", v);
   return b;
 }
-std::string quote(const std::string& s) {
-  std::string o = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') {
-      o += '\\';
-      o += ch;
-    } else if (static_cast<unsigned char>(ch) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(ch)));
-      o += b;
-    } else {
-      o += ch;
+// A real that is absent (e.g. no detection): null.
+Json real_or_null(bool present, double v) { return present ? Json(v) : Json(nullptr); }
+
+void emit_inline(std::ostream& os, const Json& v) {
+  switch (v.type()) {
+    case Json::value_t::object: {
+      os << '{';
+      const char* sep = "";
+      for (const auto& [key, value] : v.items()) {
+        os << sep << Json(key).dump() << ": ";
+        emit_inline(os, value);
+        sep = ", ";
+      }
+      os << '}';
+      return;
     }
+    case Json::value_t::array: {
+      os << '[';
+      const char* sep = "";
+      for (const auto& value : v) {
+        os << sep;
+        emit_inline(os, value);
+        sep = ", ";
+      }
+      os << ']';
+      return;
+    }
+    case Json::value_t::number_float:
+      os << num(v.get<double>());
+      return;
+    default:  // strings (escaped by nlohmann), integers, booleans, null
+      os << v.dump(-1, ' ', false, Json::error_handler_t::replace);
+      return;
   }
-  return o + "\"";
 }
-const char* boolean(bool b) { return b ? "true" : "false"; }
+
+void write_summary(std::ostream& os, const Json& doc) {
+  os << "{\n";
+  std::size_t i = 0;
+  for (const auto& [key, value] : doc.items()) {
+    os << "  " << Json(key).dump() << ": ";
+    if (value.is_array()) {  // one element per line
+      os << "[\n";
+      for (std::size_t k = 0; k < value.size(); ++k) {
+        os << "    ";
+        emit_inline(os, value[k]);
+        os << (k + 1 < value.size() ? ",\n" : "\n");
+      }
+      os << "  ]";
+    } else {
+      emit_inline(os, value);
+    }
+    os << (++i < doc.size() ? ",\n" : "\n");
+  }
+  os << "}\n";
+}
 
 std::string history_file(const HistoryResult& h) {
   char b[64];
@@ -371,6 +417,94 @@ CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig&
   return r;
 }
 
+namespace {
+Json summary_json(const CampaignResult& r, const CampaignConfig& c) {
+  const auto& a = r.aggregate;
+  const auto& m = c.metrics;
+  const auto& t = r.threshold;
+  Json doc;
+  doc["seed"] = c.seed;
+  doc["failure"] = {{"definition", "internal leakage at rated dP exceeds limit"},
+                    {"leak_flow_limit_m3_s", c.failure.leak_flow_limit_m3_s},
+                    {"rated_dp_pa", c.failure.rated_dp_pa},
+                    {"k1_m3_s_pa", c.failure.k1_m3_s_pa()}};
+  doc["feature_threshold"] = {
+      {"feature", "engine_spool_per_pressure_m_pa"},
+      {"units", t.threshold.units == engine::ThresholdUnits::kIndicator
+                    ? "indicator (temperature-compensated)"
+                    : "feature"},
+      {"temperature_exponent", t.temperature_exponent},
+      {"failure_indicator_sd", t.failure_indicator_sd},
+      {"mean", t.threshold.mean},
+      {"sd", t.threshold.sd},
+      {"lower", t.threshold.lower},
+      {"upper", t.threshold.upper},
+      {"healthy_mean", t.healthy_mean},
+      {"healthy_sd", t.healthy_sd},
+      {"samples", t.samples}};
+  doc["metrics_parameters"] = {
+      {"alpha_lambda_alpha", m.alpha_lambda_alpha},
+      {"lambda", m.lambda},
+      {"beta", m.beta},
+      {"horizon_alpha", m.horizon_alpha},
+      {"horizon_variant", "constant band r* +/- alpha t_EoL, first entry"},
+      {"rul_point", "median; predictions with the median beyond the horizon are left out of RA, "
+                    "CRA and convergence"}};
+  doc["detector"] = {
+      {"baseline", c.life.baseline_flights},
+      {"confidence_level", c.detector_confidence},
+      {"persistence", std::to_string(c.persistence_k) + " of " + std::to_string(c.persistence_n)}};
+  doc["aggregate"] = {{"degraded", a.degraded},
+                      {"healthy", a.healthy},
+                      {"detected", a.detected},
+                      {"missed_detections", a.missed},
+                      {"false_alarms_healthy", a.false_alarms_healthy},
+                      {"false_alarms_degraded_before_onset", a.false_alarms_degraded},
+                      {"failed_histories", a.failed_histories},
+                      {"mean_leak_fraction_at_detection", a.mean_leak_fraction_at_detection},
+                      {"mean_detection_lead_h", a.mean_detection_lead_h},
+                      {"horizons_found", a.horizons_found},
+                      {"mean_prognostic_horizon_h", a.mean_prognostic_horizon_h},
+                      {"alpha_lambda_evaluated", a.alpha_lambda_evaluated},
+                      {"alpha_lambda_passed", a.alpha_lambda_passed},
+                      {"mean_ra_at_lambda", a.mean_ra_at_lambda},
+                      {"mean_cra", a.mean_cra},
+                      {"mean_convergence", a.mean_convergence},
+                      {"mean_abs_rul_error_at_lambda_h", a.mean_abs_rul_error_at_lambda_h}};
+  Json histories = Json::array();
+  for (const auto& h : r.histories) {
+    const auto& hm = h.metrics;
+    const bool al = hm.alpha_lambda_evaluated;
+    histories.push_back(
+        {{"id", h.history.id},
+         {"kind", h.history.degraded ? "degraded" : "healthy"},
+         {"file", history_file(h)},
+         {"flights", h.flights.size()},
+         {"shape", to_string(h.history.shape)},
+         {"power_exponent", h.history.power_exponent},
+         {"onset_h", h.history.onset_h},
+         {"eol_h", h.history.eol_h},
+         {"failed", h.failed},
+         {"failure_message", h.failure_message},
+         {"detected", hm.detected},
+         {"detection_h", real_or_null(hm.detected, hm.detection_h)},
+         {"leak_fraction_at_detection", real_or_null(hm.detected, hm.leak_fraction_at_detection)},
+         {"false_alarm", hm.false_alarm},
+         {"missed", hm.missed},
+         {"predictions", hm.predictions},
+         {"point_predictions", hm.point_predictions},
+         {"prognostic_horizon_h", real_or_null(hm.horizon_found, hm.prognostic_horizon_h)},
+         {"alpha_lambda_pass", al ? Json(hm.alpha_lambda_pass) : Json(nullptr)},
+         {"ra_at_lambda", real_or_null(al, hm.ra_at_lambda)},
+         {"cra", real_or_null(al, hm.cra)},
+         {"convergence", real_or_null(al, hm.convergence)},
+         {"rul_error_at_lambda_h", real_or_null(al, hm.rul_error_at_lambda_h)}});
+  }
+  doc["histories"] = std::move(histories);
+  return doc;
+}
+}  // namespace
+
 std::vector<std::string> write_campaign(const CampaignResult& r, const CampaignConfig& c,
                                         const std::string& dir) {
   std::vector<std::string> files;
@@ -403,77 +537,7 @@ std::vector<std::string> write_campaign(const CampaignResult& r, const CampaignC
     }
   }
   std::ofstream js = open("summary.json");
-  const auto& a = r.aggregate;
-  const auto& m = c.metrics;
-  js << "{\n  \"seed\": " << c.seed << ",\n";
-  js << "  \"failure\": {\"definition\": " << quote("internal leakage at rated dP exceeds limit")
-     << ", \"leak_flow_limit_m3_s\": " << num(c.failure.leak_flow_limit_m3_s)
-     << ", \"rated_dp_pa\": " << num(c.failure.rated_dp_pa)
-     << ", \"k1_m3_s_pa\": " << num(c.failure.k1_m3_s_pa()) << "},\n";
-  js << "  \"feature_threshold\": {\"feature\": \"engine_spool_per_pressure_m_pa\", "
-     << "\"units\": \"" << (r.threshold.threshold.units == engine::ThresholdUnits::kIndicator
-                                ? "indicator (temperature-compensated)" : "feature") << "\", "
-     << "\"temperature_exponent\": " << num(r.threshold.temperature_exponent)
-     << ", \"failure_indicator_sd\": " << num(r.threshold.failure_indicator_sd)
-     << ", \"mean\": "
-     << num(r.threshold.threshold.mean) << ", \"sd\": " << num(r.threshold.threshold.sd)
-     << ", \"lower\": " << num(r.threshold.threshold.lower)
-     << ", \"upper\": " << num(r.threshold.threshold.upper)
-     << ", \"healthy_mean\": " << num(r.threshold.healthy_mean)
-     << ", \"healthy_sd\": " << num(r.threshold.healthy_sd)
-     << ", \"samples\": " << r.threshold.samples << "},\n";
-  js << "  \"metrics_parameters\": {\"alpha_lambda_alpha\": " << num(m.alpha_lambda_alpha)
-     << ", \"lambda\": " << num(m.lambda) << ", \"beta\": " << num(m.beta)
-     << ", \"horizon_alpha\": " << num(m.horizon_alpha)
-     << ", \"horizon_variant\": \"constant band r* +/- alpha t_EoL, first entry\""
-     << ", \"rul_point\": \"median; predictions with the median beyond the horizon are left out of RA, CRA and convergence\"},\n";
-  js << "  \"detector\": {\"baseline\": " << c.life.baseline_flights
-     << ", \"confidence_level\": " << num(c.detector_confidence)
-     << ", \"persistence\": \"" << c.persistence_k << " of " << c.persistence_n << "\"},\n";
-  js << "  \"aggregate\": {\"degraded\": " << a.degraded << ", \"healthy\": " << a.healthy
-     << ", \"detected\": " << a.detected << ", \"missed_detections\": " << a.missed
-     << ", \"false_alarms_healthy\": " << a.false_alarms_healthy
-     << ", \"false_alarms_degraded_before_onset\": " << a.false_alarms_degraded
-     << ", \"failed_histories\": " << a.failed_histories
-     << ", \"mean_leak_fraction_at_detection\": " << num(a.mean_leak_fraction_at_detection)
-     << ", \"mean_detection_lead_h\": " << num(a.mean_detection_lead_h)
-     << ", \"horizons_found\": " << a.horizons_found
-     << ", \"mean_prognostic_horizon_h\": " << num(a.mean_prognostic_horizon_h)
-     << ", \"alpha_lambda_evaluated\": " << a.alpha_lambda_evaluated
-     << ", \"alpha_lambda_passed\": " << a.alpha_lambda_passed
-     << ", \"mean_ra_at_lambda\": " << num(a.mean_ra_at_lambda)
-     << ", \"mean_cra\": " << num(a.mean_cra)
-     << ", \"mean_convergence\": " << num(a.mean_convergence)
-     << ", \"mean_abs_rul_error_at_lambda_h\": " << num(a.mean_abs_rul_error_at_lambda_h)
-     << "},\n  \"histories\": [\n";
-  for (std::size_t i = 0; i < r.histories.size(); ++i) {
-    const auto& h = r.histories[i];
-    const auto& hm = h.metrics;
-    js << "    {\"id\": " << h.history.id << ", \"kind\": \""
-       << (h.history.degraded ? "degraded" : "healthy") << "\", \"file\": "
-       << quote(history_file(h)) << ", \"flights\": " << h.flights.size()
-       << ", \"shape\": \"" << to_string(h.history.shape) << "\", \"power_exponent\": "
-       << num(h.history.power_exponent) << ", \"onset_h\": " << num(h.history.onset_h)
-       << ", \"eol_h\": " << num(h.history.eol_h) << ", \"failed\": " << boolean(h.failed)
-       << ", \"failure_message\": " << quote(h.failure_message)
-       << ", \"detected\": " << boolean(hm.detected)
-       << ", \"detection_h\": " << (hm.detected ? num(hm.detection_h) : "null")
-       << ", \"leak_fraction_at_detection\": "
-       << (hm.detected ? num(hm.leak_fraction_at_detection) : "null")
-       << ", \"false_alarm\": " << boolean(hm.false_alarm)
-       << ", \"missed\": " << boolean(hm.missed) << ", \"predictions\": " << hm.predictions
-       << ", \"point_predictions\": " << hm.point_predictions
-       << ", \"prognostic_horizon_h\": " << (hm.horizon_found ? num(hm.prognostic_horizon_h) : "null")
-       << ", \"alpha_lambda_pass\": "
-       << (hm.alpha_lambda_evaluated ? boolean(hm.alpha_lambda_pass) : "null")
-       << ", \"ra_at_lambda\": " << (hm.alpha_lambda_evaluated ? num(hm.ra_at_lambda) : "null")
-       << ", \"cra\": " << (hm.alpha_lambda_evaluated ? num(hm.cra) : "null")
-       << ", \"convergence\": " << (hm.alpha_lambda_evaluated ? num(hm.convergence) : "null")
-       << ", \"rul_error_at_lambda_h\": "
-       << (hm.alpha_lambda_evaluated ? num(hm.rul_error_at_lambda_h) : "null") << "}"
-       << (i + 1 < r.histories.size() ? "," : "") << "\n";
-  }
-  js << "  ]\n}\n";
+  write_summary(js, summary_json(r, c));
   return files;
 }
 
