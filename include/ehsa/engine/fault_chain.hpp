@@ -75,7 +75,8 @@ struct ChainConfig {
   features::VogelFit viscosity{};     ///< oil viscosity law for nu(T)
 
   // Detection.
-  detect::DetectorConfig detector{};  ///< direction: kRising for the spool-per-pressure feature
+  detect::DetectorConfig detector{};  ///< direction: kRising for the default feature (spool
+                                      ///< per pressure, m/Pa); kFalling for K_p (Pa/m)
 
   // Prognosis.
   FailureThreshold failure{};         ///< feature units; required (lower > 0)
