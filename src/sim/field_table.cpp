@@ -231,7 +231,9 @@ void assign_field(const Field& field, std::string_view raw, bool quoted,
       if (v > field.max) {
         fail("value " + std::string(text) + " above maximum " + with_unit(field, field.max));
       }
-      if (is_int) {
+      if (is_int && field.integer == nullptr) {
+        field.store_integer(static_cast<long long>(v));
+      } else if (is_int) {
         *field.integer = static_cast<int>(v);
       } else {
         *field.real = v;
@@ -335,7 +337,8 @@ std::string field_value_text(const Field& field) {
       return buf;
     }
     case FieldKind::kInteger:
-      return std::to_string(*field.integer);
+      return field.integer != nullptr ? std::to_string(*field.integer)
+                                      : std::to_string(field.load_integer());
     case FieldKind::kBool:
       return *field.boolean ? "true" : "false";
     case FieldKind::kChoice: {

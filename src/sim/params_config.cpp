@@ -134,9 +134,6 @@ std::string params_to_yaml(const plant::EhsaParams& p, std::string_view previous
       case FieldKind::kReal:
         value = shortest_text(*f.real);
         break;
-      case FieldKind::kInteger:
-        value = std::to_string(*f.integer);
-        break;
       default:
         value = field_value_text(f);
         break;

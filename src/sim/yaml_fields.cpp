@@ -218,8 +218,9 @@ std::string require_scalar(const YAML::Node& node, const std::string& file,
 
 namespace ehsa::sim {
 
-void load_yaml_text(std::string_view text, const std::string& file, const FieldTable& table) {
-  detail::load_mapping(detail::parse_mapping_document(text, file), table, file);
+void load_yaml_text(std::string_view text, const std::string& file, const FieldTable& table,
+                    std::map<std::string, SourceLocation>* value_at) {
+  detail::load_mapping(detail::parse_mapping_document(text, file), table, file, "", {}, value_at);
 }
 
 }  // namespace ehsa::sim

@@ -7,8 +7,10 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <map>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace ehsa::sim {
@@ -25,7 +27,9 @@ struct Field {
   bool required = true;                  ///< a missing required key is an error
   std::vector<std::string> choices;      ///< allowed names (kChoice)
   double* real = nullptr;                ///< bound value (kReal)
-  int* integer = nullptr;                ///< bound value (kInteger)
+  int* integer = nullptr;                ///< bound value (kInteger), or else:
+  std::function<void(long long)> store_integer;  ///< kInteger bound to another integer type
+  std::function<long long()> load_integer;       ///< (add_count)
   bool* boolean = nullptr;               ///< bound value (kBool)
   std::string* text = nullptr;           ///< bound value (kText)
   std::function<std::size_t()> get_choice;      ///< index into choices (kChoice)
@@ -45,6 +49,21 @@ class FieldTable {
                   std::string tag = "");
   Field& add_integer(std::string path, int& ref, double min, double max, std::string unit = "",
                      std::string tag = "");
+  // An integer key bound to an integer type other than int (std::size_t, std::uint32_t,
+  // std::uint64_t, ...); [min, max] must lie inside the type's range.
+  template <class T>
+  Field& add_count(std::string path, T& ref, double min, double max, std::string unit = "") {
+    static_assert(std::is_integral_v<T> && !std::is_same_v<T, bool>, "add_count: an integer");
+    Field f;
+    f.path = std::move(path);
+    f.kind = FieldKind::kInteger;
+    f.min = min;
+    f.max = max;
+    f.unit = std::move(unit);
+    f.store_integer = [&ref](long long v) { ref = static_cast<T>(v); };
+    f.load_integer = [&ref] { return static_cast<long long>(ref); };
+    return add(std::move(f));
+  }
   Field& add_bool(std::string path, bool& ref, std::string tag = "");
   Field& add_text(std::string path, std::string& ref);
   Field& add_choice(std::string path, std::vector<std::string> names,
@@ -72,7 +91,10 @@ void assign_field(const Field& field, std::string_view text, bool quoted,
 // Load a whole YAML document (root: a mapping) into `table`: empty or non-text input, YAML
 // syntax errors, unknown / duplicate / missing keys, wrong types, non-finite or out-of-range
 // values all throw ConfigError naming `file`, the line and the key path.
-void load_yaml_text(std::string_view text, const std::string& file, const FieldTable& table);
+// If `value_at` is given it receives where each value was written, by key path (for the
+// caller's cross-field checks to name the right line).
+void load_yaml_text(std::string_view text, const std::string& file, const FieldTable& table,
+                    std::map<std::string, SourceLocation>* value_at = nullptr);
 
 // Apply one "key=value" assignment (the --param syntax) through `table`. Unknown key, bad
 // syntax, wrong type or range -> ConfigError whose file is `source` and key is the key.
