@@ -2,6 +2,7 @@
 //   ehsa-campaign run [--histories N] [--healthy M] [--seed S] [--jobs J] [--out DIR]
 //   ehsa-campaign select-features [--levels N] [--repeats M] [--seed S] [--jobs J]
 //     [--config FILE] [--param key=value]...
+//     [--campaign-config FILE] [--life-config FILE] [--bit-config FILE] [--engine-config FILE]
 //     [--history-param degraded|healthy:ID[@FLIGHT]:key=value]...
 // Exit codes: 0 ok, 2 usage or configuration (one line naming file:line:key, or --param: key;
 // also a campaign setting the engine refuses),
@@ -13,9 +14,12 @@
 #include <algorithm>
 #include <cstdlib>
 #include <exception>
+#include <functional>
+#include <vector>
 
 #include "ehsa/campaign/campaign.hpp"
 #include "ehsa/campaign/selection.hpp"
+#include "ehsa/campaign/settings.hpp"
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -26,18 +30,49 @@
 int main(int argc, char** argv) {
   CLI::App app{"ehsa-campaign: leakage BIT, feature selection and life-history campaigns"};
   app.require_subcommand(1);
-  ehsa::campaign::SelectionConfig sc;
+  // The settings come from config/campaign.yaml, life.yaml, bit.yaml and engine.yaml (the
+  // built-in copies, or the files given); an option below overrides its key when given, so
+  // the options are bound to a staging copy and applied after the files are loaded.
+  ehsa::campaign::CampaignFiles settings_files;
+  ehsa::campaign::CampaignConfig cli;
+  ehsa::campaign::SelectionConfig cli_sel;
+  using CC = ehsa::campaign::CampaignConfig;
+  using SC = ehsa::campaign::SelectionConfig;
+  std::vector<std::function<void(CC&, SC&)>> given;
+  // `opt`'s value is copied into the loaded settings by `copy` when the option was given.
+  const auto overrides = [&given](CLI::Option* opt, std::function<void(CC&, SC&)> copy) {
+    given.push_back([opt, copy](CC& c, SC& s) {
+      if (opt->count() > 0) copy(c, s);
+    });
+  };
+  const auto add_files = [&settings_files](CLI::App* sub) {
+    sub->add_option("--campaign-config", settings_files.campaign,
+                    "campaign settings (YAML); default: the built-in config/campaign.yaml");
+    sub->add_option("--life-config", settings_files.life,
+                    "life histories and failure definition (YAML); default: the built-in "
+                    "config/life.yaml");
+    sub->add_option("--bit-config", settings_files.bit,
+                    "leakage BIT (YAML); default: the built-in config/bit.yaml");
+    sub->add_option("--engine-config", settings_files.engine,
+                    "engine settings (YAML); default: the built-in config/engine.yaml");
+  };
   auto* sel = app.add_subcommand("select-features",
                                  "sweep leakage over the environment and rank BIT features");
-  sel->add_option("--levels", sc.levels, "leakage levels, log-spaced healthy..failure")
-      ->check(CLI::Range(3, 50));
-  sel->add_option("--repeats", sc.repeats, "environment draws per level")->check(CLI::Range(2, 100));
-  sel->add_option("--seed", sc.seed, "seed");
-  sel->add_option("--jobs", sc.jobs, "worker threads")->check(CLI::Range(1, 64));
-  ehsa::campaign::BitConfig bit;
-  sel->add_option("--dp-levels", bit.dp_levels_pa, "BIT pressure levels (Pa), in order")
-      ->delimiter(',');
-  sel->add_option("--level-s", bit.level_s, "time per pressure level (s)");
+  overrides(sel->add_option("--levels", cli_sel.levels, "leakage levels, log-spaced healthy..failure")
+                ->check(CLI::Range(3, 50)),
+            [&](CC&, SC& s) { s.levels = cli_sel.levels; });
+  overrides(sel->add_option("--repeats", cli_sel.repeats, "environment draws per level")
+                ->check(CLI::Range(2, 100)),
+            [&](CC&, SC& s) { s.repeats = cli_sel.repeats; });
+  overrides(sel->add_option("--seed", cli_sel.seed, "seed"),
+            [&](CC&, SC& s) { s.seed = cli_sel.seed; });
+  sel->add_option("--jobs", cli_sel.jobs, "worker threads")->check(CLI::Range(1, 64));
+  overrides(sel->add_option("--dp-levels", cli.bit.dp_levels_pa, "BIT pressure levels (Pa), in order")
+                ->delimiter(','),
+            [&](CC& c, SC&) { c.bit.dp_levels_pa = cli.bit.dp_levels_pa; });
+  overrides(sel->add_option("--level-s", cli.bit.level_s, "time per pressure level (s)"),
+            [&](CC& c, SC&) { c.bit.level_s = cli.bit.level_s; });
+  add_files(sel);
   // Plant parameters for both subcommands: a file (default: the built-in reference) and
   // --param overrides, through the same validated loader as ehsa-sim and ehsa-hil.
   std::string config_path;
@@ -45,31 +80,40 @@ int main(int argc, char** argv) {
   sel->add_option("--config", config_path,
                   "plant parameter file (YAML); default: the built-in config/ehsa_reference.yaml");
   sel->add_option("--param", params_set, "override one plant parameter, key=value (repeatable)");
-  ehsa::campaign::CampaignConfig cc;
   std::string out_dir = "campaign-out";
   bool plots = true;
   auto* run = app.add_subcommand("run", "life-history campaign: detection and RUL metrics");
-  run->add_option("--histories", cc.degraded_histories, "degraded histories")
-      ->check(CLI::Range(0, 1000));
-  run->add_option("--healthy", cc.healthy_histories, "healthy histories (false alarms)")
-      ->check(CLI::Range(0, 1000));
-  run->add_option("--seed", cc.seed, "campaign seed");
-  cc.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  run->add_option("--jobs", cc.jobs, "worker threads (results do not depend on it)")
+  overrides(run->add_option("--histories", cli.degraded_histories, "degraded histories")
+                ->check(CLI::Range(0, 1000)),
+            [&](CC& c, SC&) { c.degraded_histories = cli.degraded_histories; });
+  overrides(run->add_option("--healthy", cli.healthy_histories, "healthy histories (false alarms)")
+                ->check(CLI::Range(0, 1000)),
+            [&](CC& c, SC&) { c.healthy_histories = cli.healthy_histories; });
+  overrides(run->add_option("--seed", cli.seed, "campaign seed"),
+            [&](CC& c, SC&) { c.seed = cli.seed; });
+  cli.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run->add_option("--jobs", cli.jobs, "worker threads (results do not depend on it)")
       ->check(CLI::Range(1, 64));
   run->add_option("--out", out_dir, "output directory");
-  run->add_option("--baseline", cc.life.baseline_flights, "detector baseline flights")
-      ->check(CLI::Range(10, 500));
+  overrides(run->add_option("--baseline", cli.life.baseline_flights, "detector baseline flights")
+                ->check(CLI::Range(10, 500)),
+            [&](CC& c, SC&) { c.life.baseline_flights = cli.life.baseline_flights; });
   run->add_flag("!--no-plots", plots, "skip the PNG plots");
-  run->add_option("--particles", cc.particles, "particle count")->check(CLI::Range(10, 1000));
-  run->add_option("--x-noise", cc.indicator_noise_sd_per_sqrt_h,
-                  "process noise on the indicator (1/sqrt(h))");
-  run->add_option("--rate-noise", cc.growth_noise_sd_per_sqrt_h,
-                  "random walk of the growth rate (1/h per sqrt(h))");
-  run->add_option("--meas-rel", cc.measurement_sd_relative,
+  overrides(run->add_option("--particles", cli.particles, "particle count")
+                ->check(CLI::Range(10, 1000)),
+            [&](CC& c, SC&) { c.particles = cli.particles; });
+  overrides(run->add_option("--x-noise", cli.indicator_noise_sd_per_sqrt_h,
+                            "process noise on the indicator (1/sqrt(h))"),
+            [&](CC& c, SC&) { c.indicator_noise_sd_per_sqrt_h = cli.indicator_noise_sd_per_sqrt_h; });
+  overrides(run->add_option("--rate-noise", cli.growth_noise_sd_per_sqrt_h,
+                            "random walk of the growth rate (1/h per sqrt(h))"),
+            [&](CC& c, SC&) { c.growth_noise_sd_per_sqrt_h = cli.growth_noise_sd_per_sqrt_h; });
+  run->add_option("--meas-rel", cli.measurement_sd_relative,
                   "measurement noise growth with the indicator (default: from the sweep)");
-  run->add_flag("--adapt,!--no-adapt", cc.adapt_process_noise,
-                "innovation-based process-noise adaptation (default on)");
+  overrides(run->add_flag("--adapt,!--no-adapt", cli.adapt_process_noise,
+                          "innovation-based process-noise adaptation (default: campaign.yaml's)"),
+            [&](CC& c, SC&) { c.adapt_process_noise = cli.adapt_process_noise; });
+  add_files(run);
   run->add_option("--config", config_path,
                   "plant parameter file (YAML); default: the built-in config/ehsa_reference.yaml");
   run->add_option("--param", params_set, "override one plant parameter, key=value (repeatable)");
@@ -83,6 +127,16 @@ int main(int argc, char** argv) {
     ehsa::sim::apply_param_overrides(p, params_set);
     return p;
   };
+  // The files, then the options that were given.
+  ehsa::campaign::SelectionConfig sc;
+  const auto load_settings = [&] {
+    ehsa::campaign::CampaignConfig c = ehsa::campaign::load_campaign_config(settings_files, &sc);
+    for (const auto& apply : given) apply(c, sc);
+    c.jobs = cli.jobs;
+    c.measurement_sd_relative = cli.measurement_sd_relative;
+    sc.jobs = cli_sel.jobs;
+    return c;
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -91,6 +145,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) {
       const auto params = load_params();
+      ehsa::campaign::CampaignConfig cc = load_settings();
       for (const auto& h : history_params)
         cc.history_overrides.push_back(ehsa::campaign::parse_history_override(h));
       const auto t0 = std::chrono::steady_clock::now();
@@ -148,8 +203,10 @@ int main(int argc, char** argv) {
     }
     if (*sel) {
       const auto params = load_params();
+      const ehsa::campaign::CampaignConfig c = load_settings();
       const auto t0 = std::chrono::steady_clock::now();
-      const auto r = ehsa::campaign::run_selection(params, bit, sc);
+      const auto r = ehsa::campaign::run_selection(params, c.bit, c.engine.front, c.failure,
+                                                   c.life.environment, sc);
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::printf("%-12s %-9s %-11s", "k1_m3_s_pa", "oil_C", "supply_MPa");

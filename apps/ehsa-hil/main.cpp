@@ -18,11 +18,14 @@
 #include <vector>
 
 #include "ehsa/campaign/failure.hpp"
+#include "ehsa/campaign/settings.hpp"
 #include "ehsa/hil/life.hpp"
 #include "ehsa/hil/loop.hpp"
+#include "ehsa/hil/settings.hpp"
 #include "ehsa/hil/udp_socket.hpp"
 #include "ehsa/plant/errors.hpp"
 #include "ehsa/sim/config_error.hpp"
+#include "ehsa/sim/bit_config.hpp"
 #include "ehsa/sim/params_config.hpp"
 
 namespace {
@@ -55,8 +58,13 @@ int run(int argc, char** argv) {
   std::string peer_text = "127.0.0.1:" + std::to_string(kDefaultPort);
   std::string config_path;
   std::vector<std::string> params;
-  std::uint64_t seed = 1;
-  ehsa::hil::LifeConfig life;
+  // Settings files (default: the built-in copies of config/) and the options that override
+  // single keys of them (applied when given).
+  ehsa::hil::HilFiles files;
+  std::string life_path;
+  std::uint64_t seed = 0;
+  std::uint32_t flights = 0, healthy_flights = 0;
+  double bit_level_s = 0.0;
   ehsa::hil::RunConfig rc;
   double failure_feature = 0.0;
   double max_age_ms = 0.0;
@@ -71,14 +79,25 @@ int run(int argc, char** argv) {
   app.add_option("--config", config_path,
                  "plant parameter file (YAML); default: the built-in config/ehsa_reference.yaml");
   app.add_option("--param", params, "override one plant parameter, key=value (repeatable)");
-  app.add_option("--seed", seed, "plant noise and particle-filter seed (default 1)");
-  app.add_option("--flights", life.flights, "flights in the life (default 60)")
-      ->check(CLI::Range(2u, 100000u));
-  app.add_option("--healthy-flights", life.healthy_flights,
-                 "first flights at healthy leakage, the detector baseline (default 24)");
-  app.add_option("--bit-level-s", life.bit.level_s,
-                 "time per pressure level of the leakage BIT (s)")
-      ->capture_default_str();
+  app.add_option("--hil-config", files.life,
+                 "life schedule file (YAML); default: the built-in config/hil.yaml");
+  app.add_option("--bit-config", files.bit,
+                 "leakage BIT file (YAML); default: the built-in config/bit.yaml");
+  app.add_option("--engine-config", files.engine,
+                 "engine settings file (YAML); default: the built-in config/engine.yaml");
+  app.add_option("--life-config", life_path,
+                 "file with the failure definition (YAML); default: the built-in config/life.yaml");
+  const auto* seed_opt =
+      app.add_option("--seed", seed, "plant noise and particle-filter seed (default: hil.yaml's)");
+  const auto* flights_opt =
+      app.add_option("--flights", flights, "flights in the life (default: hil.yaml's)")
+          ->check(CLI::Range(2u, 100000u));
+  const auto* healthy_opt = app.add_option(
+      "--healthy-flights", healthy_flights,
+      "first flights at healthy leakage, the detector baseline (default: hil.yaml's)");
+  const auto* level_opt =
+      app.add_option("--bit-level-s", bit_level_s,
+                     "time per pressure level of the leakage BIT (s; default: bit.yaml's)");
   app.add_option("--duration-s", rc.duration_s,
                  "local/rig: stop after this much simulated time (s; default: the whole life)");
   app.add_option("--max-wall-s", rc.max_wall_s, "hard wall-clock limit of any mode (s, default 600)");
@@ -113,7 +132,6 @@ int run(int argc, char** argv) {
   rc.print_health = !quiet;
   rc.listen.port = static_cast<std::uint16_t>(listen_port);
   rc.max_age_us = static_cast<std::uint64_t>(max_age_ms * 1000.0);
-  life.seed = seed;
   if (!(rc.max_wall_s > 0.0) || !(rc.idle_timeout_s > 0.0) || !(rc.first_frame_timeout_s > 0.0) ||
       !(rc.report_timeout_s > 0.0) || !(rc.duration_s >= 0.0) || !(max_age_ms >= 0.0) ||
       !(failure_feature >= 0.0)) {
@@ -131,6 +149,18 @@ int run(int argc, char** argv) {
     ehsa::plant::EhsaParams p = config_path.empty() ? ehsa::sim::load_builtin_params()
                                                     : ehsa::sim::load_params_file(config_path);
     ehsa::sim::apply_param_overrides(p, params);
+    ehsa::hil::LifeConfig life = ehsa::hil::load_life_config(files);
+    if (seed_opt->count() > 0) life.seed = seed;
+    if (flights_opt->count() > 0) life.flights = flights;
+    if (healthy_opt->count() > 0) life.healthy_flights = healthy_flights;
+    if (level_opt->count() > 0) life.bit.level_s = bit_level_s;
+    // The healthy leakage is the plant's, the failure leakage the failure definition's; the
+    // supply scatter of the threshold sweep the campaign's environment range's.
+    ehsa::campaign::LifeConfig campaign_life;
+    ehsa::campaign::FailureDefinition def;
+    ehsa::campaign::load_life_file(life_path, campaign_life, def);
+    life.k1_healthy_m3_s_pa = p.leakage.k1_m3_s_pa;
+    life.k1_failure_m3_s_pa = def.k1_m3_s_pa();
     ehsa::hil::validate(life);
 
     std::unique_ptr<ehsa::hil::LifeSource> source;
@@ -144,17 +174,16 @@ int run(int argc, char** argv) {
     if (rc.mode != ehsa::hil::Mode::kRig) {
       // The failure threshold: the physical failure definition (leakage k1 at failure) mapped
       // into feature space once by the model (ehsa/campaign/failure.hpp), at this life's oil
-      // temperature and supply: the mean feature of 16 BITs and its standard error. A value
-      // given with --failure-feature replaces it with a crisp threshold.
+      // temperature and supply: the mean feature of threshold_samples BITs (hil.yaml) and its
+      // standard error. A value given with --failure-feature replaces it with a crisp threshold.
       ehsa::engine::FailureThreshold threshold;
       if (failure_feature == 0.0) {
-        ehsa::campaign::FailureDefinition def;
-        def.leak_flow_limit_m3_s = life.k1_failure_m3_s_pa * def.rated_dp_pa;
-        ehsa::campaign::EnvironmentRange env;
+        // The life's one oil temperature and nominal supply, with the campaign's supply scatter.
+        ehsa::campaign::EnvironmentRange env = campaign_life.environment;
         env.oil_temp_min_k = env.oil_temp_max_k = life.oil_temp_k;
         env.supply_nominal_pa = life.supply_pa;
-        const ehsa::campaign::FeatureThreshold mapped =
-            ehsa::campaign::map_failure_to_feature(p, life.bit, def, env, 16, seed, 1);
+        const ehsa::campaign::FeatureThreshold mapped = ehsa::campaign::map_failure_to_feature(
+            p, life.bit, life.engine.front, def, env, life.threshold_samples, life.seed, 1);
         threshold = mapped.threshold;
         temperature_exponent = mapped.temperature_exponent;
         failure_feature = threshold.mean;
@@ -164,7 +193,7 @@ int run(int argc, char** argv) {
       }
       engine = std::make_unique<ehsa::engine::PhmEngine>();
       const ehsa::engine::EngineConfig ec =
-          ehsa::hil::hil_engine_config(life, threshold, temperature_exponent, seed);
+          ehsa::hil::hil_engine_config(life, threshold, temperature_exponent, life.seed);
       threshold_in_indicator = threshold.units == ehsa::engine::ThresholdUnits::kIndicator;
       ec_threshold_lower = threshold.lower;
       ec_threshold_upper = threshold.upper;
@@ -178,7 +207,7 @@ int run(int argc, char** argv) {
       std::printf("ehsa-hil: %s, %u flights of %.1f h, BIT %.2f s, leakage k1 %.1e -> %.1e "
                   "m^3/(s Pa), failure at k1 = %.1e\n",
                   mode_name.c_str(), life.flights, life.flight_h,
-                  ehsa::campaign::bit_duration_s(life.bit),
+                  ehsa::sim::bit_duration_s(life.bit),
                   life.k1_healthy_m3_s_pa, life.k1_end_m3_s_pa, life.k1_failure_m3_s_pa);
     }
     if (engine && !quiet) {

@@ -1,9 +1,11 @@
-# ehsa::campaign: the seed 000 system end to end on the plant: the leakage BIT, feature
-# candidates and selection, life histories and the campaign runner. Host only.
+# ehsa::campaign: the seed 000 system end to end on the plant: the leakage BIT into the engine,
+# feature candidates and selection, life histories, the campaign runner and its settings files
+# (life.yaml, campaign.yaml). Host only.
 if(NOT TARGET ehsa_plant OR NOT TARGET ehsa_sim)
   return()
 endif()
-add_library(ehsa_campaign STATIC bit.cpp campaign.cpp engine_setup.cpp failure.cpp features.cpp life.cpp selection.cpp)
+add_library(ehsa_campaign STATIC campaign.cpp engine_setup.cpp failure.cpp features.cpp life.cpp
+  selection.cpp settings.cpp)
 add_library(ehsa::campaign ALIAS ehsa_campaign)
 target_compile_features(ehsa_campaign PUBLIC cxx_std_17)
 target_include_directories(ehsa_campaign PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

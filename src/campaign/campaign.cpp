@@ -147,7 +147,7 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
       core::SensorFrame last;
       bool any = false;
       const std::uint16_t bit_id = static_cast<std::uint16_t>(f.index + 1);
-      const BitResult bit = run_bit(plant, env, c.bit, bit_id, f.usage_h,
+      const sim::BitResult bit = sim::run_bit(plant, env, c.bit, bit_id, f.usage_h,
                                     [&](const core::SensorFrame& fr, const plant::PlantTruth&) {
                                       (void)engine->step(fr, report);
                                       last = fr;
@@ -288,7 +288,8 @@ HistoryOverride parse_history_override(const std::string& text) {
 }
 
 engine::EngineConfig campaign_engine_config(const CampaignConfig& c, const FeatureThreshold& t) {
-  engine::EngineConfig e = bit_engine_config(c.bit);
+  engine::EngineConfig e = sim::bit_engine_config(c.engine.front, c.bit);
+  sim::apply_campaign_settings(c.engine.campaign, e);
   e.failure = t.threshold;
   e.detector.baseline_count = static_cast<std::size_t>(c.life.baseline_flights);
   e.detector.confidence_level = c.detector_confidence;
@@ -304,16 +305,8 @@ engine::EngineConfig campaign_engine_config(const CampaignConfig& c, const Featu
       : t.failure_indicator_mean > 0.0 ? t.failure_indicator_sd / t.failure_indicator_mean
                                        : 0.0;
   e.filter.adaptation.enabled = c.adapt_process_noise;
-  e.growth_form = prognosis::GrowthForm::kExponential;
-  e.growth_rate_prior_mean = 0.0;
-  e.growth_rate_prior_sd = 0.02;             // 1/h: broad; the filter learns the rate
   e.indicator_noise_sd_per_sqrt_h = c.indicator_noise_sd_per_sqrt_h;
   e.growth_noise_sd_per_sqrt_h = c.growth_noise_sd_per_sqrt_h;
-  e.prediction_dt_h = 5.0;
-  e.horizon_steps = 300;                     // 1500 h
-  e.prediction_budget = 50000;
-  e.rul_summary.histogram_bin_width_s = 50.0;
-  e.rul_summary.histogram_bins = 30;
   return e;
 }
 
@@ -341,8 +334,8 @@ CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig&
     }
   }
   CampaignResult r;
-  r.threshold = map_failure_to_feature(base, c.bit, c.failure, c.life.environment,
-                                       c.threshold_samples, c.seed, c.jobs);
+  r.threshold = map_failure_to_feature(base, c.bit, c.engine.front, c.failure,
+                                       c.life.environment, c.threshold_samples, c.seed, c.jobs);
   r.engine_config = campaign_engine_config(c, r.threshold);
   // Once here, before any thread: an engine that refuses the campaign's configuration (e.g. a
   // baseline too short for the detector) is a configuration error of the whole campaign.
@@ -355,11 +348,13 @@ CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig&
                                   "the detector settings");
     }
   }
+  // The healthy leakage is the plant's: the one the threshold sweep's healthy BITs ran at.
+  const double k1_healthy = base.leakage.k1_m3_s_pa;
   std::vector<LifeHistory> lives;
   for (int i = 0; i < c.degraded_histories; ++i)
-    lives.push_back(make_history(c.life, c.failure, c.seed, i, true));
+    lives.push_back(make_history(c.life, c.failure, k1_healthy, c.seed, i, true));
   for (int i = 0; i < c.healthy_histories; ++i)
-    lives.push_back(make_history(c.life, c.failure, c.seed, i, false));
+    lives.push_back(make_history(c.life, c.failure, k1_healthy, c.seed, i, false));
   r.histories.resize(lives.size());
   auto work = [&](std::size_t first) {
     for (std::size_t i = first; i < lives.size(); i += static_cast<std::size_t>(c.jobs))

@@ -16,12 +16,14 @@
 namespace ehsa::campaign {
 
 double bit_feature(const plant::EhsaParams& base, double k1_m3_s_pa, double oil_temp_k,
-                   double supply_pa, const BitConfig& bit, std::uint64_t seed) {
-  return run_bit_on_fresh_plant(base, k1_m3_s_pa, oil_temp_k, supply_pa, bit, seed)
+                   double supply_pa, const sim::BitConfig& bit,
+                   const sim::EngineFrontSettings& engine, std::uint64_t seed) {
+  return run_bit_on_fresh_plant(base, k1_m3_s_pa, oil_temp_k, supply_pa, bit, engine, seed)
       .engine_feature;
 }
 
-FeatureThreshold map_failure_to_feature(const plant::EhsaParams& base, const BitConfig& bit,
+FeatureThreshold map_failure_to_feature(const plant::EhsaParams& base, const sim::BitConfig& bit,
+                                        const sim::EngineFrontSettings& engine,
                                         const FailureDefinition& failure,
                                         const EnvironmentRange& range, int samples,
                                         std::uint64_t seed, int jobs) {
@@ -40,8 +42,9 @@ FeatureThreshold map_failure_to_feature(const plant::EhsaParams& base, const Bit
     for (int i = first; i < samples; i += jobs) {
       Point& p = pts[static_cast<std::size_t>(i)];
       const std::uint64_t s = seed * 7919ULL + static_cast<std::uint64_t>(i);
-      p.failed = bit_feature(base, failure.k1_m3_s_pa(), p.temp_k, p.supply_pa, bit, s);
-      p.healthy = bit_feature(base, base.leakage.k1_m3_s_pa, p.temp_k, p.supply_pa, bit, s);
+      p.failed = bit_feature(base, failure.k1_m3_s_pa(), p.temp_k, p.supply_pa, bit, engine, s);
+      p.healthy =
+          bit_feature(base, base.leakage.k1_m3_s_pa, p.temp_k, p.supply_pa, bit, engine, s);
     }
   };
   detail::run_parallel(jobs, work);
@@ -65,7 +68,7 @@ FeatureThreshold map_failure_to_feature(const plant::EhsaParams& base, const Bit
     throw std::invalid_argument(
         "map_failure_to_feature: the BIT produced no pressure-gain feature in " +
         std::to_string(pts.size() - std::min(failed.size(), healthy.size())) + " of " +
-        std::to_string(pts.size()) + " runs (holds too short to settle? BitConfig.level_s = " +
+        std::to_string(pts.size()) + " runs (holds too short to settle? bit.yaml level_s = " +
         std::to_string(bit.level_s) + " s; oil below the cold lockout of " +
         std::to_string(bit.min_oil_temp_k) + " K?)");
   }

@@ -62,12 +62,12 @@ const std::vector<std::string>& candidate_names() {
   return names;
 }
 
-FeatureVector compute_candidates(const BitResult& bit) {
+FeatureVector compute_candidates(const sim::BitResult& bit) {
   FeatureVector out;
   out.values.assign(candidate_names().size(), kNaN);
   if (!bit.ran || bit.holds.size() < 2) return out;
   std::vector<double> xs, dp, cur;
-  for (const BitHold& h : bit.holds) {
+  for (const sim::BitHold& h : bit.holds) {
     xs.push_back(h.spool_m);
     dp.push_back(h.dp_pa);
     cur.push_back(h.current_a);

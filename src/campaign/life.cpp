@@ -23,11 +23,11 @@ double leakage_at(const LifeHistory& h, double t_h, double k1_healthy, double k1
 }
 
 LifeHistory make_history(const LifeConfig& c, const FailureDefinition& failure,
-                         std::uint64_t seed, int id, bool degraded) {
+                         double k1_healthy_m3_s_pa, std::uint64_t seed, int id, bool degraded) {
   if (c.baseline_flights < 1 || c.onset_window_flights < 0 ||
       !(c.hours_per_flight_min > 0.0 && c.hours_per_flight_max >= c.hours_per_flight_min) ||
       !(c.life_after_onset_min_h > 0.0 && c.life_after_onset_max_h >= c.life_after_onset_min_h) ||
-      !(c.k1_healthy_m3_s_pa > 0.0 && failure.k1_m3_s_pa() > c.k1_healthy_m3_s_pa))
+      !(k1_healthy_m3_s_pa > 0.0 && failure.k1_m3_s_pa() > k1_healthy_m3_s_pa))
     throw std::invalid_argument("LifeConfig: inconsistent ranges (flights, hours, leakage)");
   // One stream per history and kind: the same history whatever the others or the thread.
   core::Rng rng(seed, (static_cast<std::uint64_t>(id) << 1) | (degraded ? 1u : 0u));
@@ -55,7 +55,7 @@ LifeHistory make_history(const LifeConfig& c, const FailureDefinition& failure,
     Flight f;
     f.index = k;
     f.usage_h = usage;
-    f.k1_m3_s_pa = leakage_at(h, usage, c.k1_healthy_m3_s_pa, failure.k1_m3_s_pa());
+    f.k1_m3_s_pa = leakage_at(h, usage, k1_healthy_m3_s_pa, failure.k1_m3_s_pa());
     f.oil_temp_k = rng.uniform(e.oil_temp_min_k, e.oil_temp_max_k);
     f.supply_pa = e.supply_nominal_pa * (1.0 + e.supply_rel_sd * rng.normal());
     h.flights.push_back(f);

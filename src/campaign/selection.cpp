@@ -18,12 +18,18 @@ namespace {
 constexpr std::uint64_t kEnvStream = 0x5e1ec7;
 }  // namespace
 
-SelectionResult run_selection(const plant::EhsaParams& base, const BitConfig& bit,
+SelectionResult run_selection(const plant::EhsaParams& base, const sim::BitConfig& bit,
+                              const sim::EngineFrontSettings& engine,
+                              const FailureDefinition& failure, const EnvironmentRange& range,
                               const SelectionConfig& c) {
+  // From the plant's healthy leakage to the failure definition's.
+  const double k1_healthy = base.leakage.k1_m3_s_pa;
+  const double k1_failure = failure.k1_m3_s_pa();
   if (c.levels < 3) throw std::invalid_argument("SelectionConfig.levels: must be >= 3");
   if (c.repeats < 2) throw std::invalid_argument("SelectionConfig.repeats: must be >= 2");
-  if (!(c.k1_healthy_m3_s_pa > 0.0 && c.k1_failure_m3_s_pa > c.k1_healthy_m3_s_pa))
-    throw std::invalid_argument("SelectionConfig.k1: need 0 < healthy < failure");
+  if (!(k1_healthy > 0.0 && k1_failure > k1_healthy))
+    throw std::invalid_argument(
+        "select-features: need 0 < the plant's leakage.k1_m3_s_pa < the failure k1");
   if (c.jobs < 1) throw std::invalid_argument("SelectionConfig.jobs: must be >= 1");
   SelectionResult out;
   const int n = c.levels * c.repeats;
@@ -34,16 +40,15 @@ SelectionResult run_selection(const plant::EhsaParams& base, const BitConfig& bi
     SelectionPoint& p = out.points[static_cast<std::size_t>(i)];
     const int level = i / c.repeats;
     const double u = static_cast<double>(level) / static_cast<double>(c.levels - 1);
-    p.k1_m3_s_pa = c.k1_healthy_m3_s_pa * std::pow(c.k1_failure_m3_s_pa / c.k1_healthy_m3_s_pa, u);
-    p.oil_temp_k = rng.uniform(c.oil_temp_min_k, c.oil_temp_max_k);
-    p.supply_pa = base.actuator.area_1_m2 > 0.0 ? 20.7e6 * (1.0 + c.supply_rel_sd * rng.normal())
-                                                : 20.7e6;
+    p.k1_m3_s_pa = k1_healthy * std::pow(k1_failure / k1_healthy, u);
+    p.oil_temp_k = rng.uniform(range.oil_temp_min_k, range.oil_temp_max_k);
+    p.supply_pa = range.supply_nominal_pa * (1.0 + range.supply_rel_sd * rng.normal());
   }
   auto work = [&](int first, int step) {
     for (int i = first; i < n; i += step) {
       SelectionPoint& p = out.points[static_cast<std::size_t>(i)];
       const BitRun run = run_bit_on_fresh_plant(
-          base, p.k1_m3_s_pa, p.oil_temp_k, p.supply_pa, bit,
+          base, p.k1_m3_s_pa, p.oil_temp_k, p.supply_pa, bit, engine,
           c.seed * 1000003ULL + static_cast<std::uint64_t>(i));
       p.features = compute_candidates(run.bit);
       p.features.values.back() = run.engine_feature;
@@ -68,8 +73,8 @@ SelectionResult run_selection(const plant::EhsaParams& base, const BitConfig& bi
       plant::EhsaParams params = base;
       if (kind == 0) params.servovalve.magnet_strength = 0.8 * base.servovalve.magnet_strength;
       else params.servovalve.null_bias_a = base.servovalve.null_bias_a + 2.0e-3;
-      const BitRun run = run_bit_on_fresh_plant(params, c.k1_healthy_m3_s_pa, p.oil_temp_k,
-                                                p.supply_pa, bit,
+      const BitRun run = run_bit_on_fresh_plant(params, k1_healthy, p.oil_temp_k,
+                                                p.supply_pa, bit, engine,
                                                 c.seed * 1000003ULL + static_cast<std::uint64_t>(r));
       FeatureVector fv = compute_candidates(run.bit);
       fv.values.back() = run.engine_feature;

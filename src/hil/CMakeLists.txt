@@ -9,11 +9,11 @@ set_target_properties(ehsa_hil PROPERTIES OUTPUT_NAME ehsa_hil POSITION_INDEPEND
 target_compile_features(ehsa_hil PUBLIC cxx_std_17)
 target_include_directories(ehsa_hil PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(ehsa_hil PUBLIC ehsa::core PRIVATE spdlog::spdlog)
-# The life and the loops run the plant with the campaign's leakage BIT: only with those
-# libraries (not in CORE_ONLY builds).
-if(TARGET ehsa_plant AND TARGET ehsa_sim AND TARGET ehsa_campaign)
+# The life and the loops run the plant with the leakage BIT stimulus of ehsa::sim, configured by
+# its settings files: only with those libraries (not in CORE_ONLY builds).
+if(TARGET ehsa_plant AND TARGET ehsa_sim)
   find_package(Threads REQUIRED)
-  target_sources(ehsa_hil PRIVATE life.cpp loop.cpp)
-  target_link_libraries(ehsa_hil PUBLIC ehsa::plant ehsa::sim ehsa::campaign Threads::Threads)
+  target_sources(ehsa_hil PRIVATE life.cpp loop.cpp settings.cpp)
+  target_link_libraries(ehsa_hil PUBLIC ehsa::plant ehsa::sim Threads::Threads)
 endif()
 ehsa_target_defaults(ehsa_hil)

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "ehsa/campaign/engine_setup.hpp"
+#include "ehsa/sim/plant_inputs.hpp"
 #include "ehsa/sim/scenario.hpp"
 
 namespace ehsa::hil {
@@ -44,7 +44,7 @@ void validate(const LifeConfig& c) {
           "k1_failure_m3_s_pa", "must be > k1_healthy_m3_s_pa");
   require(std::isfinite(c.idle_s) && c.idle_s > 0.0 && c.idle_s <= 600.0, "idle_s",
           "must be in (0, 600]");
-  const double bit_s = campaign::bit_duration_s(c.bit);
+  const double bit_s = sim::bit_duration_s(c.bit);
   require(std::isfinite(bit_s) && bit_s > 0.0 && bit_s <= 600.0, "bit",
           "BIT length must be in (0, 600] s");
 }
@@ -79,7 +79,7 @@ LifeSource::LifeSource(const plant::EhsaParams& base, const LifeConfig& config)
       plan_(make_life(config)),
       plant_(std::make_unique<plant::EhsaPlant>(base, config.seed)),
       dt_s_(plant_->sample_period_s()),
-      bit_frames_(frames_for(campaign::bit_duration_s(config.bit), dt_s_)),
+      bit_frames_(frames_for(sim::bit_duration_s(config.bit), dt_s_)),
       idle_frames_(frames_for(config.idle_s, dt_s_)) {
   // The first flight now, so configuration and plant errors surface in the constructor.
   current_ = produce(0);
@@ -101,16 +101,14 @@ std::vector<core::SensorFrame> LifeSource::produce(std::size_t flight) {
   std::vector<core::SensorFrame> frames;
   frames.reserve(frames_per_flight());
   const auto bit_id = static_cast<std::uint16_t>(f.index + 1);
-  const campaign::BitResult r =
-      campaign::run_bit(*plant_, env, config_.bit, bit_id, f.usage_h,
-                        [&frames](const core::SensorFrame& s, const plant::PlantTruth&) {
-                          frames.push_back(s);
-                        });
+  const sim::BitResult r =
+      sim::run_bit(*plant_, env, config_.bit, bit_id, f.usage_h,
+                   [&frames](const core::SensorFrame& s, const plant::PlantTruth&) {
+                     frames.push_back(s);
+                   });
   if (!r.ran) throw std::invalid_argument("life: BIT not run: " + r.skipped);
   // Idle after the BIT: rod at null, phase idle, which closes the engine's feature.
-  plant::PlantInputs in;
-  in.oil_temp_k = env.oil_temp_k;
-  in.supply_pa = env.supply_pa;
+  plant::PlantInputs in = sim::plant_inputs(env);
   in.on_ground = true;
   for (std::uint64_t k = 0; k < idle_frames_; ++k) {
     core::SensorFrame s = plant_->step(in);
@@ -150,9 +148,9 @@ bool LifeSource::next(core::SensorFrame& out) {
 engine::EngineConfig hil_engine_config(const LifeConfig& life,
                                        const engine::FailureThreshold& failure,
                                        double temperature_exponent, std::uint64_t seed) {
-  engine::EngineConfig c = campaign::bit_engine_config(life.bit);
+  engine::EngineConfig c = sim::bit_engine_config(life.engine.front, life.bit);
+  sim::apply_hil_settings(life.engine.hil, life.flight_h, c);
   c.detector.baseline_count = life.healthy_flights < 2 ? 2 : life.healthy_flights;
-  c.detector.window = 10;
   // The empirical 5 % quantile needs (N + 1) 0.05 >= 1, i.e. N >= 19 baseline values; a
   // shorter baseline (short test lives) uses the normal fit instead.
   if (c.detector.baseline_count < 19) {
@@ -160,16 +158,7 @@ engine::EngineConfig hil_engine_config(const LifeConfig& life,
   }
   c.failure = failure;
   c.temperature_exponent = temperature_exponent;
-  c.growth_rate_prior_mean = 0.0;
-  c.growth_rate_prior_sd = 0.05;
-  c.indicator_noise_sd_per_sqrt_h = 1e-3;
-  c.growth_noise_sd_per_sqrt_h = 1e-3;
   c.filter.seed = seed;
-  c.prediction_dt_h = life.flight_h;
-  c.horizon_steps = 400;
-  c.prediction_budget = 20000;
-  c.rul_summary.histogram_bin_width_s = 4.0 * life.flight_h;
-  c.rul_summary.histogram_bins = 50;  // <= RulSummary::kMaxHistogramBins
   return c;
 }
 

@@ -1,9 +1,11 @@
-#include "ehsa/campaign/bit.hpp"
+#include "ehsa/sim/bit.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace ehsa::campaign {
+#include "ehsa/sim/plant_inputs.hpp"
+
+namespace ehsa::sim {
 
 namespace {
 void require(bool ok, const char* field, const char* rule) {
@@ -49,10 +51,8 @@ BitResult run_bit(plant::EhsaPlant& plant, const sim::Environment& env, const Bi
   }
   result.ran = true;
   const double dt = plant.sample_period_s();
-  plant::PlantInputs in;
-  in.oil_temp_k = env.oil_temp_k;
-  in.supply_pa = env.supply_pa;
-  in.return_pa = env.return_pa;
+  // The BIT runs on the ground whatever the environment says (no aerodynamic load).
+  plant::PlantInputs in = plant_inputs(env);
   in.on_ground = true;
 
   auto emit = [&](core::SensorFrame f) {
@@ -125,4 +125,4 @@ BitResult run_bit(plant::EhsaPlant& plant, const sim::Environment& env, const Bi
   return result;
 }
 
-}  // namespace ehsa::campaign
+}  // namespace ehsa::sim

@@ -6,6 +6,7 @@
 
 #include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/field_table.hpp"
+#include "ehsa/sim/plant_inputs.hpp"
 
 namespace ehsa::sim {
 
@@ -99,13 +100,7 @@ RunSummary run_scenario(const plant::EhsaParams& params, const ScenarioSpec& sce
   const Environment& env = scenario.environment;
   const std::uint16_t bit_id = scenario.type == ScenarioType::kBit ? 1 : 0;
 
-  plant::PlantInputs in;
-  in.oil_temp_k = env.oil_temp_k;
-  in.supply_pa = env.supply_pa;
-  in.return_pa = env.return_pa;
-  in.airspeed_m_s = env.airspeed_m_s;
-  in.altitude_m = env.altitude_m;
-  in.on_ground = env.on_ground;
+  plant::PlantInputs in = plant_inputs(env);
   for (long k = 0; k < n; ++k) {
     // Time of the period's start from the index, not by accumulation (no drift).
     const double t_s = static_cast<double>(k) * plant.sample_period_s();

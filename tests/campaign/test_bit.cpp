@@ -5,20 +5,28 @@
 
 #include <cmath>
 
-#include "ehsa/campaign/bit.hpp"
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/campaign/failure.hpp"
 #include "ehsa/plant/params.hpp"
+#include "ehsa/sim/bit.hpp"
+#include "ehsa/sim/bit_config.hpp"
+#include "ehsa/sim/engine_config.hpp"
 
-using ehsa::campaign::BitConfig;
+using ehsa::sim::BitConfig;
+
+namespace {
+// The built-in config/bit.yaml and engine.yaml.
+const BitConfig kBit = ehsa::sim::load_builtin_bit_config();
+const ehsa::sim::EngineFrontSettings kEngine = ehsa::sim::load_builtin_engine_settings().front;
+}  // namespace
 
 TEST(LeakageBitTest, FeatureRisesLinearlyWithTheLeakCoefficient) {
   const ehsa::plant::EhsaParams base;  // the reference EHSA
-  const BitConfig bit;
+  const BitConfig& bit = kBit;
   const double k1[] = {4e-15, 8e-14, 1.6e-13, 2.4e-13};
   double f[4];
   for (int i = 0; i < 4; ++i) {
-    f[i] = ehsa::campaign::bit_feature(base, k1[i], 313.15, 20.7e6, bit, 11);
+    f[i] = ehsa::campaign::bit_feature(base, k1[i], 313.15, 20.7e6, bit, kEngine, 11);
     ASSERT_TRUE(std::isfinite(f[i])) << "no feature at k1 = " << k1[i];
   }
   for (int i = 1; i < 4; ++i) EXPECT_GT(f[i], f[i - 1]) << "not monotonic at " << k1[i];
@@ -37,24 +45,25 @@ TEST(LeakageBitTest, FeatureRisesLinearlyWithTheLeakCoefficient) {
 
 TEST(LeakageBitTest, ColdLockoutSkipsTheBitAndGivesNoFeature) {
   const ehsa::plant::EhsaParams base;
-  const BitConfig bit;
+  const BitConfig& bit = kBit;
   ehsa::plant::EhsaPlant plant(base, 3);
   ehsa::sim::Environment env;
   env.oil_temp_k = bit.min_oil_temp_k - 5.0;
   int frames = 0;
-  const auto r = ehsa::campaign::run_bit(plant, env, bit, 1, 1.0,
+  const auto r = ehsa::sim::run_bit(plant, env, bit, 1, 1.0,
                                          [&](const auto&, const auto&) { ++frames; });
   EXPECT_FALSE(r.ran);
   EXPECT_FALSE(r.skipped.empty());
   EXPECT_EQ(frames, 0);
-  EXPECT_TRUE(std::isnan(ehsa::campaign::bit_feature(base, 4e-15, env.oil_temp_k, 20.7e6, bit, 3)));
+  EXPECT_TRUE(std::isnan(
+      ehsa::campaign::bit_feature(base, 4e-15, env.oil_temp_k, 20.7e6, bit, kEngine, 3)));
 }
 
 TEST(LeakageBitTest, HoldsReachTheirPressureLevels) {
   const ehsa::plant::EhsaParams base;
-  const BitConfig bit;
+  const BitConfig& bit = kBit;
   ehsa::plant::EhsaPlant plant(base, 5);
-  const auto r = ehsa::campaign::run_bit(plant, ehsa::sim::Environment{}, bit, 1, 1.0, {});
+  const auto r = ehsa::sim::run_bit(plant, ehsa::sim::Environment{}, bit, 1, 1.0, {});
   ASSERT_TRUE(r.ran);
   ASSERT_EQ(r.holds.size(), bit.dp_levels_pa.size());
   for (const auto& h : r.holds) {
@@ -69,10 +78,10 @@ TEST(LeakageBitTest, HoldsReachTheirPressureLevels) {
 TEST(LeakageBitTest, BadConfigurationNamesTheField) {
   const ehsa::plant::EhsaParams base;
   ehsa::plant::EhsaPlant plant(base, 5);
-  BitConfig bit;
+  BitConfig bit = kBit;
   bit.level_s = -1.0;
   try {
-    (void)ehsa::campaign::run_bit(plant, ehsa::sim::Environment{}, bit, 1, 1.0, {});
+    (void)ehsa::sim::run_bit(plant, ehsa::sim::Environment{}, bit, 1, 1.0, {});
     FAIL() << "accepted a negative level time";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("level_s"), std::string::npos) << e.what();

@@ -16,11 +16,12 @@
 #include <vector>
 
 #include "ehsa/campaign/campaign.hpp"
+#include "ehsa/campaign/settings.hpp"
 
 namespace {
 
 ehsa::campaign::CampaignConfig small_config(int jobs) {
-  ehsa::campaign::CampaignConfig c;
+  ehsa::campaign::CampaignConfig c = ehsa::campaign::load_campaign_config({});
   c.degraded_histories = 3;
   c.healthy_histories = 2;
   c.seed = 2026;

@@ -17,6 +17,7 @@
 
 #include "ehsa/campaign/campaign.hpp"
 #include "ehsa/campaign/selection.hpp"
+#include "ehsa/campaign/settings.hpp"
 #include "ehsa/plant/errors.hpp"
 #include "ehsa/plant/params.hpp"
 #include "ehsa/sim/config_error.hpp"
@@ -26,7 +27,7 @@ namespace {
 
 // Short lives and a small filter: the claims are about bookkeeping, not about accuracy.
 CampaignConfig small_config(int degraded, int healthy) {
-  CampaignConfig c;
+  CampaignConfig c = load_campaign_config({});
   c.degraded_histories = degraded;
   c.healthy_histories = healthy;
   c.seed = 77;
@@ -122,7 +123,7 @@ TEST_F(CampaignSolverFailureTest, FailingHistoriesAreRecordedWithTheSolversRepor
   const auto& hs = with_failures_->histories;
   ASSERT_EQ(hs.size(), 5u);
   // Order: degraded 0, 1, 2, then healthy 0, 1.
-  const double bit_s = bit_duration_s(small_config(1, 1).bit);
+  const double bit_s = sim::bit_duration_s(small_config(1, 1).bit);
   for (const std::size_t i : {std::size_t{2}, std::size_t{4}}) {
     const HistoryResult& h = hs[i];
     EXPECT_TRUE(h.failed);
@@ -268,7 +269,9 @@ TEST(CampaignErrorTest, SolverFailureInTheSharedThresholdSweepIsThrownFromTheWor
   sc.levels = 3;
   sc.repeats = 2;
   sc.jobs = 3;
-  EXPECT_THROW((void)run_selection(params, BitConfig{}, sc), plant::SolverError);
+  EXPECT_THROW(
+      (void)run_selection(params, c.bit, c.engine.front, c.failure, c.life.environment, sc),
+      plant::SolverError);
 }
 
 TEST(CampaignErrorTest, EngineRefusingTheConfigurationIsAnInvalidArgumentBeforeAnyHistory) {

@@ -4,26 +4,39 @@
 
 #include "ehsa/campaign/features.hpp"
 #include "ehsa/campaign/life.hpp"
+#include "ehsa/campaign/settings.hpp"
+#include "ehsa/plant/params.hpp"
 #include <vector>
 
 using ehsa::campaign::FailureDefinition;
 using ehsa::campaign::LifeConfig;
 
+namespace {
+// The built-in config/life.yaml, and the healthy leakage of the reference plant.
+struct Builtin {
+  LifeConfig life;
+  FailureDefinition failure;
+  Builtin() { ehsa::campaign::load_life_file("", life, failure); }
+};
+const double kK1Healthy = ehsa::plant::EhsaParams{}.leakage.k1_m3_s_pa;
+}  // namespace
+
 TEST(LifeHistoryTest, DegradedHistoryReachesTheFailureLeakageAtItsEndOfLife) {
-  const LifeConfig c;
-  const FailureDefinition f;
+  const Builtin b;
+  const LifeConfig& c = b.life;
+  const FailureDefinition& f = b.failure;
   for (int id = 0; id < 6; ++id) {
-    const auto h = ehsa::campaign::make_history(c, f, 42, id, true);
+    const auto h = ehsa::campaign::make_history(c, f, kK1Healthy, 42, id, true);
     ASSERT_TRUE(std::isfinite(h.eol_h));
     EXPECT_GT(h.onset_h, 0.0);
-    EXPECT_NEAR(ehsa::campaign::leakage_at(h, h.eol_h, c.k1_healthy_m3_s_pa, f.k1_m3_s_pa()),
+    EXPECT_NEAR(ehsa::campaign::leakage_at(h, h.eol_h, kK1Healthy, f.k1_m3_s_pa()),
                 f.k1_m3_s_pa(), 1e-12 * f.k1_m3_s_pa());
     // Healthy up to the onset, growing after, below failure on every recorded flight.
     int before = 0;
     double prev = 0.0;
     for (const auto& fl : h.flights) {
       if (fl.usage_h <= h.onset_h) {
-        EXPECT_EQ(fl.k1_m3_s_pa, c.k1_healthy_m3_s_pa);
+        EXPECT_EQ(fl.k1_m3_s_pa, kK1Healthy);
         ++before;
       } else {
         EXPECT_GT(fl.k1_m3_s_pa, prev);
@@ -39,19 +52,21 @@ TEST(LifeHistoryTest, DegradedHistoryReachesTheFailureLeakageAtItsEndOfLife) {
 }
 
 TEST(LifeHistoryTest, HealthyHistoryKeepsTheHealthyLeakage) {
-  const LifeConfig c;
-  const auto h = ehsa::campaign::make_history(c, FailureDefinition{}, 42, 3, false);
+  const Builtin b;
+  const LifeConfig& c = b.life;
+  const auto h = ehsa::campaign::make_history(c, b.failure, kK1Healthy, 42, 3, false);
   EXPECT_TRUE(std::isinf(h.eol_h));
   EXPECT_EQ(static_cast<int>(h.flights.size()), c.healthy_history_flights);
-  for (const auto& fl : h.flights) EXPECT_EQ(fl.k1_m3_s_pa, c.k1_healthy_m3_s_pa);
+  for (const auto& fl : h.flights) EXPECT_EQ(fl.k1_m3_s_pa, kK1Healthy);
 }
 
 TEST(LifeHistoryTest, HistoriesAreReproducibleAndIndependentOfEachOther) {
-  const LifeConfig c;
-  const FailureDefinition f;
-  const auto a = ehsa::campaign::make_history(c, f, 7, 2, true);
-  const auto b = ehsa::campaign::make_history(c, f, 7, 2, true);
-  const auto other = ehsa::campaign::make_history(c, f, 7, 3, true);
+  const Builtin builtin;
+  const LifeConfig& c = builtin.life;
+  const FailureDefinition& f = builtin.failure;
+  const auto a = ehsa::campaign::make_history(c, f, kK1Healthy, 7, 2, true);
+  const auto b = ehsa::campaign::make_history(c, f, kK1Healthy, 7, 2, true);
+  const auto other = ehsa::campaign::make_history(c, f, kK1Healthy, 7, 3, true);
   ASSERT_EQ(a.flights.size(), b.flights.size());
   for (std::size_t i = 0; i < a.flights.size(); ++i) {
     EXPECT_EQ(a.flights[i].usage_h, b.flights[i].usage_h);

@@ -1,5 +1,5 @@
 // The engine's input checks on healthy plant data (issue 5: "the defaults must not alter
-// healthy-data results"): BIT frames of the reference EHSA plant (ehsa::campaign::run_bit, fed
+// healthy-data results"): BIT frames of the reference EHSA plant (ehsa::sim::run_bit, fed
 // to the engine the way the campaign feeds it, close_bit between runs) over several seeds, oil
 // temperatures 15-70 C, a healthy and a failed leak and a +/-5 % supply must never trip a
 // range, jump, stuck-at, usage or oil-temperature check, nor taint a run; every BIT gives a
@@ -15,11 +15,13 @@
 #include <cstring>
 #include <memory>
 
-#include "ehsa/campaign/bit.hpp"
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/engine/phm_engine.hpp"
 #include "ehsa/plant/ehsa_plant.hpp"
 #include "ehsa/plant/params.hpp"
+#include "ehsa/sim/bit.hpp"
+#include "ehsa/sim/bit_config.hpp"
+#include "ehsa/sim/engine_config.hpp"
 
 namespace eng = ehsa::engine;
 using ehsa::core::SensorFrame;
@@ -56,8 +58,9 @@ double allowance_1ms(const eng::ChannelLimits& l) { return l.max_step + l.max_ra
 
 TEST(PhmEnginePlantBitTest, HealthyPlantBitsTripNoInputCheckAtAnyOilTemperature) {
   const ehsa::plant::EhsaParams base;
-  const ehsa::campaign::BitConfig bit;
-  eng::EngineConfig config = ehsa::campaign::bit_engine_config(bit);
+  const ehsa::sim::BitConfig bit = ehsa::sim::load_builtin_bit_config();
+  eng::EngineConfig config =
+      ehsa::sim::bit_engine_config(ehsa::sim::load_builtin_engine_settings().front, bit);
   config.failure.units = eng::ThresholdUnits::kIndicator;
   config.failure.mean = config.failure.lower = config.failure.upper = 0.5;
   config.temperature_exponent = 0.5;  // the oil temperature path in use too
@@ -80,7 +83,7 @@ TEST(PhmEnginePlantBitTest, HealthyPlantBitsTripNoInputCheckAtAnyOilTemperature)
         for (std::uint16_t b = 1; b <= 2; ++b) {
           ChannelStats run_pos, run_spool, run_dp, run_temp;  // per run: runs restart the checks
           SensorFrame last;
-          (void)ehsa::campaign::run_bit(
+          (void)ehsa::sim::run_bit(
               plant, env, bit, b, 1.0 * b,
               [&](const SensorFrame& f, const ehsa::plant::PlantTruth&) {
                 (void)engine->step(f, r);

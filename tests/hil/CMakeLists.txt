@@ -2,7 +2,7 @@ ehsa_add_gtest(test_hil_pacer SOURCES test_pacer.cpp LIBS ehsa::hil LABELS hil)
 ehsa_add_gtest(test_hil_loop_stats SOURCES test_loop_stats.cpp
   LIBS ehsa::hil ehsa_test_alloc_counter LABELS hil)
 ehsa_add_gtest(test_hil_udp_socket SOURCES test_udp_socket.cpp LIBS ehsa::hil LABELS hil)
-if(TARGET ehsa_plant AND TARGET ehsa_campaign)
+if(TARGET ehsa_plant AND TARGET ehsa_sim)
   ehsa_add_gtest(test_hil_life SOURCES test_life.cpp LIBS ehsa::hil LABELS hil)
   ehsa_add_gtest(test_hil_loop SOURCES test_loop.cpp LIBS ehsa::hil LABELS hil)
 endif()

@@ -9,12 +9,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "ehsa/hil/settings.hpp"
+
 namespace {
 
 using ehsa::hil::LifeConfig;
 
+// The built-in config/hil.yaml, bit.yaml and engine.yaml, cut short.
 LifeConfig short_life() {
-  LifeConfig c;
+  LifeConfig c = ehsa::hil::load_life_config({});
   c.flights = 10;
   c.healthy_flights = 4;
   c.flight_h = 2.0;

@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "ehsa/hil/settings.hpp"
 #include "ehsa/link/crc32.hpp"
 #include "ehsa/link/frames.hpp"
 
@@ -71,7 +72,9 @@ TEST(HealthLineTest, ShowsRulIntervalInfinityAndTruth) {
 }
 
 ehsa::hil::RunResult local_run(std::uint64_t seed, std::uint64_t* expected_frames = nullptr) {
-  ehsa::hil::LifeConfig life;
+  ehsa::hil::LifeConfig life = ehsa::hil::load_life_config({});
+  life.k1_healthy_m3_s_pa = ehsa::plant::EhsaParams{}.leakage.k1_m3_s_pa;
+  life.k1_failure_m3_s_pa = 1e-13;
   life.flights = 3;
   life.healthy_flights = 2;
   life.seed = seed;

@@ -9,20 +9,21 @@
 #include <string>
 #include <vector>
 
-#include "ehsa/campaign/bit.hpp"
 #include "ehsa/campaign/failure.hpp"
 #include "ehsa/campaign/life.hpp"
 #include "ehsa/engine/health_report.hpp"
 #include "ehsa/engine/phm_engine.hpp"
 #include "ehsa/plant/params.hpp"
+#include "ehsa/sim/bit.hpp"
+#include "ehsa/sim/engine_config.hpp"
 
 namespace ehsa::campaign {
 
 struct MetricsConfig {
-  double alpha_lambda_alpha = 0.2;  ///< alpha-lambda accuracy band (Saxena 2008)
-  double lambda = 0.5;              ///< t_lambda = t_P + lambda (t_EoL - t_P)
-  double beta = 0.5;                ///< probability mass required inside a band
-  double horizon_alpha = 0.1;       ///< PH band r* +/- alpha t_EoL (constant band, first entry)
+  double alpha_lambda_alpha = 0.0;  ///< alpha-lambda accuracy band (Saxena 2008)
+  double lambda = 0.0;              ///< t_lambda = t_P + lambda (t_EoL - t_P)
+  double beta = 0.0;                ///< probability mass required inside a band
+  double horizon_alpha = 0.0;       ///< PH band r* +/- alpha t_EoL (constant band, first entry)
 };
 
 // Plant parameters of one history only, on top of the campaign's: e.g. a history whose
@@ -41,32 +42,30 @@ struct HistoryOverride {
 // value are checked when the campaign starts.
 HistoryOverride parse_history_override(const std::string& text);
 
+// The values are those of config/campaign.yaml, life.yaml, bit.yaml and engine.yaml
+// (load_campaign_config, campaign/settings.hpp); no numbers here.
 struct CampaignConfig {
-  int degraded_histories = 10;
-  int healthy_histories = 10;
-  std::uint64_t seed = 1;
-  int jobs = 1;
+  int degraded_histories = 0;
+  int healthy_histories = 0;
+  std::uint64_t seed = 0;
+  int jobs = 1;                     ///< worker threads (results do not depend on it)
   LifeConfig life;
-  BitConfig bit;
+  sim::BitConfig bit;
+  sim::EngineSettings engine;       ///< front end and the campaign profile (engine.yaml)
   FailureDefinition failure;
-  int threshold_samples = 16;       ///< BITs at failure leakage for the feature threshold
+  int threshold_samples = 0;        ///< BITs at failure leakage for the feature threshold
   MetricsConfig metrics;
-  // Detector: the seeds' 95 % level alarms on about half of healthy 300-feature histories
-  // with a latching alarm (detect/ tests and h1's sweep); 99.9 % with 3-of-3 persistence
-  // keeps that near 4 % at a mean delay of ~57 features after a 1-sd step.
-  double detector_confidence = 0.999;
-  std::size_t persistence_k = 3;
-  std::size_t persistence_n = 3;
-  std::size_t particles = 1000;
-  // Particle-filter tuning (indicator units per sqrt(h), 1/h per sqrt(h)); NaN relative noise =
-  // derived from the threshold sweep (see campaign_engine_config). Chosen on 6 histories of
-  // seed 1 (ehsa-campaign run --histories 6 --healthy 0 with --x-noise/--rate-noise/--adapt):
-  // an indicator noise of 5e-4 lets the particle set collapse onto one trajectory (RA at
-  // lambda 60 %), 1e-2 with innovation adaptation keeps it alive (69 %); 2e-2 is too loose.
-  double indicator_noise_sd_per_sqrt_h = 1e-2;
-  double growth_noise_sd_per_sqrt_h = 1e-4;
+  // Detector level and persistence, particle count, filter process noise and its adaptation
+  // (the reasons for the values are in config/campaign.yaml).
+  double detector_confidence = 0.0;
+  std::size_t persistence_k = 0;
+  std::size_t persistence_n = 0;
+  std::size_t particles = 0;
+  double indicator_noise_sd_per_sqrt_h = 0.0;  ///< (1/sqrt(h))
+  double growth_noise_sd_per_sqrt_h = 0.0;     ///< (1/h per sqrt(h))
+  // NaN: derived from the threshold sweep (see campaign_engine_config); --meas-rel sets it.
   double measurement_sd_relative = std::numeric_limits<double>::quiet_NaN();
-  bool adapt_process_noise = true;
+  bool adapt_process_noise = false;
   // Per-history parameter overrides, checked (key, type, range, the plant's cross-field rules,
   // id within the population) before anything runs: a bad one is an ehsa::sim::ConfigError.
   std::vector<HistoryOverride> history_overrides;

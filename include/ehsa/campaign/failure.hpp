@@ -23,25 +23,27 @@
 #include <cstdint>
 #include <string>
 
-#include "ehsa/campaign/bit.hpp"
 #include "ehsa/engine/phm_engine.hpp"
 #include "ehsa/plant/params.hpp"
+#include "ehsa/sim/bit.hpp"
+#include "ehsa/sim/engine_config.hpp"
 
 namespace ehsa::campaign {
 
+// Values: config/life.yaml's failure section (campaign/settings.hpp).
 struct FailureDefinition {
-  double leak_flow_limit_m3_s = 5.0e-6;  ///< 0.30 l/min [E, PHYSICS.md failed range]
-  double rated_dp_pa = 20.7e6;           ///< rated supply [S]
+  double leak_flow_limit_m3_s = 0.0;  ///< leakage at the rated dP at failure (m^3/s)
+  double rated_dp_pa = 0.0;           ///< rated supply (Pa)
   double k1_m3_s_pa() const { return leak_flow_limit_m3_s / rated_dp_pa; }
 };
 
 // Environment range of the pre/post-flight BIT (post-flight oil is warm; the BIT's cold lockout
-// is 10 C).
+// is 10 C). Values: config/life.yaml's environment section.
 struct EnvironmentRange {
-  double oil_temp_min_k = 288.15;  ///< 15 C
-  double oil_temp_max_k = 343.15;  ///< 70 C
-  double supply_nominal_pa = 20.7e6;
-  double supply_rel_sd = 0.01;     ///< 1 % (1 sd), pump compensator tolerance [E]
+  double oil_temp_min_k = 0.0;     ///< (K)
+  double oil_temp_max_k = 0.0;     ///< (K)
+  double supply_nominal_pa = 0.0;  ///< (Pa)
+  double supply_rel_sd = 0.0;      ///< relative sd of the supply pressure (1 sd)
 };
 
 struct FeatureThreshold {
@@ -61,11 +63,14 @@ struct FeatureThreshold {
 // The engine's BIT feature for one BIT run on a fresh plant at leakage k1 in `env`.
 // NaN when the BIT did not produce a feature (e.g. cold lockout).
 double bit_feature(const plant::EhsaParams& base, double k1_m3_s_pa, double oil_temp_k,
-                   double supply_pa, const BitConfig& bit, std::uint64_t seed);
+                   double supply_pa, const sim::BitConfig& bit,
+                   const sim::EngineFrontSettings& engine, std::uint64_t seed);
 
 // Runs `samples` BITs at the failure leakage and at the healthy leakage (k1 of `base`) with
 // environment draws from `range`, on `jobs` threads (results independent of jobs).
-FeatureThreshold map_failure_to_feature(const plant::EhsaParams& base, const BitConfig& bit,
+// `engine`: the feature front end the engine computes the BIT feature with.
+FeatureThreshold map_failure_to_feature(const plant::EhsaParams& base, const sim::BitConfig& bit,
+                                        const sim::EngineFrontSettings& engine,
                                         const FailureDefinition& failure,
                                         const EnvironmentRange& range, int samples,
                                         std::uint64_t seed, int jobs);

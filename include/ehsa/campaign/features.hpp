@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "ehsa/campaign/bit.hpp"
+#include "ehsa/sim/bit.hpp"
 
 namespace ehsa::campaign {
 
@@ -29,7 +29,7 @@ struct FeatureVector {
 //                     leakage should not move (it carries no pressure)
 //  engine_pressure_gain  what the onboard engine computes from the raw frames (filled by the
 //                     caller that ran the engine; NaN from compute_candidates)
-FeatureVector compute_candidates(const BitResult& bit);
+FeatureVector compute_candidates(const sim::BitResult& bit);
 
 // Ranking of one candidate over a sweep: values[i] observed at fault size fault[i].
 struct CandidateScore {

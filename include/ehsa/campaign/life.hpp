@@ -13,18 +13,19 @@ namespace ehsa::campaign {
 
 enum class GrowthShape { kExponential, kPowerLaw };
 
+// Values: config/life.yaml (campaign/settings.hpp). The healthy leakage is the plant's
+// (leakage.k1_m3_s_pa of the parameter file), the failure leakage the FailureDefinition's.
 struct LifeConfig {
-  int baseline_flights = 100;        ///< healthy flights before the onset window (detector baseline)
-  int onset_window_flights = 40;     ///< onset drawn uniformly in the next this many flights
-  double hours_per_flight_min = 1.5; ///< flight duration range between BITs (h)
-  double hours_per_flight_max = 3.5;
-  double life_after_onset_min_h = 250.0;  ///< onset to failure, drawn uniformly (h)
-  double life_after_onset_max_h = 450.0;
-  double power_exponent_min = 1.5;   ///< power-law shape range
-  double power_exponent_max = 3.0;
-  double k1_healthy_m3_s_pa = 4.0e-15;  ///< PHYSICS.md [E]
-  int healthy_history_flights = 240; ///< length of a healthy history
-  int max_flights = 1000;            ///< guard
+  int baseline_flights = 0;          ///< healthy flights before the onset window (detector baseline)
+  int onset_window_flights = 0;      ///< onset drawn uniformly in the next this many flights
+  double hours_per_flight_min = 0.0; ///< flight duration range between BITs (h)
+  double hours_per_flight_max = 0.0;
+  double life_after_onset_min_h = 0.0;  ///< onset to failure, drawn uniformly (h)
+  double life_after_onset_max_h = 0.0;
+  double power_exponent_min = 0.0;   ///< power-law shape range
+  double power_exponent_max = 0.0;
+  int healthy_history_flights = 0;   ///< length of a healthy history
+  int max_flights = 0;               ///< guard
   EnvironmentRange environment;
 };
 
@@ -51,8 +52,9 @@ const char* to_string(GrowthShape s);
 // Leakage at usage t for a degraded history (k1 healthy before onset, failure k1 at eol).
 double leakage_at(const LifeHistory& h, double t_h, double k1_healthy, double k1_failure);
 
-// History `id` of a campaign seeded with `seed` (independent streams per id).
+// History `id` of a campaign seeded with `seed` (independent streams per id); the leakage
+// grows from k1_healthy_m3_s_pa (the plant's) to the failure definition's.
 LifeHistory make_history(const LifeConfig& config, const FailureDefinition& failure,
-                         std::uint64_t seed, int id, bool degraded);
+                         double k1_healthy_m3_s_pa, std::uint64_t seed, int id, bool degraded);
 
 }  // namespace ehsa::campaign

@@ -8,21 +8,21 @@
 #include <string>
 #include <vector>
 
-#include "ehsa/campaign/bit.hpp"
+#include "ehsa/campaign/failure.hpp"
 #include "ehsa/campaign/features.hpp"
+#include "ehsa/sim/bit.hpp"
+#include "ehsa/sim/engine_config.hpp"
 #include "ehsa/plant/params.hpp"
 
 namespace ehsa::campaign {
 
+// Values: config/campaign.yaml's select_features section (campaign/settings.hpp). The leakage
+// runs from the plant's healthy k1 to the failure definition's, the oil temperature and supply
+// pressure are drawn from the life's EnvironmentRange (config/life.yaml).
 struct SelectionConfig {
-  double k1_healthy_m3_s_pa = 4.0e-15;  ///< PHYSICS.md healthy [E]
-  double k1_failure_m3_s_pa = 2.4e-13;  ///< failure definition (see failure.hpp)
-  int levels = 6;                       ///< leakage levels, log-spaced (>= 3)
-  int repeats = 6;                      ///< environment draws per level (>= 2)
-  double oil_temp_min_k = 288.15;       ///< post-flight oil range: 15 C ..
-  double oil_temp_max_k = 343.15;       ///< .. 70 C
-  double supply_rel_sd = 0.01;          ///< supply pressure variation (1 sd, relative)
-  std::uint64_t seed = 1;
+  int levels = 0;                       ///< leakage levels, log-spaced (>= 3)
+  int repeats = 0;                      ///< environment draws per level (>= 2)
+  std::uint64_t seed = 0;
   int jobs = 1;                         ///< worker threads; results do not depend on it
 };
 
@@ -38,7 +38,9 @@ struct SelectionResult {
   std::vector<CandidateScore> ranking;    ///< best first
 };
 
-SelectionResult run_selection(const plant::EhsaParams& base, const BitConfig& bit,
+SelectionResult run_selection(const plant::EhsaParams& base, const sim::BitConfig& bit,
+                              const sim::EngineFrontSettings& engine,
+                              const FailureDefinition& failure, const EnvironmentRange& range,
                               const SelectionConfig& config);
 
 // The ranking as a fixed-width text table (one line per candidate, best first).

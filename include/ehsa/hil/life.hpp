@@ -1,11 +1,11 @@
 #pragma once
 // One accelerated aircraft life for the HIL loop: a sequence of flights, each reduced to its
 // post-flight BIT (the only part the leakage feature uses), with the internal leakage k1 of
-// seed 000 eq. (1) growing from flight to flight. The BIT is the campaign's leakage BIT
-// (ehsa/campaign/bit.hpp: pressure-controlled holds against the extend stop) and the engine
-// is configured for it by ehsa/campaign/engine_setup.hpp; what this file adds is the flight
-// schedule and the frame stream. The failure threshold comes from the campaign's physical
-// failure definition (campaign::map_failure_to_feature, done by the app). FlightPlan/make_life
+// seed 000 eq. (1) growing from flight to flight. The BIT is the leakage BIT stimulus
+// (ehsa/sim/bit.hpp: pressure-controlled holds against the extend stop) and the engine is
+// configured for it by ehsa/sim/engine_config.hpp; what this file adds is the flight schedule
+// and the frame stream. The failure threshold comes from the campaign's physical failure
+// definition (campaign::map_failure_to_feature, done by the app). FlightPlan/make_life
 // is a fixed schedule at one oil temperature, simpler than the campaign's random life
 // histories; the HIL loop only needs "next sensor frame" and "truth for a usage time".
 #include <cstdint>
@@ -13,27 +13,33 @@
 #include <memory>
 #include <vector>
 
-#include "ehsa/campaign/bit.hpp"
 #include "ehsa/core/sensor_frame.hpp"
 #include "ehsa/engine/phm_engine.hpp"
 #include "ehsa/plant/ehsa_plant.hpp"
 #include "ehsa/plant/params.hpp"
+#include "ehsa/sim/bit.hpp"
+#include "ehsa/sim/engine_config.hpp"
 
 namespace ehsa::hil {
 
+// Values: config/hil.yaml (ehsa/hil/settings.hpp), bit.yaml and engine.yaml; the healthy
+// leakage is the plant's (leakage.k1_m3_s_pa), the failure leakage the campaign's failure
+// definition (config/life.yaml): the caller sets those two.
 struct LifeConfig {
-  std::uint32_t flights = 60;          ///< flights in the life
-  std::uint32_t healthy_flights = 24;  ///< first flights at k1_healthy (detector baseline)
-  double flight_h = 5.0;               ///< usage per flight (flight hours)
-  double k1_healthy_m3_s_pa = 4e-15;   ///< PHYSICS.md healthy leakage coefficient
-  double k1_end_m3_s_pa = 4e-13;       ///< at the last flight; exponential growth in between
-  double k1_failure_m3_s_pa = 5.0e-6 / 20.7e6;  ///< failure: 0.30 l/min at 20.7 MPa
-                                                ///< (campaign::FailureDefinition)
-  campaign::BitConfig bit{};           ///< the leakage BIT run after every flight
-  double idle_s = 0.02;                ///< idle frames after each BIT (s): closes the feature
-  double oil_temp_k = 313.15;          ///< oil temperature during the BITs (K)
-  double supply_pa = 20.7e6;           ///< supply pressure during the BITs (Pa)
-  std::uint64_t seed = 1;              ///< plant noise seed
+  std::uint32_t flights = 0;           ///< flights in the life
+  std::uint32_t healthy_flights = 0;   ///< first flights at k1_healthy (detector baseline)
+  double flight_h = 0.0;               ///< usage per flight (flight hours)
+  double k1_healthy_m3_s_pa = 0.0;     ///< healthy leakage coefficient (m^3/(s Pa))
+  double k1_end_m3_s_pa = 0.0;         ///< at the last flight; exponential growth in between
+  double k1_failure_m3_s_pa = 0.0;     ///< failure leakage coefficient (m^3/(s Pa))
+  sim::BitConfig bit{};                ///< the leakage BIT run after every flight
+  sim::EngineSettings engine{};        ///< the engine's front end and HIL profile
+  double idle_s = 0.0;                 ///< idle frames after each BIT (s): closes the feature
+  double oil_temp_k = 0.0;             ///< oil temperature during the BITs (K)
+  double supply_pa = 0.0;              ///< supply pressure during the BITs (Pa)
+  std::uint64_t seed = 0;              ///< plant noise seed
+  int threshold_samples = 0;           ///< BITs at the failure leakage that calibrate the
+                                       ///< failure threshold (done by the app)
 };
 
 // One flight of the plan and its truth.
@@ -92,8 +98,8 @@ class LifeSource {
   std::uint64_t produced_ = 0;
 };
 
-// Engine configuration of the HIL run: the campaign's BIT configuration of the engine, a
-// detector baseline of the healthy flights, and the given failure threshold and temperature
+// Engine configuration of the HIL run: the leakage BIT's front end and the HIL profile of
+// life.engine, a detector baseline of the healthy flights, and the given failure threshold and temperature
 // compensation exponent (engine::EngineConfig::temperature_exponent).
 engine::EngineConfig hil_engine_config(const LifeConfig& life,
                                        const engine::FailureThreshold& failure,

@@ -1,5 +1,5 @@
 #pragma once
-// Pre/post-flight built-in test (BIT) that makes internal leakage observable with the legacy
+// Pre/post-flight built-in test (BIT) stimulus that makes internal leakage observable with the legacy
 // sensors only (seed 000 sec. 1 and 2.1; PHM.md "Features").
 //
 // Why this stimulus. In closed-loop position control the loop hides a leak: it opens the valve
@@ -29,22 +29,22 @@
 #include "ehsa/plant/ehsa_plant.hpp"
 #include "ehsa/sim/scenario.hpp"
 
-namespace ehsa::campaign {
+namespace ehsa::sim {
 
+// The stimulus's settings. No defaults here: the values are config/bit.yaml's (loaded with
+// ehsa/sim/bit_config.hpp; load_builtin_bit_config() gives the embedded copy), so each number
+// lives in one place.
 struct BitConfig {
-  double approach_s = 0.5;             ///< closed-loop move from the current position (s)
-  double hold_position_m = 0.0245;     ///< command near the +25 mm extend stop (m)
-  double dwell_s = 0.3;                ///< closed-loop dwell before pressure control (s)
-  // Falling levels only: the first is reached from below, then every step is downwards, so the
-  // spool hysteresis is on one branch (a rising-and-falling sweep mixes two branches).
-  std::vector<double> dp_levels_pa{12.0e6, 8.0e6, 4.0e6};  ///< (Pa)
-  double level_s = 1.0;                ///< time per pressure level (s): the pressure loop and
-                                       ///< the 5 Hz conditioning settle in ~0.4 s
-  double settle_fraction = 0.6;        ///< share of each level discarded as transient
-  double pi_ki_a_per_pa_s = 3.0e-10;   ///< pressure loop integral gain (A/(Pa s))
-  double pi_kp_a_per_pa = 2.0e-11;     ///< pressure loop proportional gain (A/Pa)
-  double return_s = 0.3;               ///< closed-loop return to null at the end (s)
-  double min_oil_temp_k = 283.15;      ///< cold lockout: no BIT below 10 C (K)
+  double approach_s = 0.0;             ///< closed-loop move from the current position (s)
+  double hold_position_m = 0.0;        ///< command near the extend stop (m)
+  double dwell_s = 0.0;                ///< closed-loop dwell before pressure control (s)
+  std::vector<double> dp_levels_pa;    ///< pressure levels, in order (Pa)
+  double level_s = 0.0;                ///< time per pressure level (s)
+  double settle_fraction = 0.0;        ///< share of each level discarded as transient
+  double pi_ki_a_per_pa_s = 0.0;       ///< pressure loop integral gain (A/(Pa s))
+  double pi_kp_a_per_pa = 0.0;         ///< pressure loop proportional gain (A/Pa)
+  double return_s = 0.0;               ///< closed-loop return to null at the end (s)
+  double min_oil_temp_k = 0.0;         ///< cold lockout: no BIT below this oil temperature (K)
 };
 
 // Mean sensor values over the settled part of one pressure level.
@@ -79,4 +79,4 @@ double bit_duration_s(const BitConfig& config);
 BitResult run_bit(plant::EhsaPlant& plant, const sim::Environment& env, const BitConfig& config,
                   std::uint16_t bit_id, double usage_h, const FrameCallback& on_frame);
 
-}  // namespace ehsa::campaign
+}  // namespace ehsa::sim

@@ -1,0 +1,53 @@
+#include "ehsa/sim/bit_config.hpp"
+
+#include "ehsa/sim/embedded.hpp"
+#include "ehsa/sim/scenario_config.hpp"
+#include "settings_yaml.hpp"
+
+namespace ehsa::sim {
+
+namespace {
+constexpr const char* kBitFile = "bit.yaml";
+constexpr double kMaxPhaseS = 60.0;  // any BIT phase: a minute is already a very long BIT
+}  // namespace
+
+FieldTable bit_field_table(BitConfig& c) {
+  FieldTable t;
+  t.add_real("approach_s", c.approach_s, 1e-3, kMaxPhaseS, "s");
+  // Within the reference stroke (+/- 25 mm) with room for a longer actuator.
+  t.add_real("hold_position_m", c.hold_position_m, -0.1, 0.1, "m");
+  t.add_real("dwell_s", c.dwell_s, 0.0, kMaxPhaseS, "s");
+  t.add_real("level_s", c.level_s, 1e-3, kMaxPhaseS, "s");
+  t.add_real("settle_fraction", c.settle_fraction, 0.0, 0.99, "");
+  t.add_real("pi_ki_a_per_pa_s", c.pi_ki_a_per_pa_s, 1e-15, 1e-6, "A/(Pa s)");
+  t.add_real("pi_kp_a_per_pa", c.pi_kp_a_per_pa, 0.0, 1e-8, "A/Pa");
+  t.add_real("return_s", c.return_s, 1e-3, kMaxPhaseS, "s");
+  t.add_real("min_oil_temp_k", c.min_oil_temp_k, 200.0, 450.0, "K");
+  return t;
+}
+
+FieldTable bit_level_field(double& level) {
+  FieldTable t;
+  // Up to twice the 20.7 MPa reference supply: a level of 12 written in MPa fails.
+  t.add_real("dp_levels_pa", level, 1e5, 50e6, "Pa");
+  return t;
+}
+
+BitConfig load_bit_config_text(std::string_view text, const std::string& file) {
+  BitConfig c;
+  const YAML::Node root = detail::load_settings(text, file, bit_field_table(c), {"dp_levels_pa"});
+  double level = 0.0;
+  detail::load_real_sequence(root, "dp_levels_pa", file, 2, level, bit_level_field(level),
+                             c.dp_levels_pa);
+  return c;
+}
+
+BitConfig load_bit_config_file(const std::string& path) {
+  return load_bit_config_text(read_text_file(path), path);
+}
+
+BitConfig load_builtin_bit_config() {
+  return load_bit_config_text(embedded_file(kBitFile), std::string(kBuiltinPrefix) + kBitFile);
+}
+
+}  // namespace ehsa::sim

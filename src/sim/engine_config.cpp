@@ -1,0 +1,141 @@
+// The mapping of config/engine.yaml onto engine::EngineConfig: the table (keys, units, limits)
+// and the apply functions are the only code that knows both sides.
+#include "ehsa/sim/engine_config.hpp"
+
+#include <algorithm>
+
+#include "ehsa/engine/capacity.hpp"
+#include "ehsa/prognosis/rul_summary.hpp"
+#include "ehsa/sim/embedded.hpp"
+#include "ehsa/sim/scenario_config.hpp"
+#include "settings_yaml.hpp"
+
+namespace ehsa::sim {
+
+namespace {
+
+constexpr const char* kEngineFile = "engine.yaml";
+
+template <class E>
+void add_enum(FieldTable& t, const std::string& path, E& ref, std::vector<std::string> names) {
+  t.add_choice(
+      path, std::move(names), [&ref] { return static_cast<std::size_t>(ref); },
+      [&ref](std::size_t i) { ref = static_cast<E>(i); });
+}
+
+const double kMaxHorizonSteps = static_cast<double>(engine::kMaxHorizonSteps);
+const double kMaxBins = static_cast<double>(prognosis::RulSummary::kMaxHistogramBins);
+
+}  // namespace
+
+FieldTable engine_field_table(EngineSettings& s) {
+  FieldTable t;
+  EngineFrontSettings& f = s.front;
+  // Names in the order of features::GainRegression, detect::Direction, prognosis::GrowthForm.
+  add_enum(t, "feature.regression", f.feature_regression,
+           {"spool_on_pressure", "pressure_on_spool"});
+  t.add_real("feature.spool_band_m", f.feature_spool_band_m, 1e-7, 1e-2, "m");
+  t.add_real("feature.max_rod_speed_m_s", f.feature_max_rod_speed_m_s, 1e-6, 1.0, "m/s");
+  t.add_integer("feature.min_samples", f.feature_min_samples, 3, 1e6);
+  t.add_real("feature.max_dp_rate_pa_s", f.feature_max_dp_rate_pa_s, 1.0, 1e12, "Pa/s");
+  t.add_real("feature.dp_margin_of_lowest_level", f.feature_dp_margin_of_lowest_level, 0.0, 0.99,
+             "");
+  t.add_real("feature.min_dp_spread_of_level_span", f.feature_min_dp_spread_of_level_span, 1e-3,
+             1.0, "");
+  t.add_integer("checks.pos.stuck_frames", f.checks_pos_stuck_frames, 0, 1e6);
+  add_enum(t, "detector.direction", f.detector_direction, {"rising", "falling", "two_sided"});
+
+  CampaignEngineSettings& c = s.campaign;
+  add_enum(t, "campaign.growth_form", c.growth_form, {"exponential", "power_law", "linear"});
+  t.add_real("campaign.growth_rate_prior_mean_per_h", c.growth_rate_prior_mean_per_h, -1.0, 1.0,
+             "1/h");
+  t.add_real("campaign.growth_rate_prior_sd_per_h", c.growth_rate_prior_sd_per_h, 0.0, 1.0,
+             "1/h");
+  t.add_real("campaign.prediction_dt_h", c.prediction_dt_h, 1e-3, 1e4, "h");
+  t.add_integer("campaign.horizon_steps", c.horizon_steps, 1, kMaxHorizonSteps);
+  t.add_integer("campaign.prediction_budget", c.prediction_budget, 1, 1e9);
+  t.add_real("campaign.rul_summary.histogram_bin_width_h", c.rul_histogram_bin_width_h, 1e-3, 1e5,
+             "h");
+  t.add_integer("campaign.rul_summary.histogram_bins", c.rul_histogram_bins, 1, kMaxBins);
+
+  HilEngineSettings& h = s.hil;
+  t.add_integer("hil.detector.window", h.detector_window, 1,
+                static_cast<double>(detect::kMaxWindow));
+  t.add_real("hil.growth_rate_prior_mean_per_h", h.growth_rate_prior_mean_per_h, -1.0, 1.0,
+             "1/h");
+  t.add_real("hil.growth_rate_prior_sd_per_h", h.growth_rate_prior_sd_per_h, 0.0, 1.0, "1/h");
+  t.add_real("hil.indicator_noise_sd_per_sqrt_h", h.indicator_noise_sd_per_sqrt_h, 0.0, 1.0,
+             "1/sqrt(h)");
+  t.add_real("hil.growth_noise_sd_per_sqrt_h", h.growth_noise_sd_per_sqrt_h, 0.0, 1.0,
+             "1/(h sqrt(h))");
+  t.add_integer("hil.horizon_steps", h.horizon_steps, 1, kMaxHorizonSteps);
+  t.add_integer("hil.prediction_budget", h.prediction_budget, 1, 1e9);
+  t.add_real("hil.rul_summary.histogram_bin_width_flights", h.rul_histogram_bin_width_flights,
+             1e-3, 1e4, "");
+  t.add_integer("hil.rul_summary.histogram_bins", h.rul_histogram_bins, 1, kMaxBins);
+  return t;
+}
+
+EngineSettings load_engine_settings_text(std::string_view text, const std::string& file) {
+  EngineSettings s;
+  (void)detail::load_settings(text, file, engine_field_table(s));
+  return s;
+}
+
+EngineSettings load_engine_settings_file(const std::string& path) {
+  return load_engine_settings_text(read_text_file(path), path);
+}
+
+EngineSettings load_builtin_engine_settings() {
+  return load_engine_settings_text(embedded_file(kEngineFile),
+                                   std::string(kBuiltinPrefix) + kEngineFile);
+}
+
+engine::EngineConfig bit_engine_config(const EngineFrontSettings& f, const BitConfig& bit) {
+  engine::EngineConfig c = engine::default_engine_config();
+  if (!bit.dp_levels_pa.empty()) {
+    const auto [lo, hi] = std::minmax_element(bit.dp_levels_pa.begin(), bit.dp_levels_pa.end());
+    // A margin around the extreme levels: their settled samples are inside, the start-up from
+    // 0 Pa and the release at the end are outside.
+    const double margin = f.feature_dp_margin_of_lowest_level * (*lo);
+    c.feature.dp_min_pa = *lo - margin;
+    c.feature.dp_max_pa = *hi + margin;
+    c.feature.min_dp_spread_pa = f.feature_min_dp_spread_of_level_span * (*hi - *lo);
+  }
+  c.feature.max_dp_rate_pa_s = f.feature_max_dp_rate_pa_s;
+  c.feature.spool_band_m = f.feature_spool_band_m;
+  c.feature.max_rod_speed_m_s = f.feature_max_rod_speed_m_s;
+  c.feature.min_samples = static_cast<std::uint32_t>(f.feature_min_samples);
+  c.feature.regression = f.feature_regression;
+  c.bit_settle_s = bit.approach_s + bit.dwell_s;  // nothing before pressure control counts
+  c.detector.direction = f.detector_direction;
+  c.checks.pos.stuck_frames = static_cast<std::uint32_t>(f.checks_pos_stuck_frames);
+  return c;
+}
+
+void apply_campaign_settings(const CampaignEngineSettings& s, engine::EngineConfig& e) {
+  e.growth_form = s.growth_form;
+  e.growth_rate_prior_mean = s.growth_rate_prior_mean_per_h;
+  e.growth_rate_prior_sd = s.growth_rate_prior_sd_per_h;
+  e.prediction_dt_h = s.prediction_dt_h;
+  e.horizon_steps = static_cast<std::uint32_t>(s.horizon_steps);
+  e.prediction_budget = static_cast<std::uint32_t>(s.prediction_budget);
+  // The summary's time unit is the prediction step's: hours.
+  e.rul_summary.histogram_bin_width_s = s.rul_histogram_bin_width_h;
+  e.rul_summary.histogram_bins = static_cast<std::size_t>(s.rul_histogram_bins);
+}
+
+void apply_hil_settings(const HilEngineSettings& s, double flight_h, engine::EngineConfig& e) {
+  e.detector.window = static_cast<std::size_t>(s.detector_window);
+  e.growth_rate_prior_mean = s.growth_rate_prior_mean_per_h;
+  e.growth_rate_prior_sd = s.growth_rate_prior_sd_per_h;
+  e.indicator_noise_sd_per_sqrt_h = s.indicator_noise_sd_per_sqrt_h;
+  e.growth_noise_sd_per_sqrt_h = s.growth_noise_sd_per_sqrt_h;
+  e.prediction_dt_h = flight_h;
+  e.horizon_steps = static_cast<std::uint32_t>(s.horizon_steps);
+  e.prediction_budget = static_cast<std::uint32_t>(s.prediction_budget);
+  e.rul_summary.histogram_bin_width_s = s.rul_histogram_bin_width_flights * flight_h;
+  e.rul_summary.histogram_bins = static_cast<std::size_t>(s.rul_histogram_bins);
+}
+
+}  // namespace ehsa::sim
