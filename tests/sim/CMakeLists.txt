@@ -9,6 +9,17 @@ target_compile_definitions(test_sim_params_config PRIVATE EHSA_SOURCE_DIR="${PRO
 # Every key of config/ehsa_reference.yaml and config/scenarios.yaml, each bad in every way.
 ehsa_add_gtest(test_sim_config_every_key SOURCES test_config_every_key.cpp LIBS ehsa::sim LABELS sim)
 target_compile_definitions(test_sim_config_every_key PRIVATE EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_sim_config_every_key PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# The same for the settings files (bit, engine, life, campaign, hil), whose loaders are in
+# ehsa::sim, ehsa::campaign and ehsa::hil.
+if(TARGET ehsa_campaign AND TARGET ehsa_hil)
+  ehsa_add_gtest(test_sim_settings_every_key SOURCES test_settings_every_key.cpp
+    LIBS ehsa::campaign ehsa::hil LABELS sim)
+  target_compile_definitions(test_sim_settings_every_key PRIVATE
+    EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(test_sim_settings_every_key PRIVATE
+    ${PROJECT_SOURCE_DIR}/tests/support)
+endif()
 
 ehsa_add_gtest(test_sim_run SOURCES test_run.cpp LIBS ehsa::sim LABELS sim)
 ehsa_add_gtest(test_sim_golden_run SOURCES test_golden_run.cpp LIBS ehsa::sim LABELS sim golden)
