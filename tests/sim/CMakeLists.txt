@@ -209,3 +209,77 @@ if(TARGET ehsa-campaign)
   ehsa_app_config_e2e(ehsa-campaign SelectFeaturesReadsTheConfigFileToo
                       select-features --config e2e/bad_params.yaml)
 endif()
+
+# The settings files of config/ through the apps' --*-config options: a bad value gives exit
+# code 2 and one line naming file:line:column: key, and a good file is what the run uses (an
+# option given on the command line still wins over it).
+set(_cfg ${PROJECT_SOURCE_DIR}/config)
+ehsa_bad_config(${_e2e_dir}/bad_bit.yaml ${_cfg}/bit.yaml "\nlevel_s: " "abc" _bl _bc)
+ehsa_bad_config(${_e2e_dir}/bad_engine.yaml ${_cfg}/engine.yaml "\n  min_samples: " "2" _el _ec)
+ehsa_bad_config(${_e2e_dir}/bad_life.yaml ${_cfg}/life.yaml "\n  rated_dp_pa: " "[1]" _ll _lc)
+ehsa_bad_config(${_e2e_dir}/bad_campaign.yaml ${_cfg}/campaign.yaml "\nparticles: " "5000" _cl _cc)
+ehsa_bad_config(${_e2e_dir}/bad_hil.yaml ${_cfg}/hil.yaml "\nflights: " "1.5" _hl _hc)
+set(_bad_bit_msg "e2e/bad_bit\\.yaml:${_bl}:${_bc}: level_s: expected a number, got 'abc'\n$")
+set(_bad_engine_msg
+    "e2e/bad_engine\\.yaml:${_el}:${_ec}: feature\\.min_samples: value 2 below minimum 3\n$")
+set(_bad_life_msg
+    "e2e/bad_life\\.yaml:${_ll}:${_lc}: failure\\.rated_dp_pa: expected a single value, got a sequence\n$")
+foreach(_app ehsa-hil ehsa-campaign)
+  if(NOT TARGET ${_app})
+    continue()
+  endif()
+  set(_sub)
+  if(_app STREQUAL "ehsa-campaign")
+    set(_sub run --no-plots --out ${_e2e_dir}/campaign-out)
+  endif()
+  set(_expect "^${_app}: error: ${_bad_bit_msg}")
+  ehsa_app_config_e2e(${_app} BadBitFileExitsWith2NamingFileLineAndKey
+                      ${_sub} --bit-config e2e/bad_bit.yaml)
+  set(_expect "^${_app}: error: ${_bad_engine_msg}")
+  ehsa_app_config_e2e(${_app} BadEngineFileExitsWith2NamingFileLineAndKey
+                      ${_sub} --engine-config e2e/bad_engine.yaml)
+  set(_expect "^${_app}: error: ${_bad_life_msg}")
+  ehsa_app_config_e2e(${_app} BadLifeFileExitsWith2NamingFileLineAndKey
+                      ${_sub} --life-config e2e/bad_life.yaml)
+endforeach()
+if(TARGET ehsa-campaign)
+  set(_expect "^ehsa-campaign: error: e2e/bad_campaign\\.yaml:${_cl}:${_cc}: particles: value 5000 above maximum 1000\n$")
+  ehsa_app_config_e2e(ehsa-campaign BadCampaignFileExitsWith2NamingFileLineAndKey
+                      run --no-plots --out ${_e2e_dir}/campaign-out
+                      --campaign-config e2e/bad_campaign.yaml)
+  set(_expect "^ehsa-campaign: error: ${_bad_bit_msg}")
+  ehsa_app_config_e2e(ehsa-campaign SelectFeaturesReadsTheBitFileToo
+                      select-features --bit-config e2e/bad_bit.yaml)
+  # One degraded history and no healthy one: the run is the file's.
+  ehsa_bad_config(${_e2e_dir}/one_history_tmp.yaml ${_cfg}/campaign.yaml
+                  "\ndegraded_histories: " "1" _l1 _c1)
+  ehsa_bad_config(${_e2e_dir}/one_history.yaml ${_e2e_dir}/one_history_tmp.yaml
+                  "\nhealthy_histories: " "0" _l2 _c2)
+  add_test(NAME ehsa-campaign_config_e2e.CampaignFileSetsTheRun
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-campaign>
+                   "-DARGS=run|--no-plots|--jobs|2|--out|${_e2e_dir}/one-history|--campaign-config|e2e/one_history.yaml"
+                   -DEXPECT_CODE=0 "-DEXPECT_STDOUT=^ehsa-campaign: 1 histories, "
+                   -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+  set_tests_properties(ehsa-campaign_config_e2e.CampaignFileSetsTheRun PROPERTIES
+    LABELS "sim;e2e" TIMEOUT 300)
+endif()
+if(TARGET ehsa-hil)
+  set(_expect "^ehsa-hil: error: e2e/bad_hil\\.yaml:${_hl}:${_hc}: flights: expected an integer, got '1\\.5'\n$")
+  ehsa_app_config_e2e(ehsa-hil BadHilFileExitsWith2NamingFileLineAndKey
+                      --hil-config e2e/bad_hil.yaml)
+  # A three-flight life from the file; --flights given on the command line wins over it.
+  ehsa_bad_config(${_e2e_dir}/short_hil_tmp.yaml ${_cfg}/hil.yaml "\nflights: " "3" _l3 _c3)
+  ehsa_bad_config(${_e2e_dir}/short_hil.yaml ${_e2e_dir}/short_hil_tmp.yaml
+                  "\nhealthy_flights: " "2" _l4 _c4)
+  foreach(_case "FileSetsTheLife;;3" "OptionOverridesTheFile;|--flights|4;4")
+    list(GET _case 0 _name)
+    list(GET _case 1 _extra)
+    list(GET _case 2 _n)
+    add_test(NAME ehsa-hil_config_e2e.${_name}
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-hil>
+                     "-DARGS=--quiet|--hil-config|e2e/short_hil.yaml${_extra}"
+                     -DEXPECT_CODE=0 "-DEXPECT_STDOUT=\n  life: ${_n} flights, "
+                     -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+    set_tests_properties(ehsa-hil_config_e2e.${_name} PROPERTIES LABELS "sim;e2e" TIMEOUT 150)
+  endforeach()
+endif()

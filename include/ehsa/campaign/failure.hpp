@@ -3,12 +3,12 @@
 // space: the only prior knowledge the particle filter gets (seed 000 sec. 1).
 //
 // Requirement. The actuator fails its internal-leakage requirement when the leakage across the
-// piston at the rated pressure difference (supply, 20.7 MPa) exceeds 0.30 l/min (5.0e-6 m^3/s):
-// the acceptance-test limit, taken inside PHYSICS.md's "failed" range 0.25-0.5 l/min [E]. With
-// eq. (1) and k2 = 0 that is k1 = 5.0e-6 / 20.7e6 = 2.42e-13 m^3/(s Pa), 60 times the healthy
-// 4e-15. Consequences the model shows at that leakage (tests/campaign): the blocked-load
-// pressure gain has lost more than a third of its healthy value, and holding a load needs a
-// spool offset of Q_leak / K_q.
+// piston at the rated pressure difference exceeds a limit (the values and their sources:
+// config/life.yaml's failure section; the reference limit, 0.30 l/min at 20.7 MPa, is a k1
+// about 60 times the plant's healthy one). With eq. (1) and k2 = 0 the failure leakage is
+// k1 = limit / rated dP. Consequences the model shows at that leakage (tests/campaign): the
+// blocked-load pressure gain has lost more than a third of its healthy value, and holding a
+// load needs a spool offset of Q_leak / K_q.
 //
 // Mapping. The BIT is simulated at the failure leakage over the environment's range (oil
 // temperature, supply pressure, sensor noise). The particle filter's state is the noise-free

@@ -13,7 +13,7 @@
 // comparison and for rigs with a fine spool sensor.
 //
 // The BIT holds the rod still (against a stop or a known load) and steps the pressure through a
-// few levels (ehsa/campaign/bit.hpp); only samples with |x_s - x_centre| <= band, |rod speed|
+// few levels (ehsa/sim/bit.hpp); only samples with |x_s - x_centre| <= band, |rod speed|
 // <= speed limit, dP inside [dp_min, dp_max] and |dP rate| <= rate limit are used, so flow to
 // move the piston and the transients between levels do not enter the fit. Accumulation is O(1) per sample in
 // compensated sums (centred on the first accepted sample, so the sums do not cancel).
