@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <string>
 
 #include "ehsa/sim/config_error.hpp"
@@ -310,6 +312,53 @@ TEST_F(FieldTableTest, RealValuesRoundTripThroughTheirText) {
   const double before = d_.k1_m3_s_pa;
   apply_override(table_, "leakage.k1_m3_s_pa=" + field_value_text(*f));
   EXPECT_EQ(d_.k1_m3_s_pa, before);  // the shortest round-trip text is exact by construction
+}
+
+// Integer keys bound to integer types other than int (the settings' counts and seeds).
+TEST(FieldTableCountTest, BindsWideAndUnsignedIntegersWithTheirLimits) {
+  std::uint64_t seed = 0;
+  std::size_t particles = 0;
+  std::uint32_t flights = 0;
+  FieldTable t;
+  t.add_count("seed", seed, 0, 4294967295.0);
+  t.add_count("particles", particles, 10, 1000);
+  t.add_count("flights", flights, 2, 100000);
+  load_yaml_text("seed: 4294967295\nparticles: 1000\nflights: 60\n", "c.yaml", t);
+  EXPECT_EQ(seed, 4294967295u);
+  EXPECT_EQ(particles, 1000u);
+  EXPECT_EQ(flights, 60u);
+  EXPECT_EQ(field_value_text(*t.find("seed")), "4294967295");
+  apply_override(t, "flights=7");
+  EXPECT_EQ(flights, 7u);
+  try {
+    apply_override(t, "particles=-3");
+    FAIL() << "a negative count was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "particles");
+    EXPECT_NE(e.message().find("below minimum 10"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(particles, 1000u);
+  try {
+    apply_override(t, "seed=1.5");
+    FAIL() << "a fraction was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(e.message().find("expected an integer"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FieldTableLocationTest, LoadReportsWhereEachValueWasWritten) {
+  double a = 0.0, b = 0.0;
+  FieldTable t;
+  t.add_real("a", a, 0, 10, "");
+  t.add_real("s.b", b, 0, 10, "");
+  std::map<std::string, SourceLocation> at;
+  load_yaml_text("# comment\na: 1\ns:\n  b:   2\n", "c.yaml", t, &at);
+  ASSERT_EQ(at.size(), 2u);
+  EXPECT_EQ(at.at("a").file, "c.yaml");
+  EXPECT_EQ(at.at("a").line, 2);
+  EXPECT_EQ(at.at("a").column, 4);
+  EXPECT_EQ(at.at("s.b").line, 4);
+  EXPECT_EQ(at.at("s.b").column, 8);
 }
 
 TEST(SuggestKeyTest, ProposesOnlyPlausibleTypos) {
