@@ -24,7 +24,9 @@
 #include <string>
 #include <thread>
 #include <unistd.h>
+#include "ehsa/sim/bit_config.hpp"
 #include "ehsa/sim/config_error.hpp"
+#include "ehsa/sim/field_table.hpp"
 #include "ehsa/sim/params_config.hpp"
 
 int main(int argc, char** argv) {
@@ -132,6 +134,15 @@ int main(int argc, char** argv) {
   const auto load_settings = [&] {
     ehsa::campaign::CampaignConfig c = ehsa::campaign::load_campaign_config(settings_files, &sc);
     for (const auto& apply : given) apply(c, sc);
+    {  // The options' values under the files' rules.
+      ehsa::campaign::CampaignConfig copy = c;
+      ehsa::campaign::SelectionConfig sel_copy = sc;
+      ehsa::sim::check_values(ehsa::campaign::campaign_field_table(copy, sel_copy),
+                              "command line");
+      ehsa::sim::check_values(ehsa::campaign::life_field_table(copy.life, copy.failure),
+                              "command line");
+      ehsa::sim::check_bit_config(c.bit, "command line");
+    }
     c.jobs = cli.jobs;
     c.measurement_sd_relative = cli.measurement_sd_relative;
     sc.jobs = cli_sel.jobs;

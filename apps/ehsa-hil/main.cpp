@@ -25,6 +25,7 @@
 #include "ehsa/hil/udp_socket.hpp"
 #include "ehsa/plant/errors.hpp"
 #include "ehsa/sim/config_error.hpp"
+#include "ehsa/sim/field_table.hpp"
 #include "ehsa/sim/bit_config.hpp"
 #include "ehsa/sim/params_config.hpp"
 
@@ -154,6 +155,11 @@ int run(int argc, char** argv) {
     if (flights_opt->count() > 0) life.flights = flights;
     if (healthy_opt->count() > 0) life.healthy_flights = healthy_flights;
     if (level_opt->count() > 0) life.bit.level_s = bit_level_s;
+    {  // The options' values under the files' rules.
+      ehsa::hil::LifeConfig copy = life;
+      ehsa::sim::check_values(ehsa::hil::life_field_table(copy), "command line");
+      ehsa::sim::check_bit_config(life.bit, "command line");
+    }
     // The healthy leakage is the plant's, the failure leakage the failure definition's; the
     // supply scatter of the threshold sweep the campaign's environment range's.
     ehsa::campaign::LifeConfig campaign_life;

@@ -1,5 +1,6 @@
 #include "ehsa/sim/bit_config.hpp"
 
+#include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/embedded.hpp"
 #include "ehsa/sim/scenario_config.hpp"
 #include "settings_yaml.hpp"
@@ -31,6 +32,22 @@ FieldTable bit_level_field(double& level) {
   // Up to twice the 20.7 MPa reference supply: a level of 12 written in MPa fails.
   t.add_real("dp_levels_pa", level, 1e5, 50e6, "Pa");
   return t;
+}
+
+void check_bit_config(const BitConfig& c, std::string_view source) {
+  BitConfig copy = c;
+  check_values(bit_field_table(copy), source);
+  const std::string src(source);
+  if (c.dp_levels_pa.size() < 2) {
+    throw ConfigError(src, 0, 0, "dp_levels_pa",
+                      "expected at least 2 values, got " + std::to_string(c.dp_levels_pa.size()));
+  }
+  for (std::size_t i = 0; i < c.dp_levels_pa.size(); ++i) {
+    double level = c.dp_levels_pa[i];
+    const FieldTable t = bit_level_field(level);
+    assign_field(t.fields().front(), field_value_text(t.fields().front()), false,
+                 SourceLocation{src, 0, 0}, "dp_levels_pa[" + std::to_string(i) + "]");
+  }
 }
 
 BitConfig load_bit_config_text(std::string_view text, const std::string& file) {

@@ -23,8 +23,8 @@ void add_enum(FieldTable& t, const std::string& path, E& ref, std::vector<std::s
       [&ref](std::size_t i) { ref = static_cast<E>(i); });
 }
 
-const double kMaxHorizonSteps = static_cast<double>(engine::kMaxHorizonSteps);
-const double kMaxBins = static_cast<double>(prognosis::RulSummary::kMaxHistogramBins);
+const double kHorizonStepsLimit = static_cast<double>(engine::kMaxHorizonSteps);
+const double kRulBinsLimit = static_cast<double>(prognosis::RulSummary::kMaxHistogramBins);
 
 }  // namespace
 
@@ -52,11 +52,11 @@ FieldTable engine_field_table(EngineSettings& s) {
   t.add_real("campaign.growth_rate_prior_sd_per_h", c.growth_rate_prior_sd_per_h, 0.0, 1.0,
              "1/h");
   t.add_real("campaign.prediction_dt_h", c.prediction_dt_h, 1e-3, 1e4, "h");
-  t.add_integer("campaign.horizon_steps", c.horizon_steps, 1, kMaxHorizonSteps);
+  t.add_integer("campaign.horizon_steps", c.horizon_steps, 1, kHorizonStepsLimit);
   t.add_integer("campaign.prediction_budget", c.prediction_budget, 1, 1e9);
   t.add_real("campaign.rul_summary.histogram_bin_width_h", c.rul_histogram_bin_width_h, 1e-3, 1e5,
              "h");
-  t.add_integer("campaign.rul_summary.histogram_bins", c.rul_histogram_bins, 1, kMaxBins);
+  t.add_integer("campaign.rul_summary.histogram_bins", c.rul_histogram_bins, 1, kRulBinsLimit);
 
   HilEngineSettings& h = s.hil;
   t.add_integer("hil.detector.window", h.detector_window, 1,
@@ -68,11 +68,11 @@ FieldTable engine_field_table(EngineSettings& s) {
              "1/sqrt(h)");
   t.add_real("hil.growth_noise_sd_per_sqrt_h", h.growth_noise_sd_per_sqrt_h, 0.0, 1.0,
              "1/(h sqrt(h))");
-  t.add_integer("hil.horizon_steps", h.horizon_steps, 1, kMaxHorizonSteps);
+  t.add_integer("hil.horizon_steps", h.horizon_steps, 1, kHorizonStepsLimit);
   t.add_integer("hil.prediction_budget", h.prediction_budget, 1, 1e9);
   t.add_real("hil.rul_summary.histogram_bin_width_flights", h.rul_histogram_bin_width_flights,
              1e-3, 1e4, "");
-  t.add_integer("hil.rul_summary.histogram_bins", h.rul_histogram_bins, 1, kMaxBins);
+  t.add_integer("hil.rul_summary.histogram_bins", h.rul_histogram_bins, 1, kRulBinsLimit);
   return t;
 }
 

@@ -294,6 +294,15 @@ void apply_override(const FieldTable& table, std::string_view assignment,
   assign_field(*f, value, false, SourceLocation{src, 0, 0});
 }
 
+void check_values(const FieldTable& table, std::string_view source) {
+  const SourceLocation at{std::string(source), 0, 0};
+  for (const Field& f : table.fields()) {
+    if (f.kind == FieldKind::kText) continue;
+    // Reals print in their exact round-trip text, so the value checked is the value held.
+    assign_field(f, field_value_text(f), false, at);
+  }
+}
+
 std::string suggest_key(std::string_view unknown, const std::vector<std::string>& known) {
   if (unknown.empty() || known.empty()) return "";
   // A correct leaf under the wrong section is the likeliest slip: prefer it.

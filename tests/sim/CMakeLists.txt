@@ -283,3 +283,16 @@ if(TARGET ehsa-hil)
     set_tests_properties(ehsa-hil_config_e2e.${_name} PROPERTIES LABELS "sim;e2e" TIMEOUT 150)
   endforeach()
 endif()
+# An option's value is held to its key's rules too, named after the key.
+if(TARGET ehsa-hil)
+  set(_expect "^ehsa-hil: error: command line: level_s: value -1 below minimum 0\\.001 \\(s\\)\n$")
+  ehsa_app_config_e2e(ehsa-hil BadBitOptionExitsWith2NamingTheKey --bit-level-s -1)
+endif()
+if(TARGET ehsa-campaign)
+  set(_expect "^ehsa-campaign: error: command line: dp_levels_pa\\[1\\]: value 8 below minimum 100000 \\(Pa\\)\n$")
+  ehsa_app_config_e2e(ehsa-campaign BadBitLevelOptionExitsWith2NamingTheKey
+                      select-features --dp-levels 12e6,8)
+  set(_expect "^ehsa-campaign: error: command line: indicator_noise_sd_per_sqrt_h: value 2 above maximum 1 ")
+  ehsa_app_config_e2e(ehsa-campaign BadCampaignOptionExitsWith2NamingTheKey
+                      run --no-plots --out ${_e2e_dir}/campaign-out --x-noise 2)
+endif()

@@ -361,6 +361,32 @@ TEST(FieldTableLocationTest, LoadReportsWhereEachValueWasWritten) {
   EXPECT_EQ(at.at("s.b").column, 8);
 }
 
+TEST(FieldTableCheckTest, CheckValuesHoldsValuesSetInCodeToTheRules) {
+  double a = 5.0;
+  std::size_t n = 3;
+  FieldTable t;
+  t.add_real("a", a, 0, 10, "m");
+  t.add_count("n", n, 1, 4);
+  EXPECT_NO_THROW(check_values(t, "command line"));
+  a = 10.5;
+  try {
+    check_values(t, "command line");
+    FAIL() << "accepted a value above its maximum";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "command line");
+    EXPECT_EQ(e.key_path(), "a");
+    EXPECT_NE(e.message().find("value 10.5 above maximum 10 (m)"), std::string::npos) << e.what();
+  }
+  a = 1.0;
+  n = 0;
+  try {
+    check_values(t, "command line");
+    FAIL() << "accepted a count below its minimum";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "n");
+  }
+}
+
 TEST(SuggestKeyTest, ProposesOnlyPlausibleTypos) {
   const std::vector<std::string> known = {"fluid.type", "servovalve.rated_current_a"};
   EXPECT_EQ(suggest_key("servovalve.rated_curent_a", known), "servovalve.rated_current_a");

@@ -1,6 +1,7 @@
 #pragma once
-// Pre/post-flight built-in test (BIT) stimulus that makes internal leakage observable with the legacy
-// sensors only (seed 000 sec. 1 and 2.1; PHM.md "Features").
+// The pre/post-flight built-in test (BIT) stimulus that makes internal leakage observable with
+// the legacy sensors only (seed 000 sec. 1 and 2.1; PHM.md "Features"). A run of the plant like
+// a scenario, so it lives in ehsa::sim; the campaign and the HIL life both run it.
 //
 // Why this stimulus. In closed-loop position control the loop hides a leak: it opens the valve
 // a little further and the rod still tracks. A leak only shows where the piston carries a

@@ -18,6 +18,10 @@ FieldTable bit_field_table(BitConfig& c);
 // The rules of one dp_levels_pa element, bound to `level`.
 FieldTable bit_level_field(double& level);
 
+// The rules of the file applied to `c` as it is (e.g. after command-line options), errors
+// naming `source` and the key.
+void check_bit_config(const BitConfig& c, std::string_view source);
+
 BitConfig load_bit_config_text(std::string_view text, const std::string& file);
 BitConfig load_bit_config_file(const std::string& path);
 BitConfig load_builtin_bit_config();

@@ -1,9 +1,11 @@
 #pragma once
 // The PHM engine's settings for the leakage chain from YAML: config/engine.yaml, embedded as
 // <builtin>/engine.yaml. The file's keys follow engine::EngineConfig's field paths (feature.*,
-// checks.pos.*, detector.*, rul_summary.*); apply_*() below are the one place that maps them
-// onto EngineConfig. Three parts:
-//   top level   the BIT feature front end, the same for every use (was bit_engine_config())
+// checks.pos.*, detector.*, rul_summary.*; a unit suffix where the field's name lacks one or
+// has a wrong one: EngineConfig::growth_rate_prior_sd is in 1/h, RulSummaryConfig::
+// histogram_bin_width_s in the prediction step's unit, hours here). bit_engine_config() and
+// apply_*() below are the one place that maps them onto EngineConfig. Three parts:
+//   top level   the BIT feature front end, the same for every use (bit_engine_config())
 //   campaign    the detector and prognosis settings of the life-history campaign
 //   hil         those of the HIL life (ehsa-hil)
 // What is derived at run time is not in the file: the feature's pressure window and the settle
@@ -47,7 +49,7 @@ struct CampaignEngineSettings {
   double prediction_dt_h = 0.0;                ///< prediction_dt_h (h)
   int horizon_steps = 0;                       ///< horizon_steps
   int prediction_budget = 0;                   ///< prediction_budget (particle-steps per step)
-  double rul_histogram_bin_width_h = 0.0;      ///< rul_summary.histogram_bin_width (h)
+  double rul_histogram_bin_width_h = 0.0;      ///< rul_summary.histogram_bin_width_h (h)
   int rul_histogram_bins = 0;                  ///< rul_summary.histogram_bins
 };
 

@@ -101,6 +101,12 @@ void load_yaml_text(std::string_view text, const std::string& file, const FieldT
 void apply_override(const FieldTable& table, std::string_view assignment,
                     std::string_view source = "--param");
 
+// Checks the values the table's bindings hold now against its rules (finite, inside
+// [min, max], a known choice), as if each had been written at `source`: for settings changed
+// after loading (command-line options). ConfigError (file `source`, the key) at the first bad
+// value.
+void check_values(const FieldTable& table, std::string_view source);
+
 // The closest known key to `unknown` by edit distance, or "" if none is plausibly meant.
 std::string suggest_key(std::string_view unknown, const std::vector<std::string>& known);
 
