@@ -32,12 +32,20 @@
 int main(int argc, char** argv) {
   CLI::App app{"ehsa-campaign: leakage BIT, feature selection and life-history campaigns"};
   app.require_subcommand(1);
+  app.option_defaults()->always_capture_default();
   // The settings come from config/campaign.yaml, life.yaml, bit.yaml and engine.yaml (the
   // built-in copies, or the files given); an option below overrides its key when given, so
   // the options are bound to a staging copy and applied after the files are loaded.
   ehsa::campaign::CampaignFiles settings_files;
+  // Staging values start at the built-in files' so that --help shows them.
   ehsa::campaign::CampaignConfig cli;
   ehsa::campaign::SelectionConfig cli_sel;
+  try {
+    cli = ehsa::campaign::load_campaign_config({}, &cli_sel);
+  } catch (const ehsa::sim::ConfigError& e) {
+    std::fprintf(stderr, "ehsa-campaign: error: %s\n", e.what());
+    return 2;
+  }
   using CC = ehsa::campaign::CampaignConfig;
   using SC = ehsa::campaign::SelectionConfig;
   std::vector<std::function<void(CC&, SC&)>> given;

@@ -63,9 +63,19 @@ int run(int argc, char** argv) {
   // single keys of them (applied when given).
   ehsa::hil::HilFiles files;
   std::string life_path;
+  // Staging values start at the built-in files' so that --help shows them.
   std::uint64_t seed = 0;
   std::uint32_t flights = 0, healthy_flights = 0;
   double bit_level_s = 0.0;
+  try {
+    const ehsa::hil::LifeConfig builtin = ehsa::hil::load_life_config({});
+    seed = builtin.seed;
+    flights = builtin.flights;
+    healthy_flights = builtin.healthy_flights;
+    bit_level_s = builtin.bit.level_s;
+  } catch (const ehsa::sim::ConfigError& e) {
+    return fail(kExitUsage, e.what());
+  }
   ehsa::hil::RunConfig rc;
   double failure_feature = 0.0;
   double max_age_ms = 0.0;
@@ -89,16 +99,20 @@ int run(int argc, char** argv) {
   app.add_option("--life-config", life_path,
                  "file with the failure definition (YAML); default: the built-in config/life.yaml");
   const auto* seed_opt =
-      app.add_option("--seed", seed, "plant noise and particle-filter seed (default: hil.yaml's)");
+      app.add_option("--seed", seed, "plant noise and particle-filter seed (default: hil.yaml's)")
+          ->capture_default_str();
   const auto* flights_opt =
       app.add_option("--flights", flights, "flights in the life (default: hil.yaml's)")
-          ->check(CLI::Range(2u, 100000u));
+          ->check(CLI::Range(2u, 100000u))
+          ->capture_default_str();
   const auto* healthy_opt = app.add_option(
       "--healthy-flights", healthy_flights,
-      "first flights at healthy leakage, the detector baseline (default: hil.yaml's)");
+      "first flights at healthy leakage, the detector baseline (default: hil.yaml's)")
+      ->capture_default_str();
   const auto* level_opt =
       app.add_option("--bit-level-s", bit_level_s,
-                     "time per pressure level of the leakage BIT (s; default: bit.yaml's)");
+                     "time per pressure level of the leakage BIT (s; default: bit.yaml's)")
+          ->capture_default_str();
   app.add_option("--duration-s", rc.duration_s,
                  "local/rig: stop after this much simulated time (s; default: the whole life)");
   app.add_option("--max-wall-s", rc.max_wall_s, "hard wall-clock limit of any mode (s, default 600)");
