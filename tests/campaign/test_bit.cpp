@@ -1,6 +1,6 @@
 // The leakage BIT on the reference plant: the engine's feature (spool per unit pressure at the
 // blocked load) must rise with the internal leakage coefficient, about linearly, since
-// 1/K_p = (K_c + k1) / K_q (Merritt, blocked-load valve); the cold lockout must hold.
+// 1/K_p = (K_c + k1) / K_q (Merritt, blocked-load valve); a cold-locked BIT gives no feature.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,47 +43,13 @@ TEST(LeakageBitTest, FeatureRisesLinearlyWithTheLeakCoefficient) {
   EXPECT_LT(inv_kq, 10.0);
 }
 
-TEST(LeakageBitTest, ColdLockoutSkipsTheBitAndGivesNoFeature) {
+TEST(LeakageBitTest, ColdLockoutGivesNoFeature) {
+  // The stimulus itself is tested in tests/sim/test_bit.cpp; here: no BIT, no feature.
   const ehsa::plant::EhsaParams base;
-  const BitConfig& bit = kBit;
-  ehsa::plant::EhsaPlant plant(base, 3);
-  ehsa::sim::Environment env;
-  env.oil_temp_k = bit.min_oil_temp_k - 5.0;
-  int frames = 0;
-  const auto r = ehsa::sim::run_bit(plant, env, bit, 1, 1.0,
-                                         [&](const auto&, const auto&) { ++frames; });
-  EXPECT_FALSE(r.ran);
-  EXPECT_FALSE(r.skipped.empty());
-  EXPECT_EQ(frames, 0);
-  EXPECT_TRUE(std::isnan(
-      ehsa::campaign::bit_feature(base, 4e-15, env.oil_temp_k, 20.7e6, bit, kEngine, 3)));
-}
-
-TEST(LeakageBitTest, HoldsReachTheirPressureLevels) {
-  const ehsa::plant::EhsaParams base;
-  const BitConfig& bit = kBit;
-  ehsa::plant::EhsaPlant plant(base, 5);
-  const auto r = ehsa::sim::run_bit(plant, ehsa::sim::Environment{}, bit, 1, 1.0, {});
-  ASSERT_TRUE(r.ran);
-  ASSERT_EQ(r.holds.size(), bit.dp_levels_pa.size());
-  for (const auto& h : r.holds) {
-    // The PI loop settles within 0.4 s; over the settled 40 % the mean is within 2 % of the
-    // target (dP sensor noise averages out; the residual is the loop's slow tail).
-    EXPECT_NEAR(h.dp_pa, h.target_dp_pa, 0.02 * h.target_dp_pa);
-    // On the stop: the rod is past the hold command, at +25 mm (the stop, with its compliance).
-    EXPECT_NEAR(h.pos_m, 0.025, 2e-4);
-  }
-}
-
-TEST(LeakageBitTest, BadConfigurationNamesTheField) {
-  const ehsa::plant::EhsaParams base;
-  ehsa::plant::EhsaPlant plant(base, 5);
-  BitConfig bit = kBit;
-  bit.level_s = -1.0;
-  try {
-    (void)ehsa::sim::run_bit(plant, ehsa::sim::Environment{}, bit, 1, 1.0, {});
-    FAIL() << "accepted a negative level time";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("level_s"), std::string::npos) << e.what();
-  }
+  const double cold_k = kBit.min_oil_temp_k - 5.0;
+  const double warm_k = kBit.min_oil_temp_k + 5.0;
+  EXPECT_TRUE(
+      std::isnan(ehsa::campaign::bit_feature(base, 4e-15, cold_k, 20.7e6, kBit, kEngine, 3)));
+  EXPECT_TRUE(
+      std::isfinite(ehsa::campaign::bit_feature(base, 4e-15, warm_k, 20.7e6, kBit, kEngine, 3)));
 }

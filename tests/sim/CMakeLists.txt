@@ -22,6 +22,7 @@ if(TARGET ehsa_campaign AND TARGET ehsa_hil)
 endif()
 
 ehsa_add_gtest(test_sim_run SOURCES test_run.cpp LIBS ehsa::sim LABELS sim)
+ehsa_add_gtest(test_sim_bit SOURCES test_bit.cpp LIBS ehsa::sim LABELS sim)
 ehsa_add_gtest(test_sim_golden_run SOURCES test_golden_run.cpp LIBS ehsa::sim LABELS sim golden)
 target_compile_definitions(test_sim_golden_run PRIVATE EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
