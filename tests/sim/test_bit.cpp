@@ -85,9 +85,10 @@ TEST(LeakageBitStimulusTest, RunsOnTheGroundWhateverTheEnvironmentSays) {
   const auto dp_of = [&](const Environment& env) {
     plant::EhsaPlant plant(plant::EhsaParams{}, 9);
     std::vector<double> dp;
-    (void)run_bit(plant, env, bit, 1, 1.0, [&](const core::SensorFrame& f, const plant::PlantTruth&) {
+    const FrameCallback keep = [&](const core::SensorFrame& f, const plant::PlantTruth&) {
       dp.push_back(f.dp_pa);
-    });
+    };
+    (void)run_bit(plant, env, bit, 1, 1.0, keep);
     return dp;
   };
   Environment airborne;
