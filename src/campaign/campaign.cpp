@@ -147,12 +147,13 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
       core::SensorFrame last;
       bool any = false;
       const std::uint16_t bit_id = static_cast<std::uint16_t>(f.index + 1);
-      const sim::BitResult bit = sim::run_bit(plant, env, c.bit, bit_id, f.usage_h,
-                                    [&](const core::SensorFrame& fr, const plant::PlantTruth&) {
-                                      (void)engine->step(fr, report);
-                                      last = fr;
-                                      any = true;
-                                    });
+      const sim::BitResult bit =
+          sim::run_bit(plant, env, c.bit, bit_id, f.usage_h,
+                       [&](const core::SensorFrame& fr, const plant::PlantTruth&) {
+                         (void)engine->step(fr, report);
+                         last = fr;
+                         any = true;
+                       });
       if (any) close_bit(*engine, last, plant.sample_period_s(), report);
       FlightRecord rec;
       rec.flight = f;

@@ -40,10 +40,10 @@ BitRun run_bit_on_fresh_plant(const plant::EhsaParams& base, double k1_m3_s_pa,
   core::SensorFrame last;
   BitRun out;
   out.bit = sim::run_bit(plant, env, bit, 1, 1.0,
-                    [&](const core::SensorFrame& f, const plant::PlantTruth&) {
-                      (void)engine->step(f, report);
-                      last = f;
-                    });
+                         [&](const core::SensorFrame& f, const plant::PlantTruth&) {
+                           (void)engine->step(f, report);
+                           last = f;
+                         });
   close_bit(*engine, last, plant.sample_period_s(), report);
   out.engine_feature =
       report.feature_new ? report.feature : std::numeric_limits<double>::quiet_NaN();
