@@ -55,7 +55,11 @@ int main(int argc, char** argv) {
       if (opt->count() > 0) copy(c, s);
     });
   };
-  const auto add_files = [&settings_files](CLI::App* sub) {
+  std::vector<std::string> settings_set;
+  const auto add_files = [&settings_files, &settings_set](CLI::App* sub) {
+    sub->add_option("--setting", settings_set,
+                    "override one key of a settings file: file:key=value with file campaign, "
+                    "life, bit or engine, e.g. bit:level_s=0.8 (repeatable)");
     sub->add_option("--campaign-config", settings_files.campaign,
                     "campaign settings (YAML); default: the built-in config/campaign.yaml");
     sub->add_option("--life-config", settings_files.life,
@@ -141,16 +145,10 @@ int main(int argc, char** argv) {
   ehsa::campaign::SelectionConfig sc;
   const auto load_settings = [&] {
     ehsa::campaign::CampaignConfig c = ehsa::campaign::load_campaign_config(settings_files, &sc);
+    for (const auto& s : settings_set) ehsa::campaign::apply_setting(c, sc, s);
     for (const auto& apply : given) apply(c, sc);
-    {  // The options' values under the files' rules.
-      ehsa::campaign::CampaignConfig copy = c;
-      ehsa::campaign::SelectionConfig sel_copy = sc;
-      ehsa::sim::check_values(ehsa::campaign::campaign_field_table(copy, sel_copy),
-                              "command line");
-      ehsa::sim::check_values(ehsa::campaign::life_field_table(copy.life, copy.failure),
-                              "command line");
-      ehsa::sim::check_bit_config(c.bit, "command line");
-    }
+    // The options' values under the files' rules.
+    ehsa::campaign::check_settings(c, sc, "command line");
     c.jobs = cli.jobs;
     c.measurement_sd_relative = cli.measurement_sd_relative;
     sc.jobs = cli_sel.jobs;

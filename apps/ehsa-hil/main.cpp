@@ -98,6 +98,10 @@ int run(int argc, char** argv) {
                  "engine settings file (YAML); default: the built-in config/engine.yaml");
   app.add_option("--life-config", life_path,
                  "file with the failure definition (YAML); default: the built-in config/life.yaml");
+  std::vector<std::string> settings_set;
+  app.add_option("--setting", settings_set,
+                 "override one key of a settings file: file:key=value with file hil, bit, engine "
+                 "or life, e.g. hil:flight_h=2 (repeatable)");
   const auto* seed_opt =
       app.add_option("--seed", seed, "plant noise and particle-filter seed (default: hil.yaml's)")
           ->capture_default_str();
@@ -165,20 +169,26 @@ int run(int argc, char** argv) {
                                                     : ehsa::sim::load_params_file(config_path);
     ehsa::sim::apply_param_overrides(p, params);
     ehsa::hil::LifeConfig life = ehsa::hil::load_life_config(files);
+    ehsa::campaign::LifeConfig campaign_life;
+    ehsa::campaign::FailureDefinition def;
+    ehsa::campaign::load_life_file(life_path, campaign_life, def);
+    for (const std::string& s : settings_set) {
+      const auto [file, assignment] = ehsa::sim::split_setting(s, "--setting");
+      if (file == "life") {
+        ehsa::campaign::apply_life_setting(campaign_life, def, assignment, "--setting");
+      } else {
+        ehsa::hil::apply_setting(life, s);
+      }
+    }
     if (seed_opt->count() > 0) life.seed = seed;
     if (flights_opt->count() > 0) life.flights = flights;
     if (healthy_opt->count() > 0) life.healthy_flights = healthy_flights;
     if (level_opt->count() > 0) life.bit.level_s = bit_level_s;
-    {  // The options' values under the files' rules.
-      ehsa::hil::LifeConfig copy = life;
-      ehsa::sim::check_values(ehsa::hil::life_field_table(copy), "command line");
-      ehsa::sim::check_bit_config(life.bit, "command line");
-    }
+    // The options' values under the files' rules.
+    ehsa::hil::check_settings(life, "command line");
+    ehsa::campaign::check_life_settings(campaign_life, def, "command line");
     // The healthy leakage is the plant's, the failure leakage the failure definition's; the
     // supply scatter of the threshold sweep the campaign's environment range's.
-    ehsa::campaign::LifeConfig campaign_life;
-    ehsa::campaign::FailureDefinition def;
-    ehsa::campaign::load_life_file(life_path, campaign_life, def);
     life.k1_healthy_m3_s_pa = p.leakage.k1_m3_s_pa;
     life.k1_failure_m3_s_pa = def.k1_m3_s_pa();
     ehsa::hil::validate(life);

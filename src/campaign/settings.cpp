@@ -28,6 +28,28 @@ void require(bool ok, const Locations& at, const std::string& file, const std::s
   throw sim::ConfigError(file, where.line, where.column, key, rule);
 }
 
+// The cross-field rules of the two files, at the key's line when `at` knows it.
+void check_life_rules(const LifeConfig& l, const Locations& at, const std::string& file) {
+  const auto ordered = [&](double lo, double hi, const char* lo_key, const char* hi_key) {
+    require(hi >= lo, at, file, hi_key, std::string("must be >= ") + lo_key);
+  };
+  ordered(l.hours_per_flight_min, l.hours_per_flight_max, "histories.hours_per_flight_min",
+          "histories.hours_per_flight_max");
+  ordered(l.life_after_onset_min_h, l.life_after_onset_max_h, "histories.life_after_onset_min_h",
+          "histories.life_after_onset_max_h");
+  ordered(l.power_exponent_min, l.power_exponent_max, "histories.power_exponent_min",
+          "histories.power_exponent_max");
+  ordered(l.environment.oil_temp_min_k, l.environment.oil_temp_max_k,
+          "environment.oil_temp_min_k", "environment.oil_temp_max_k");
+}
+
+void check_campaign_rules(const CampaignConfig& c, const Locations& at, const std::string& file) {
+  require(c.persistence_k <= c.persistence_n, at, file, "persistence_k",
+          "must be <= persistence_n");
+  require(c.degraded_histories + c.healthy_histories > 0, at, file, "healthy_histories",
+          "the campaign needs at least one history (degraded_histories + healthy_histories > 0)");
+}
+
 std::string text_of(const std::string& path, const char* builtin, std::string& file) {
   if (path.empty()) {
     file = std::string(sim::kBuiltinPrefix) + builtin;
@@ -97,17 +119,7 @@ void load_life_text(std::string_view text, const std::string& file, LifeConfig& 
   FailureDefinition f;
   Locations at;
   sim::load_yaml_text(text, file, life_field_table(l, f), &at);
-  const auto ordered = [&](double lo, double hi, const char* lo_key, const char* hi_key) {
-    require(hi >= lo, at, file, hi_key, std::string("must be >= ") + lo_key);
-  };
-  ordered(l.hours_per_flight_min, l.hours_per_flight_max, "histories.hours_per_flight_min",
-          "histories.hours_per_flight_max");
-  ordered(l.life_after_onset_min_h, l.life_after_onset_max_h, "histories.life_after_onset_min_h",
-          "histories.life_after_onset_max_h");
-  ordered(l.power_exponent_min, l.power_exponent_max, "histories.power_exponent_min",
-          "histories.power_exponent_max");
-  ordered(l.environment.oil_temp_min_k, l.environment.oil_temp_max_k,
-          "environment.oil_temp_min_k", "environment.oil_temp_max_k");
+  check_life_rules(l, at, file);
   life = l;
   failure = f;
 }
@@ -118,12 +130,66 @@ void load_campaign_text(std::string_view text, const std::string& file, Campaign
   SelectionConfig s = selection;
   Locations at;
   sim::load_yaml_text(text, file, campaign_field_table(trial, s), &at);
-  require(trial.persistence_k <= trial.persistence_n, at, file, "persistence_k",
-          "must be <= persistence_n");
-  require(trial.degraded_histories + trial.healthy_histories > 0, at, file, "healthy_histories",
-          "the campaign needs at least one history (degraded_histories + healthy_histories > 0)");
+  check_campaign_rules(trial, at, file);
   c = trial;
   selection = s;
+}
+
+void apply_life_setting(LifeConfig& life, FailureDefinition& failure, std::string_view assignment,
+                        std::string_view source) {
+  LifeConfig l = life;
+  FailureDefinition f = failure;
+  sim::apply_override(life_field_table(l, f), assignment, source);
+  life = l;
+  failure = f;
+}
+
+void apply_campaign_setting(CampaignConfig& c, SelectionConfig& selection,
+                            std::string_view assignment, std::string_view source) {
+  CampaignConfig trial = c;
+  SelectionConfig s = selection;
+  sim::apply_override(campaign_field_table(trial, s), assignment, source);
+  c = trial;
+  selection = s;
+}
+
+void check_life_settings(const LifeConfig& life, const FailureDefinition& failure,
+                         std::string_view source) {
+  LifeConfig l = life;
+  FailureDefinition f = failure;
+  sim::check_values(life_field_table(l, f), source);
+  check_life_rules(life, {}, std::string(source));
+}
+
+void check_settings(const CampaignConfig& c, const SelectionConfig& selection,
+                    std::string_view source) {
+  CampaignConfig copy = c;
+  SelectionConfig sel_copy = selection;
+  sim::check_values(campaign_field_table(copy, sel_copy), source);
+  sim::check_values(life_field_table(copy.life, copy.failure), source);
+  sim::check_values(sim::engine_field_table(copy.engine), source);
+  sim::check_bit_config(c.bit, source);
+  const std::string src(source);
+  check_campaign_rules(c, {}, src);
+  check_life_rules(c.life, {}, src);
+}
+
+void apply_setting(CampaignConfig& c, SelectionConfig& selection, std::string_view text) {
+  constexpr std::string_view kSource = "--setting";
+  const auto [file, assignment] = sim::split_setting(text, kSource);
+  if (file == "campaign") {
+    apply_campaign_setting(c, selection, assignment, kSource);
+  } else if (file == "life") {
+    apply_life_setting(c.life, c.failure, assignment, kSource);
+  } else if (file == "bit") {
+    sim::apply_bit_setting(c.bit, assignment, kSource);
+  } else if (file == "engine") {
+    sim::apply_engine_setting(c.engine, assignment, kSource);
+  } else {
+    throw sim::ConfigError(std::string(kSource), 0, 0, "",
+                           "unknown settings file '" + file +
+                               "' (one of: campaign, life, bit, engine)");
+  }
 }
 
 void load_life_file(const std::string& path, LifeConfig& life, FailureDefinition& failure) {

@@ -12,6 +12,16 @@ namespace ehsa::hil {
 
 namespace {
 constexpr const char* kLifeFile = "hil.yaml";
+
+// healthy_flights < flights, at healthy_flights' line when `at` knows it.
+void check_rules(const LifeConfig& c, const std::map<std::string, sim::SourceLocation>& at,
+                 const std::string& file) {
+  if (c.healthy_flights < c.flights) return;
+  const auto it = at.find("healthy_flights");
+  const sim::SourceLocation where = it != at.end() ? it->second : sim::SourceLocation{file, 0, 0};
+  throw sim::ConfigError(file, where.line, where.column, "healthy_flights",
+                         "must be below flights (" + std::to_string(c.flights) + ")");
+}
 }  // namespace
 
 sim::FieldTable life_field_table(LifeConfig& c) {
@@ -32,12 +42,37 @@ void load_life_text(std::string_view text, const std::string& file, LifeConfig& 
   LifeConfig trial = c;
   std::map<std::string, sim::SourceLocation> at;
   sim::load_yaml_text(text, file, life_field_table(trial), &at);
-  if (trial.healthy_flights >= trial.flights) {
-    const sim::SourceLocation& where = at.at("healthy_flights");
-    throw sim::ConfigError(file, where.line, where.column, "healthy_flights",
-                           "must be below flights (" + std::to_string(trial.flights) + ")");
-  }
+  check_rules(trial, at, file);
   c = trial;
+}
+
+void apply_life_setting(LifeConfig& c, std::string_view assignment, std::string_view source) {
+  LifeConfig trial = c;
+  sim::apply_override(life_field_table(trial), assignment, source);
+  c = trial;
+}
+
+void check_settings(const LifeConfig& c, std::string_view source) {
+  LifeConfig copy = c;
+  sim::check_values(life_field_table(copy), source);
+  sim::check_values(sim::engine_field_table(copy.engine), source);
+  sim::check_bit_config(c.bit, source);
+  check_rules(c, {}, std::string(source));
+}
+
+void apply_setting(LifeConfig& c, std::string_view text) {
+  constexpr std::string_view kSource = "--setting";
+  const auto [file, assignment] = sim::split_setting(text, kSource);
+  if (file == "hil") {
+    apply_life_setting(c, assignment, kSource);
+  } else if (file == "bit") {
+    sim::apply_bit_setting(c.bit, assignment, kSource);
+  } else if (file == "engine") {
+    sim::apply_engine_setting(c.engine, assignment, kSource);
+  } else {
+    throw sim::ConfigError(std::string(kSource), 0, 0, "",
+                           "unknown settings file '" + file + "' (one of: hil, bit, engine, life)");
+  }
 }
 
 LifeConfig load_life_config(const HilFiles& files) {

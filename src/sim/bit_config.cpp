@@ -50,6 +50,33 @@ void check_bit_config(const BitConfig& c, std::string_view source) {
   }
 }
 
+void apply_bit_setting(BitConfig& c, std::string_view assignment, std::string_view source) {
+  BitConfig trial = c;
+  const auto eq = assignment.find('=');
+  std::string key(assignment.substr(0, eq));
+  key.erase(0, key.find_first_not_of(" \t"));
+  key.erase(key.find_last_not_of(" \t") + 1);
+  if (key == "dp_levels_pa" && eq != std::string_view::npos) {
+    trial.dp_levels_pa.clear();
+    const std::string_view list = assignment.substr(eq + 1);
+    for (std::size_t b = 0; b <= list.size();) {
+      auto e = list.find(',', b);
+      if (e == std::string_view::npos) e = list.size();
+      double level = 0.0;
+      const FieldTable t = bit_level_field(level);
+      assign_field(t.fields().front(), list.substr(b, e - b), false,
+                   SourceLocation{std::string(source), 0, 0},
+                   "dp_levels_pa[" + std::to_string(trial.dp_levels_pa.size()) + "]");
+      trial.dp_levels_pa.push_back(level);
+      b = e + 1;
+    }
+  } else {
+    apply_override(bit_field_table(trial), assignment, source);
+  }
+  check_bit_config(trial, source);
+  c = trial;
+}
+
 BitConfig load_bit_config_text(std::string_view text, const std::string& file) {
   BitConfig c;
   const YAML::Node root = detail::load_settings(text, file, bit_field_table(c), {"dp_levels_pa"});

@@ -76,6 +76,13 @@ FieldTable engine_field_table(EngineSettings& s) {
   return t;
 }
 
+void apply_engine_setting(EngineSettings& s, std::string_view assignment,
+                          std::string_view source) {
+  EngineSettings trial = s;
+  apply_override(engine_field_table(trial), assignment, source);
+  s = trial;
+}
+
 EngineSettings load_engine_settings_text(std::string_view text, const std::string& file) {
   EngineSettings s;
   (void)detail::load_settings(text, file, engine_field_table(s));

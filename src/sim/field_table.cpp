@@ -294,6 +294,26 @@ void apply_override(const FieldTable& table, std::string_view assignment,
   assign_field(*f, value, false, SourceLocation{src, 0, 0});
 }
 
+std::pair<std::string, std::string> split_setting(std::string_view text,
+                                                  std::string_view source) {
+  const auto colon = text.find(':');
+  const auto eq = text.find('=');
+  const bool no_file = colon == std::string_view::npos || colon == 0 ||
+                       (eq != std::string_view::npos && eq < colon);
+  if (no_file) {
+    throw ConfigError(std::string(source), 0, 0, "",
+                      "expected file:key=value (e.g. bit:level_s=0.8), got '" + std::string(text) +
+                          "'");
+  }
+  std::string file(trim(text.substr(0, colon)));
+  const std::string suffix = ".yaml";
+  if (file.size() > suffix.size() &&
+      file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    file.resize(file.size() - suffix.size());
+  }
+  return {file, std::string(text.substr(colon + 1))};
+}
+
 void check_values(const FieldTable& table, std::string_view source) {
   const SourceLocation at{std::string(source), 0, 0};
   for (const Field& f : table.fields()) {

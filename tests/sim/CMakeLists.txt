@@ -297,3 +297,21 @@ if(TARGET ehsa-campaign)
   ehsa_app_config_e2e(ehsa-campaign BadCampaignOptionExitsWith2NamingTheKey
                       run --no-plots --out ${_e2e_dir}/campaign-out --x-noise 2)
 endif()
+# --setting file:key=value: one key of a settings file without a file of one's own.
+if(TARGET ehsa-hil)
+  add_test(NAME ehsa-hil_config_e2e.SettingOptionSetsKeysOfTheFiles
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-hil>
+                   "-DARGS=--quiet|--setting|hil:flights=3|--setting|hil:healthy_flights=2"
+                   -DEXPECT_CODE=0 "-DEXPECT_STDOUT=\n  life: 3 flights, "
+                   -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+  set_tests_properties(ehsa-hil_config_e2e.SettingOptionSetsKeysOfTheFiles PROPERTIES
+    LABELS "sim;e2e" TIMEOUT 150)
+  set(_expect "^ehsa-hil: error: --setting: level_s: expected a number, got 'abc'\n$")
+  ehsa_app_config_e2e(ehsa-hil BadSettingExitsWith2NamingTheKey --setting bit:level_s=abc)
+endif()
+if(TARGET ehsa-campaign)
+  set(_expect "^ehsa-campaign: error: --setting: particles: value 5000 above maximum 1000\n$")
+  ehsa_app_config_e2e(ehsa-campaign BadSettingExitsWith2NamingTheKey
+                      run --no-plots --out ${_e2e_dir}/campaign-out
+                      --setting campaign:particles=5000)
+endif()

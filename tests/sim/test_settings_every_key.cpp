@@ -461,5 +461,100 @@ TEST(SettingsUseTest, HilProfileScalesWithTheFlightLength) {
   EXPECT_EQ(c.detector.window, static_cast<std::size_t>(s.hil.detector_window));
 }
 
+// ---------------------------------------------------------------------------------------------
+// --setting file:key=value: one key of a file through its table, the rules once at the end.
+
+TEST(SettingOverrideTest, EveryKeyOfEveryFileCanBeSetAndIsCheckedByItsTable) {
+  campaign::SelectionConfig s;
+  campaign::CampaignConfig c = campaign::load_campaign_config({}, &s);
+  // Each file's table, with every key set to its own value: accepted and unchanged.
+  for (const SettingsFile& f : settings_files()) {
+    if (f.name == "hil.yaml") continue;  // ehsa-hil's (below)
+    Bound b;
+    const FieldTable t = f.table(b);
+    const std::string stem = f.name.substr(0, f.name.find('.'));
+    for (const Field& field : t.fields()) {
+      // Reading the current value through a table bound to the loaded configuration.
+      Bound now;
+      now.bit = c.bit;
+      now.engine = c.engine;
+      now.life = c.life;
+      now.failure = c.failure;
+      now.campaign = c;
+      now.selection = s;
+      const FieldTable current = f.table(now);
+      const std::string value = field_value_text(*current.find(field.path));
+      EXPECT_NO_THROW(campaign::apply_setting(c, s, stem + ":" + field.path + "=" + value))
+          << stem << ":" << field.path;
+    }
+  }
+  // A change arrives where the key says.
+  campaign::apply_setting(c, s, "bit:level_s=0.75");
+  EXPECT_EQ(c.bit.level_s, 0.75);
+  campaign::apply_setting(c, s, "bit.yaml:dp_levels_pa=10e6, 5e6");
+  EXPECT_EQ(c.bit.dp_levels_pa, (std::vector<double>{10e6, 5e6}));
+  campaign::apply_setting(c, s, "engine:campaign.horizon_steps=200");
+  EXPECT_EQ(c.engine.campaign.horizon_steps, 200);
+  campaign::apply_setting(c, s, "life:failure.rated_dp_pa=2e7");
+  EXPECT_EQ(c.failure.rated_dp_pa, 2e7);
+  campaign::apply_setting(c, s, "campaign:select_features.levels=4");
+  EXPECT_EQ(s.levels, 4);
+}
+
+TEST(SettingOverrideTest, BadSettingsNameTheOptionAndTheKey) {
+  campaign::SelectionConfig s;
+  campaign::CampaignConfig c = campaign::load_campaign_config({}, &s);
+  const campaign::CampaignConfig before = c;
+  const auto error_of = [&](const std::string& text) {
+    try {
+      campaign::apply_setting(c, s, text);
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.file(), "--setting") << e.what();
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << text << ": accepted";
+    return std::string();
+  };
+  EXPECT_EQ(error_of("bit:level_s=-1"),
+            "--setting: level_s: value -1 below minimum 0.001 (s)");
+  EXPECT_EQ(error_of("bit:dp_levels_pa=12e6"),
+            "--setting: dp_levels_pa: expected at least 2 values, got 1");
+  EXPECT_EQ(error_of("bit:dp_levels_pa=12e6,x"),
+            "--setting: dp_levels_pa[1]: expected a number, got 'x'");
+  EXPECT_NE(error_of("engine:feature.min_sample=5").find("did you mean 'feature.min_samples'"),
+            std::string::npos);
+  EXPECT_NE(error_of("nope:a=1").find("unknown settings file 'nope'"), std::string::npos);
+  EXPECT_NE(error_of("level_s=1").find("expected file:key=value"), std::string::npos);
+  // Nothing was changed by a refused setting.
+  EXPECT_EQ(c.bit.level_s, before.bit.level_s);
+  EXPECT_EQ(c.bit.dp_levels_pa, before.bit.dp_levels_pa);
+}
+
+TEST(SettingOverrideTest, CrossFieldRulesApplyOnceEveryKeyIsSet) {
+  campaign::SelectionConfig s;
+  campaign::CampaignConfig c = campaign::load_campaign_config({}, &s);
+  // Raising both ends of a range one key at a time passes through a reversed range.
+  campaign::apply_setting(c, s, "life:histories.hours_per_flight_min=4");
+  campaign::apply_setting(c, s, "life:histories.hours_per_flight_max=5");
+  EXPECT_NO_THROW(campaign::check_settings(c, s, "command line"));
+  campaign::apply_setting(c, s, "campaign:persistence_k=5");
+  try {
+    campaign::check_settings(c, s, "command line");
+    FAIL() << "persistence k > n accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "command line: persistence_k: must be <= persistence_n");
+  }
+
+  hil::LifeConfig h = hil::load_life_config({});
+  hil::apply_setting(h, "hil:flights=3");
+  EXPECT_THROW(hil::check_settings(h, "command line"), ConfigError);  // 24 healthy of 3
+  hil::apply_setting(h, "hil:healthy_flights=2");
+  EXPECT_NO_THROW(hil::check_settings(h, "command line"));
+  EXPECT_EQ(h.flights, 3u);
+  hil::apply_setting(h, "engine:hil.detector.window=12");
+  EXPECT_EQ(h.engine.hil.detector_window, 12);
+  EXPECT_THROW(hil::apply_setting(h, "campaign:seed=1"), ConfigError);  // not ehsa-hil's
+}
+
 }  // namespace
 }  // namespace ehsa::sim

@@ -31,6 +31,28 @@ void load_life_text(std::string_view text, const std::string& file, LifeConfig& 
 void load_campaign_text(std::string_view text, const std::string& file, CampaignConfig& c,
                         SelectionConfig& selection);
 
+// One "key=value" of life.yaml / campaign.yaml (the --param syntax), through the file's table
+// (the cross-field rules: check_settings, once all keys are set); ConfigError
+// ("<source>: key: message") on failure, nothing changed then.
+void apply_life_setting(LifeConfig& life, FailureDefinition& failure, std::string_view assignment,
+                        std::string_view source);
+void apply_campaign_setting(CampaignConfig& c, SelectionConfig& selection,
+                            std::string_view assignment, std::string_view source);
+
+// life.yaml's rules alone (ehsa-hil reads only that file of the four).
+void check_life_settings(const LifeConfig& life, const FailureDefinition& failure,
+                         std::string_view source);
+
+// Every rule of the four files (each key's, the cross-field ones) on `c` as it is, e.g. after
+// --setting and the command-line options; ConfigError naming `source` and the key.
+void check_settings(const CampaignConfig& c, const SelectionConfig& selection,
+                    std::string_view source);
+
+// "file:key=value" with file campaign, life, bit or engine (the --setting option of
+// ehsa-campaign): one key of that file's settings, through its table. ConfigError
+// ("--setting: key: message") on failure.
+void apply_setting(CampaignConfig& c, SelectionConfig& selection, std::string_view text);
+
 struct CampaignFiles {
   std::string campaign;  ///< campaign.yaml ("" = built in)
   std::string life;      ///< life.yaml

@@ -21,6 +21,20 @@ sim::FieldTable life_field_table(LifeConfig& c);
 // reported at healthy_flights' line.
 void load_life_text(std::string_view text, const std::string& file, LifeConfig& c);
 
+// One "key=value" of hil.yaml (the --param syntax) through its table (the cross-field rule:
+// check_settings, once all keys are set); ConfigError ("<source>: key: message") on failure,
+// `c` unchanged then.
+void apply_life_setting(LifeConfig& c, std::string_view assignment, std::string_view source);
+
+// Every rule of hil.yaml, bit.yaml and engine.yaml on `c` as it is (e.g. after --setting and
+// the command-line options); ConfigError naming `source` and the key.
+void check_settings(const LifeConfig& c, std::string_view source);
+
+// "file:key=value" with file hil, bit or engine (the --setting option of ehsa-hil; its
+// "life:" keys are the campaign's life.yaml, applied by the app). ConfigError
+// ("--setting: key: message") on failure.
+void apply_setting(LifeConfig& c, std::string_view text);
+
 struct HilFiles {
   std::string life;    ///< hil.yaml ("" = built in)
   std::string bit;     ///< bit.yaml

@@ -22,6 +22,11 @@ FieldTable bit_level_field(double& level);
 // naming `source` and the key.
 void check_bit_config(const BitConfig& c, std::string_view source);
 
+// One "key=value" (the --param syntax) through the file's rules; dp_levels_pa takes a
+// comma-separated list ("dp_levels_pa=12e6,8e6,4e6"). ConfigError ("<source>: key: message")
+// on failure, `c` unchanged then.
+void apply_bit_setting(BitConfig& c, std::string_view assignment, std::string_view source);
+
 BitConfig load_bit_config_text(std::string_view text, const std::string& file);
 BitConfig load_bit_config_file(const std::string& path);
 BitConfig load_builtin_bit_config();

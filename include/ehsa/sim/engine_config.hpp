@@ -75,6 +75,10 @@ struct EngineSettings {
 // The table of every key of engine.yaml, bound to `s` (which must outlive it).
 FieldTable engine_field_table(EngineSettings& s);
 
+// One "key=value" (the --param syntax) through the file's table; ConfigError
+// ("<source>: key: message") on failure, `s` unchanged then.
+void apply_engine_setting(EngineSettings& s, std::string_view assignment, std::string_view source);
+
 EngineSettings load_engine_settings_text(std::string_view text, const std::string& file);
 EngineSettings load_engine_settings_file(const std::string& path);
 EngineSettings load_builtin_engine_settings();

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace ehsa::sim {
@@ -106,6 +107,12 @@ void apply_override(const FieldTable& table, std::string_view assignment,
 // after loading (command-line options). ConfigError (file `source`, the key) at the first bad
 // value.
 void check_values(const FieldTable& table, std::string_view source);
+
+// "file:key=value" (the --setting syntax of the apps) split into {"file", "key=value"}; the
+// file name without its .yaml. ConfigError (file `source`) when there is no "name:" before the
+// key.
+std::pair<std::string, std::string> split_setting(std::string_view text,
+                                                  std::string_view source);
 
 // The closest known key to `unknown` by edit distance, or "" if none is plausibly meant.
 std::string suggest_key(std::string_view unknown, const std::vector<std::string>& known);
