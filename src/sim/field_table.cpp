@@ -231,7 +231,9 @@ void assign_field(const Field& field, std::string_view raw, bool quoted,
       if (v > field.max) {
         fail("value " + std::string(text) + " above maximum " + with_unit(field, field.max));
       }
-      if (is_int) {
+      if (is_int && field.integer == nullptr) {
+        field.store_integer(static_cast<long long>(v));
+      } else if (is_int) {
         *field.integer = static_cast<int>(v);
       } else {
         *field.real = v;
@@ -292,6 +294,35 @@ void apply_override(const FieldTable& table, std::string_view assignment,
   assign_field(*f, value, false, SourceLocation{src, 0, 0});
 }
 
+std::pair<std::string, std::string> split_setting(std::string_view text,
+                                                  std::string_view source) {
+  const auto colon = text.find(':');
+  const auto eq = text.find('=');
+  const bool no_file = colon == std::string_view::npos || colon == 0 ||
+                       (eq != std::string_view::npos && eq < colon);
+  if (no_file) {
+    throw ConfigError(std::string(source), 0, 0, "",
+                      "expected file:key=value (e.g. bit:level_s=0.8), got '" + std::string(text) +
+                          "'");
+  }
+  std::string file(trim(text.substr(0, colon)));
+  const std::string suffix = ".yaml";
+  if (file.size() > suffix.size() &&
+      file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    file.resize(file.size() - suffix.size());
+  }
+  return {file, std::string(text.substr(colon + 1))};
+}
+
+void check_values(const FieldTable& table, std::string_view source) {
+  const SourceLocation at{std::string(source), 0, 0};
+  for (const Field& f : table.fields()) {
+    if (f.kind == FieldKind::kText) continue;
+    // Reals print in their exact round-trip text, so the value checked is the value held.
+    assign_field(f, field_value_text(f), false, at);
+  }
+}
+
 std::string suggest_key(std::string_view unknown, const std::vector<std::string>& known) {
   if (unknown.empty() || known.empty()) return "";
   // A correct leaf under the wrong section is the likeliest slip: prefer it.
@@ -335,7 +366,8 @@ std::string field_value_text(const Field& field) {
       return buf;
     }
     case FieldKind::kInteger:
-      return std::to_string(*field.integer);
+      return field.integer != nullptr ? std::to_string(*field.integer)
+                                      : std::to_string(field.load_integer());
     case FieldKind::kBool:
       return *field.boolean ? "true" : "false";
     case FieldKind::kChoice: {

@@ -1,24 +1,32 @@
 // The leakage BIT on the reference plant: the engine's feature (spool per unit pressure at the
 // blocked load) must rise with the internal leakage coefficient, about linearly, since
-// 1/K_p = (K_c + k1) / K_q (Merritt, blocked-load valve); the cold lockout must hold.
+// 1/K_p = (K_c + k1) / K_q (Merritt, blocked-load valve); a cold-locked BIT gives no feature.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "ehsa/campaign/bit.hpp"
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/campaign/failure.hpp"
 #include "ehsa/plant/params.hpp"
+#include "ehsa/sim/bit.hpp"
+#include "ehsa/sim/bit_config.hpp"
+#include "ehsa/sim/engine_config.hpp"
 
-using ehsa::campaign::BitConfig;
+using ehsa::sim::BitConfig;
+
+namespace {
+// The built-in config/bit.yaml and engine.yaml.
+const BitConfig kBit = ehsa::sim::load_builtin_bit_config();
+const ehsa::sim::EngineFrontSettings kEngine = ehsa::sim::load_builtin_engine_settings().front;
+}  // namespace
 
 TEST(LeakageBitTest, FeatureRisesLinearlyWithTheLeakCoefficient) {
   const ehsa::plant::EhsaParams base;  // the reference EHSA
-  const BitConfig bit;
+  const BitConfig& bit = kBit;
   const double k1[] = {4e-15, 8e-14, 1.6e-13, 2.4e-13};
   double f[4];
   for (int i = 0; i < 4; ++i) {
-    f[i] = ehsa::campaign::bit_feature(base, k1[i], 313.15, 20.7e6, bit, 11);
+    f[i] = ehsa::campaign::bit_feature(base, k1[i], 313.15, 20.7e6, bit, kEngine, 11);
     ASSERT_TRUE(std::isfinite(f[i])) << "no feature at k1 = " << k1[i];
   }
   for (int i = 1; i < 4; ++i) EXPECT_GT(f[i], f[i - 1]) << "not monotonic at " << k1[i];
@@ -35,46 +43,13 @@ TEST(LeakageBitTest, FeatureRisesLinearlyWithTheLeakCoefficient) {
   EXPECT_LT(inv_kq, 10.0);
 }
 
-TEST(LeakageBitTest, ColdLockoutSkipsTheBitAndGivesNoFeature) {
+TEST(LeakageBitTest, ColdLockoutGivesNoFeature) {
+  // The stimulus itself is tested in tests/sim/test_bit.cpp; here: no BIT, no feature.
   const ehsa::plant::EhsaParams base;
-  const BitConfig bit;
-  ehsa::plant::EhsaPlant plant(base, 3);
-  ehsa::sim::Environment env;
-  env.oil_temp_k = bit.min_oil_temp_k - 5.0;
-  int frames = 0;
-  const auto r = ehsa::campaign::run_bit(plant, env, bit, 1, 1.0,
-                                         [&](const auto&, const auto&) { ++frames; });
-  EXPECT_FALSE(r.ran);
-  EXPECT_FALSE(r.skipped.empty());
-  EXPECT_EQ(frames, 0);
-  EXPECT_TRUE(std::isnan(ehsa::campaign::bit_feature(base, 4e-15, env.oil_temp_k, 20.7e6, bit, 3)));
-}
-
-TEST(LeakageBitTest, HoldsReachTheirPressureLevels) {
-  const ehsa::plant::EhsaParams base;
-  const BitConfig bit;
-  ehsa::plant::EhsaPlant plant(base, 5);
-  const auto r = ehsa::campaign::run_bit(plant, ehsa::sim::Environment{}, bit, 1, 1.0, {});
-  ASSERT_TRUE(r.ran);
-  ASSERT_EQ(r.holds.size(), bit.dp_levels_pa.size());
-  for (const auto& h : r.holds) {
-    // The PI loop settles within 0.4 s; over the settled 40 % the mean is within 2 % of the
-    // target (dP sensor noise averages out; the residual is the loop's slow tail).
-    EXPECT_NEAR(h.dp_pa, h.target_dp_pa, 0.02 * h.target_dp_pa);
-    // On the stop: the rod is past the hold command, at +25 mm (the stop, with its compliance).
-    EXPECT_NEAR(h.pos_m, 0.025, 2e-4);
-  }
-}
-
-TEST(LeakageBitTest, BadConfigurationNamesTheField) {
-  const ehsa::plant::EhsaParams base;
-  ehsa::plant::EhsaPlant plant(base, 5);
-  BitConfig bit;
-  bit.level_s = -1.0;
-  try {
-    (void)ehsa::campaign::run_bit(plant, ehsa::sim::Environment{}, bit, 1, 1.0, {});
-    FAIL() << "accepted a negative level time";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("level_s"), std::string::npos) << e.what();
-  }
+  const double cold_k = kBit.min_oil_temp_k - 5.0;
+  const double warm_k = kBit.min_oil_temp_k + 5.0;
+  EXPECT_TRUE(
+      std::isnan(ehsa::campaign::bit_feature(base, 4e-15, cold_k, 20.7e6, kBit, kEngine, 3)));
+  EXPECT_TRUE(
+      std::isfinite(ehsa::campaign::bit_feature(base, 4e-15, warm_k, 20.7e6, kBit, kEngine, 3)));
 }

@@ -1,5 +1,5 @@
 // The engine's input checks on healthy plant data (issue 5: "the defaults must not alter
-// healthy-data results"): BIT frames of the reference EHSA plant (ehsa::campaign::run_bit, fed
+// healthy-data results"): BIT frames of the reference EHSA plant (ehsa::sim::run_bit, fed
 // to the engine the way the campaign feeds it, close_bit between runs) over several seeds, oil
 // temperatures 15-70 C, a healthy and a failed leak and a +/-5 % supply must never trip a
 // range, jump, stuck-at, usage or oil-temperature check, nor taint a run; every BIT gives a
@@ -16,11 +16,13 @@
 #include <memory>
 
 #include "engine_fixtures.hpp"
-#include "ehsa/campaign/bit.hpp"
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/engine/phm_engine.hpp"
 #include "ehsa/plant/ehsa_plant.hpp"
 #include "ehsa/plant/params.hpp"
+#include "ehsa/sim/bit.hpp"
+#include "ehsa/sim/bit_config.hpp"
+#include "ehsa/sim/engine_config.hpp"
 
 namespace eng = ehsa::engine;
 using ehsa::core::SensorFrame;
@@ -57,11 +59,13 @@ double allowance_1ms(const eng::ChannelLimits& l) { return l.max_step + l.max_ra
 
 TEST(PhmEnginePlantBitTest, HealthyPlantBitsTripNoInputCheckAtAnyOilTemperature) {
   const ehsa::plant::EhsaParams base;
-  const ehsa::campaign::BitConfig bit;
-  eng::EngineConfig config = ehsa::campaign::bit_engine_config(bit);
-  config.chains[0].failure.units = eng::ThresholdUnits::kIndicator;
-  config.chains[0].failure.mean = config.chains[0].failure.lower = config.chains[0].failure.upper = 0.5;
-  config.chains[0].temperature_exponent = 0.5;  // the oil temperature path in use too
+  const ehsa::sim::BitConfig bit = ehsa::sim::load_builtin_bit_config();
+  eng::EngineConfig config =
+      ehsa::sim::bit_engine_config(ehsa::sim::load_builtin_engine_settings().front, bit);
+  eng::ChainConfig& leak = config.chains[0];
+  leak.failure.units = eng::ThresholdUnits::kIndicator;
+  leak.failure.mean = leak.failure.lower = leak.failure.upper = 0.5;
+  leak.temperature_exponent = 0.5;  // the oil temperature path in use too
   const eng::FrameChecks& k = config.checks;
   ChannelStats pos, spool, dp, temp;
   int runs = 0;
@@ -80,8 +84,7 @@ TEST(PhmEnginePlantBitTest, HealthyPlantBitsTripNoInputCheckAtAnyOilTemperature)
         std::uint32_t seen = 0;
         for (std::uint16_t b = 1; b <= 2; ++b) {
           ChannelStats run_pos, run_spool, run_dp, run_temp;  // per run: runs restart the checks
-          SensorFrame last;
-          (void)ehsa::campaign::run_bit(
+          (void)ehsa::sim::run_bit(
               plant, env, bit, b, 1.0 * b,
               [&](const SensorFrame& f, const ehsa::plant::PlantTruth&) {
                 (void)engine->step(f, r);
@@ -90,7 +93,6 @@ TEST(PhmEnginePlantBitTest, HealthyPlantBitsTripNoInputCheckAtAnyOilTemperature)
                 run_spool.add(f.value[ehsa::core::kChSpool]);
                 run_dp.add(f.value[ehsa::core::kChDp]);
                 run_temp.add(f.value[ehsa::core::kChOilTemp]);
-                last = f;
               });
           ehsa::campaign::close_bit(*engine, r);
           seen |= r.status;

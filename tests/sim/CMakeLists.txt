@@ -9,8 +9,20 @@ target_compile_definitions(test_sim_params_config PRIVATE EHSA_SOURCE_DIR="${PRO
 # Every key of config/ehsa_reference.yaml and config/scenarios.yaml, each bad in every way.
 ehsa_add_gtest(test_sim_config_every_key SOURCES test_config_every_key.cpp LIBS ehsa::sim LABELS sim)
 target_compile_definitions(test_sim_config_every_key PRIVATE EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_sim_config_every_key PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# The same for the settings files (bit, engine, life, campaign, hil), whose loaders are in
+# ehsa::sim, ehsa::campaign and ehsa::hil.
+if(TARGET ehsa_campaign AND TARGET ehsa_hil)
+  ehsa_add_gtest(test_sim_settings_every_key SOURCES test_settings_every_key.cpp
+    LIBS ehsa::campaign ehsa::hil LABELS sim)
+  target_compile_definitions(test_sim_settings_every_key PRIVATE
+    EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(test_sim_settings_every_key PRIVATE
+    ${PROJECT_SOURCE_DIR}/tests/support)
+endif()
 
 ehsa_add_gtest(test_sim_run SOURCES test_run.cpp LIBS ehsa::sim LABELS sim)
+ehsa_add_gtest(test_sim_bit SOURCES test_bit.cpp LIBS ehsa::sim LABELS sim)
 ehsa_add_gtest(test_sim_golden_run SOURCES test_golden_run.cpp LIBS ehsa::sim LABELS sim golden)
 target_compile_definitions(test_sim_golden_run PRIVATE EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -197,4 +209,109 @@ if(TARGET ehsa-campaign)
   set(_expect "^ehsa-campaign: error: e2e/bad_params\\.yaml:${_pl}:${_pc}: servovalve")
   ehsa_app_config_e2e(ehsa-campaign SelectFeaturesReadsTheConfigFileToo
                       select-features --config e2e/bad_params.yaml)
+endif()
+
+# The settings files of config/ through the apps' --*-config options: a bad value gives exit
+# code 2 and one line naming file:line:column: key, and a good file is what the run uses (an
+# option given on the command line still wins over it).
+set(_cfg ${PROJECT_SOURCE_DIR}/config)
+ehsa_bad_config(${_e2e_dir}/bad_bit.yaml ${_cfg}/bit.yaml "\nlevel_s: " "abc" _bl _bc)
+ehsa_bad_config(${_e2e_dir}/bad_engine.yaml ${_cfg}/engine.yaml "\n  min_samples: " "2" _el _ec)
+ehsa_bad_config(${_e2e_dir}/bad_life.yaml ${_cfg}/life.yaml "\n  rated_dp_pa: " "[1]" _ll _lc)
+ehsa_bad_config(${_e2e_dir}/bad_campaign.yaml ${_cfg}/campaign.yaml "\nparticles: " "5000" _cl _cc)
+ehsa_bad_config(${_e2e_dir}/bad_hil.yaml ${_cfg}/hil.yaml "\nflights: " "1.5" _hl _hc)
+set(_bad_bit_msg "e2e/bad_bit\\.yaml:${_bl}:${_bc}: level_s: expected a number, got 'abc'\n$")
+set(_bad_engine_msg
+    "e2e/bad_engine\\.yaml:${_el}:${_ec}: feature\\.min_samples: value 2 below minimum 3\n$")
+set(_bad_life_msg
+    "e2e/bad_life\\.yaml:${_ll}:${_lc}: failure\\.rated_dp_pa: expected a single value, got a sequence\n$")
+foreach(_app ehsa-hil ehsa-campaign)
+  if(NOT TARGET ${_app})
+    continue()
+  endif()
+  set(_sub)
+  if(_app STREQUAL "ehsa-campaign")
+    set(_sub run --no-plots --out ${_e2e_dir}/campaign-out)
+  endif()
+  set(_expect "^${_app}: error: ${_bad_bit_msg}")
+  ehsa_app_config_e2e(${_app} BadBitFileExitsWith2NamingFileLineAndKey
+                      ${_sub} --bit-config e2e/bad_bit.yaml)
+  set(_expect "^${_app}: error: ${_bad_engine_msg}")
+  ehsa_app_config_e2e(${_app} BadEngineFileExitsWith2NamingFileLineAndKey
+                      ${_sub} --engine-config e2e/bad_engine.yaml)
+  set(_expect "^${_app}: error: ${_bad_life_msg}")
+  ehsa_app_config_e2e(${_app} BadLifeFileExitsWith2NamingFileLineAndKey
+                      ${_sub} --life-config e2e/bad_life.yaml)
+endforeach()
+if(TARGET ehsa-campaign)
+  set(_expect "^ehsa-campaign: error: e2e/bad_campaign\\.yaml:${_cl}:${_cc}: particles: value 5000 above maximum 1000\n$")
+  ehsa_app_config_e2e(ehsa-campaign BadCampaignFileExitsWith2NamingFileLineAndKey
+                      run --no-plots --out ${_e2e_dir}/campaign-out
+                      --campaign-config e2e/bad_campaign.yaml)
+  set(_expect "^ehsa-campaign: error: ${_bad_bit_msg}")
+  ehsa_app_config_e2e(ehsa-campaign SelectFeaturesReadsTheBitFileToo
+                      select-features --bit-config e2e/bad_bit.yaml)
+  # One degraded history and no healthy one: the run is the file's.
+  ehsa_bad_config(${_e2e_dir}/one_history_tmp.yaml ${_cfg}/campaign.yaml
+                  "\ndegraded_histories: " "1" _l1 _c1)
+  ehsa_bad_config(${_e2e_dir}/one_history.yaml ${_e2e_dir}/one_history_tmp.yaml
+                  "\nhealthy_histories: " "0" _l2 _c2)
+  add_test(NAME ehsa-campaign_config_e2e.CampaignFileSetsTheRun
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-campaign>
+                   "-DARGS=run|--no-plots|--jobs|2|--out|${_e2e_dir}/one-history|--campaign-config|e2e/one_history.yaml"
+                   -DEXPECT_CODE=0 "-DEXPECT_STDOUT=^ehsa-campaign: 1 histories, "
+                   -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+  set_tests_properties(ehsa-campaign_config_e2e.CampaignFileSetsTheRun PROPERTIES
+    LABELS "sim;e2e" TIMEOUT 300)
+endif()
+if(TARGET ehsa-hil)
+  set(_expect "^ehsa-hil: error: e2e/bad_hil\\.yaml:${_hl}:${_hc}: flights: expected an integer, got '1\\.5'\n$")
+  ehsa_app_config_e2e(ehsa-hil BadHilFileExitsWith2NamingFileLineAndKey
+                      --hil-config e2e/bad_hil.yaml)
+  # A three-flight life from the file; --flights given on the command line wins over it.
+  ehsa_bad_config(${_e2e_dir}/short_hil_tmp.yaml ${_cfg}/hil.yaml "\nflights: " "3" _l3 _c3)
+  ehsa_bad_config(${_e2e_dir}/short_hil.yaml ${_e2e_dir}/short_hil_tmp.yaml
+                  "\nhealthy_flights: " "2" _l4 _c4)
+  foreach(_case "FileSetsTheLife;;3" "OptionOverridesTheFile;|--flights|4;4")
+    list(GET _case 0 _name)
+    list(GET _case 1 _extra)
+    list(GET _case 2 _n)
+    add_test(NAME ehsa-hil_config_e2e.${_name}
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-hil>
+                     "-DARGS=--quiet|--hil-config|e2e/short_hil.yaml${_extra}"
+                     -DEXPECT_CODE=0 "-DEXPECT_STDOUT=\n  life: ${_n} flights, "
+                     -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+    set_tests_properties(ehsa-hil_config_e2e.${_name} PROPERTIES LABELS "sim;e2e" TIMEOUT 150)
+  endforeach()
+endif()
+# An option's value is held to its key's rules too, named after the key.
+if(TARGET ehsa-hil)
+  set(_expect "^ehsa-hil: error: command line: level_s: value -1 below minimum 0\\.001 \\(s\\)\n$")
+  ehsa_app_config_e2e(ehsa-hil BadBitOptionExitsWith2NamingTheKey --bit-level-s -1)
+endif()
+if(TARGET ehsa-campaign)
+  set(_expect "^ehsa-campaign: error: command line: dp_levels_pa\\[1\\]: value 8 below minimum 100000 \\(Pa\\)\n$")
+  ehsa_app_config_e2e(ehsa-campaign BadBitLevelOptionExitsWith2NamingTheKey
+                      select-features --dp-levels 12e6,8)
+  set(_expect "^ehsa-campaign: error: command line: indicator_noise_sd_per_sqrt_h: value 2 above maximum 1 ")
+  ehsa_app_config_e2e(ehsa-campaign BadCampaignOptionExitsWith2NamingTheKey
+                      run --no-plots --out ${_e2e_dir}/campaign-out --x-noise 2)
+endif()
+# --setting file:key=value: one key of a settings file without a file of one's own.
+if(TARGET ehsa-hil)
+  add_test(NAME ehsa-hil_config_e2e.SettingOptionSetsKeysOfTheFiles
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-hil>
+                   "-DARGS=--quiet|--setting|hil:flights=3|--setting|hil:healthy_flights=2"
+                   -DEXPECT_CODE=0 "-DEXPECT_STDOUT=\n  life: 3 flights, "
+                   -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+  set_tests_properties(ehsa-hil_config_e2e.SettingOptionSetsKeysOfTheFiles PROPERTIES
+    LABELS "sim;e2e" TIMEOUT 150)
+  set(_expect "^ehsa-hil: error: --setting: level_s: expected a number, got 'abc'\n$")
+  ehsa_app_config_e2e(ehsa-hil BadSettingExitsWith2NamingTheKey --setting bit:level_s=abc)
+endif()
+if(TARGET ehsa-campaign)
+  set(_expect "^ehsa-campaign: error: --setting: particles: value 5000 above maximum 1000\n$")
+  ehsa_app_config_e2e(ehsa-campaign BadSettingExitsWith2NamingTheKey
+                      run --no-plots --out ${_e2e_dir}/campaign-out
+                      --setting campaign:particles=5000)
 endif()

@@ -11,7 +11,7 @@
 // values on a channel the BIT stimulus drives cannot come from a working sensor.
 //
 // Defaults, and why they never trip on healthy data. Measured on the reference plant
-// (ehsa::campaign::run_bit, 2 consecutive BITs per plant, seeds 1-4, leakage 4e-15 and
+// (ehsa::sim::run_bit, 2 consecutive BITs per plant, seeds 1-4, leakage 4e-15 and
 // 3e-13 m^3/(s Pa), oil 15-70 C, supply 20.7 MPa +/- 5 %; 328 000 frames): largest change
 // between consecutive BIT samples pos 0.17 mm, spool 41 um, dP 1.42 MPa (the release at the end
 // of the pressure holds), oil temperature 1.34 K (its 0.2 K noise); longest run of bit-identical
