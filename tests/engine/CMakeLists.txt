@@ -1,6 +1,8 @@
 ehsa_add_gtest(test_engine SOURCES test_engine.cpp LIBS ehsa::core ehsa::eval LABELS core)
 ehsa_add_gtest(test_fault_chain_model SOURCES test_fault_chain_model.cpp LIBS ehsa::core
   LABELS core)
+ehsa_add_gtest(test_frame_screen_segmenter SOURCES test_frame_screen_segmenter.cpp
+  LIBS ehsa::core LABELS core)
 ehsa_add_gtest(test_engine_chains SOURCES test_engine_chains.cpp LIBS ehsa::core ehsa::eval
   LABELS core)
 ehsa_add_gtest(test_rul_probability SOURCES test_rul_probability.cpp LIBS ehsa::core ehsa::eval
