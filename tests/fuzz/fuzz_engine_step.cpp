@@ -166,7 +166,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                     r.channels != 0);
     EHSA_FUZZ_CHECK(r.channels == 0 ||
                     (r.status & (kChannelBits | eng::kHealthFrameInvalid)) != 0);
-    EHSA_FUZZ_CHECK((r.channels & ~ehsa::core::kAllChannels) == 0);
+    EHSA_FUZZ_CHECK((r.channels & ~ehsa::core::kEhsaAllChannels) == 0);
     // A tainted run gives no feature and is counted once; taint causes are known bits.
     EHSA_FUZZ_CHECK(r.bits_tainted >= tainted);
     EHSA_FUZZ_CHECK(!(r.status & eng::kHealthBitTainted) ||
