@@ -22,7 +22,7 @@
 #include <cmath>
 #include <vector>
 
-#include "ehsa/plant/ehsa_plant.hpp"
+#include "ehsa/plant/ehsa/ehsa_plant.hpp"
 #include "ehsa/plant/integrator.hpp"
 
 namespace {

@@ -13,7 +13,7 @@
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/eval/detection_metrics.hpp"
 #include "ehsa/eval/prognostic_metrics.hpp"
-#include "ehsa/plant/ehsa_plant.hpp"
+#include "ehsa/plant/ehsa/ehsa_plant.hpp"
 #include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/params_config.hpp"
 #include "parallel.hpp"

@@ -6,16 +6,17 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include <Eigen/Dense>
+#ifdef EHSA_PLANT_HAVE_KLU
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+#endif
 
 #include <algorithm>
-#include <cmath>
 #include <cstdlib>
-#include <cstring>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 
-#include "ehsa/plant/dense_lu.hpp"
+#include "ehsa/plant/cvode_kernels.hpp"
 
 namespace ehsa::plant {
 
@@ -49,389 +50,15 @@ struct LinSolDeleter {
   void operator()(SUNLinearSolver ls) const { SUNLinSolFree(ls); }
 };
 
-// Dense direct SUNLinearSolver on Eigen's partial-pivoting LU. It factors the same dense
-// SUNMatrix (column-major) CVODE's linear-solver interface builds, M = I - gamma J; for the
-// plant's 15 states a fixed-size instantiation lets the compiler unroll and vectorise the
-// factorisation and the per-Newton-iteration solves, which SUNDIALS' generic dense routines
-// (column-pointer loops) spend most of the step time on.
-template <int Rows>
-struct EigenDenseLs {
-  using Mat = Eigen::Matrix<double, Rows, Rows>;
-  using Vec = Eigen::Matrix<double, Rows, 1>;
-  explicit EigenDenseLs(int size) : n(size), lu(size) {}
-  int n;
-  Eigen::PartialPivLU<Mat> lu;
-  long last_flag = 0;
-
-  static EigenDenseLs& self(SUNLinearSolver s) { return *static_cast<EigenDenseLs*>(s->content); }
-  static SUNLinearSolver_Type gettype(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-  static SUNLinearSolver_ID getid(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
-  static int initialize(SUNLinearSolver) { return SUNLS_SUCCESS; }
-  static int setup(SUNLinearSolver s, SUNMatrix a) {
-    auto& me = self(s);
-    const Eigen::Map<const Mat> m(SUNDenseMatrix_Data(a), me.n, me.n);
-    me.lu.compute(m);
-    // A zero pivot is a singular iteration matrix: recoverable, CVODE retries smaller steps.
-    const auto d = me.lu.matrixLU().diagonal();
-    for (int i = 0; i < me.n; ++i)
-      if (d[i] == 0.0 || !std::isfinite(d[i])) return me.last_flag = SUNLS_LUFACT_FAIL, SUNLS_LUFACT_FAIL;
-    return static_cast<int>(me.last_flag = SUNLS_SUCCESS);
-  }
-  static int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
-    auto& me = self(s);
-    Eigen::Map<Vec> xv(N_VGetArrayPointer(x), me.n);
-    const Eigen::Map<const Vec> bv(N_VGetArrayPointer(b), me.n);
-    xv = me.lu.solve(bv);
-    return static_cast<int>(me.last_flag = SUNLS_SUCCESS);
-  }
-  static sunindextype lastflag(SUNLinearSolver s) { return self(s).last_flag; }
-  static int free(SUNLinearSolver s) {
-    if (!s) return 0;
-    delete static_cast<EigenDenseLs*>(s->content);
-    s->content = nullptr;
-    SUNLinSolFreeEmpty(s);
-    return 0;
-  }
-  static SUNLinearSolver create(SUNContext ctx, int n) {
-    SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
-    if (!s) return nullptr;
-    s->ops->gettype = &gettype;
-    s->ops->getid = &getid;
-    s->ops->initialize = &initialize;
-    s->ops->setup = &setup;
-    s->ops->solve = &solve;
-    s->ops->lastflag = &lastflag;
-    s->ops->free = &free;
-    s->content = new EigenDenseLs(n);
-    return s;
-  }
-};
-
-// ---------------------------------------------------------------------------------------------
-// Compiled N_Vector and dense SUNMatrix kernels. Debian's SUNDIALS 6.4.1 is built without
-// optimisation (its objects are -O0: every element of every vector operation goes through the
-// stack), so on 15 states CVODE spent about 45 % of the plant's instructions in serial vector
-// loops and dense copy/scale (callgrind, bench_plant.cpp). The operations below replace the
-// ops-table entries of the state and tolerance vectors before CVODE clones them (clones copy the
-// table), and of the Jacobian matrix and its clones. Each performs, element by element, exactly
-// the IEEE operations of the library routine it replaces, in the same order, including the
-// special cases of N_VLinearSum (c (x + y) is not c x + c y) and the sequential order of the
-// weighted sum of squares (the compiler may not reassociate: no -ffast-math), so results are
-// bit-identical; CvodeKernelsTest (tests/plant/test_plant_speed.cpp) checks it. The fused
-// operations reproduce SUNDIALS' generic fallbacks (one scale then linear sums), which is what
-// CVODE computes when the serial vector's fused operations are disabled, as they are by default.
-namespace fast {
-
-inline sunindextype len(N_Vector v) { return NV_LENGTH_S(v); }
-inline realtype* dat(N_Vector v) { return NV_DATA_S(v); }
-
-// body(i) for i = 0 .. n-1, in order.
-template <class Body>
-inline void each(sunindextype n, Body body) {
-  for (sunindextype i = 0; i < n; ++i) body(i);
-}
-
-// At the plant's 15 states the loops below run as 7 explicit two-lane vector operations and
-// one scalar (GCC vector extension: each lane is the same IEEE operation as the scalar code;
-// the vectors only alias exactly, z == x or z == y, which load-then-store per pair handles).
-// The auto-vectorised run-time-length loops spent as much on alias checks, peeling and
-// epilogues as on the arithmetic.
-typedef double V2 __attribute__((vector_size(16)));
-template <int Fixed, class Body>
-inline void each_n(sunindextype n, Body body) {
-  if constexpr (Fixed > 0) {
-    for (int i = 0; i + 2 <= Fixed; i += 2) body(V2{}, i);
-    if constexpr (Fixed % 2 == 1) body(0.0, Fixed - 1);
-  } else {
-    for (sunindextype i = 0; i < n; ++i) body(0.0, i);
-  }
-}
-template <class T>
-inline T ld(const double* p) {  // T = double or V2; unaligned
-  T v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-template <class T>
-inline void st(double* p, T v) {
-  std::memcpy(p, &v, sizeof v);
-}
-// EACH(dst, expr): dst[i] = expr for every i, where L(p) reads p[i] (lane-wise).
-#define EACH(expr_dst, expr) \
-  each_n<Fixed>(n, [&](auto tag, sunindextype i) { using T = decltype(tag); st<T>(expr_dst + i, expr); })
-#define L(p) ld<T>(p + i)
-template <int Fixed>
-void linear_sum_n(realtype a, realtype* xd, realtype b, realtype* yd, realtype* zd, bool zy, bool zx, sunindextype n) {
-  // Dispatch in the library's order: the first matching case decides the arithmetic.
-  if (b == 1.0 && zy) {  // y <- a x + y
-    if (a == 1.0) EACH(yd, L(yd) + L(xd));
-    else if (a == -1.0) EACH(yd, L(yd) - L(xd));
-    else EACH(yd, L(yd) + a * L(xd));
-    return;
-  }
-  if (a == 1.0 && zx) {  // x <- b y + x
-    if (b == -1.0) EACH(xd, L(xd) - L(yd));
-    else EACH(xd, L(xd) + b * L(yd));
-    return;
-  }
-  if (a == 1.0 && b == 1.0) { EACH(zd, L(xd) + L(yd)); return; }
-  if ((a == 1.0 && b == -1.0) || (a == -1.0 && b == 1.0)) {
-    const realtype* p = a == 1.0 ? xd : yd;  // the +1 term
-    const realtype* m = a == 1.0 ? yd : xd;  // the -1 term
-    EACH(zd, L(p) - L(m));
-    return;
-  }
-  if (a == 1.0 || b == 1.0) {
-    const realtype c = a == 1.0 ? b : a;
-    const realtype* v = a == 1.0 ? yd : xd;
-    const realtype* w = a == 1.0 ? xd : yd;
-    EACH(zd, c * L(v) + L(w));  // c v + w, w the unit term
-    return;
-  }
-  if (a == -1.0 || b == -1.0) {
-    const realtype c = a == -1.0 ? b : a;
-    const realtype* v = a == -1.0 ? yd : xd;
-    const realtype* w = a == -1.0 ? xd : yd;
-    EACH(zd, c * L(v) - L(w));  // c v - w, w the -1 term
-    return;
-  }
-  if (a == b) { EACH(zd, a * (L(xd) + L(yd))); return; }
-  if (a == -b) { EACH(zd, a * (L(xd) - L(yd))); return; }
-  EACH(zd, a * L(xd) + b * L(yd));
-}
-void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
-  const sunindextype n = len(x);
-  if (n == 15) linear_sum_n<15>(a, dat(x), b, dat(y), dat(z), z == y, z == x, n);
-  else linear_sum_n<0>(a, dat(x), b, dat(y), dat(z), z == y, z == x, n);
-}
-
-void constant(realtype c, N_Vector z) {
-  realtype* zd = dat(z);
-  each(len(z), [&](sunindextype i) { zd[i] = c; });
-}
-
-void prod(N_Vector x, N_Vector y, N_Vector z) {
-  const realtype* xd = dat(x);
-  const realtype* yd = dat(y);
-  realtype* zd = dat(z);
-  each(len(x), [&](sunindextype i) { zd[i] = xd[i] * yd[i]; });
-}
-
-void div(N_Vector x, N_Vector y, N_Vector z) {
-  const realtype* xd = dat(x);
-  const realtype* yd = dat(y);
-  realtype* zd = dat(z);
-  each(len(x), [&](sunindextype i) { zd[i] = xd[i] / yd[i]; });
-}
-
-template <int Fixed>
-void scale_n(realtype c, realtype* xd, realtype* zd, bool zx, sunindextype n) {
-  if (zx) EACH(xd, L(xd) * c);
-  else if (c == 1.0) EACH(zd, L(xd));
-  else if (c == -1.0) EACH(zd, -L(xd));
-  else EACH(zd, c * L(xd));
-}
-
-void scale(realtype c, N_Vector x, N_Vector z) {
-  const sunindextype n = len(x);
-  if (n == 15) scale_n<15>(c, dat(x), dat(z), z == x, n);
-  else scale_n<0>(c, dat(x), dat(z), z == x, n);
-}
-
-#undef L
-#undef EACH
-
-void abs(N_Vector x, N_Vector z) {
-  const realtype* xd = dat(x);
-  realtype* zd = dat(z);
-  each(len(x), [&](sunindextype i) { zd[i] = std::fabs(xd[i]); });
-}
-
-void inv(N_Vector x, N_Vector z) {
-  const realtype* xd = dat(x);
-  realtype* zd = dat(z);
-  each(len(x), [&](sunindextype i) { zd[i] = 1.0 / xd[i]; });
-}
-
-void add_const(N_Vector x, realtype b, N_Vector z) {
-  const realtype* xd = dat(x);
-  realtype* zd = dat(z);
-  each(len(x), [&](sunindextype i) { zd[i] = xd[i] + b; });
-}
-
-inline void add_in_order(realtype& sum, realtype v) { sum += v; }
-inline void add_in_order(realtype& sum, V2 v) {
-  sum += v[0];
-  sum += v[1];
-}
-
-template <int Fixed>
-realtype wsqr_sum_n(const realtype* xd, const realtype* wd, sunindextype n) {
-  realtype sum = 0.0;
-  each_n<Fixed>(n, [&](auto tag, sunindextype i) {
-    using T = decltype(tag);
-    const T p = ld<T>(xd + i) * ld<T>(wd + i);
-    add_in_order(sum, p * p);  // squares lane-wise, their sum sequential: the library's order
-  });
-  return sum;
-}
-
-realtype wsqr_sum(N_Vector x, N_Vector w) {
-  const sunindextype n = len(x);
-  return n == 15 ? wsqr_sum_n<15>(dat(x), dat(w), n) : wsqr_sum_n<0>(dat(x), dat(w), n);
-}
-
-realtype wrms_norm(N_Vector x, N_Vector w) {
-  const realtype s = wsqr_sum(x, w) / static_cast<realtype>(len(x));
-  return s <= 0.0 ? 0.0 : std::sqrt(s);
-}
-
-realtype max_norm(N_Vector x) {
-  const realtype* xd = dat(x);
-  realtype m = 0.0;
-  for (sunindextype i = 0, n = len(x); i < n; ++i)
-    if (std::fabs(xd[i]) > m) m = std::fabs(xd[i]);
-  return m;
-}
-
-realtype min(N_Vector x) {
-  const realtype* xd = dat(x);
-  realtype m = xd[0];
-  for (sunindextype i = 1, n = len(x); i < n; ++i)
-    if (xd[i] < m) m = xd[i];
-  return m;
-}
-
-int linear_combination(int nvec, realtype* c, N_Vector* xs, N_Vector z) {
-  scale(c[0], xs[0], z);
-  for (int i = 1; i < nvec; ++i) linear_sum(c[i], xs[i], 1.0, z, z);
-  return 0;
-}
-
-int scale_add_multi(int nvec, realtype* a, N_Vector x, N_Vector* ys, N_Vector* zs) {
-  for (int i = 0; i < nvec; ++i) linear_sum(a[i], x, 1.0, ys[i], zs[i]);
-  return 0;
-}
-
-void install(N_Vector v) {
-  N_Vector_Ops o = v->ops;
-  o->nvlinearsum = &linear_sum;
-  o->nvconst = &constant;
-  o->nvprod = &prod;
-  o->nvdiv = &div;
-  o->nvscale = &scale;
-  o->nvabs = &abs;
-  o->nvinv = &inv;
-  o->nvaddconst = &add_const;
-  o->nvwrmsnorm = &wrms_norm;
-  o->nvwsqrsumlocal = &wsqr_sum;
-  o->nvmaxnorm = &max_norm;
-  o->nvmaxnormlocal = &max_norm;
-  o->nvmin = &min;
-  o->nvminlocal = &min;
-  o->nvlinearcombination = &linear_combination;
-  o->nvscaleaddmulti = &scale_add_multi;
-}
-
-// Dense SUNMatrix: column-major data of rows x cols, as SUNDenseMatrix lays it out.
-inline sunindextype elements(SUNMatrix a) { return SM_LDATA_D(a); }
-
-int mat_zero(SUNMatrix a) {
-  realtype* d = SM_DATA_D(a);
-  for (sunindextype k = 0, n = elements(a); k < n; ++k) d[k] = 0.0;
-  return SUNMAT_SUCCESS;
-}
-
-int mat_copy(SUNMatrix a, SUNMatrix b) {  // b <- a
-  if (SM_ROWS_D(a) != SM_ROWS_D(b) || SM_COLUMNS_D(a) != SM_COLUMNS_D(b))
-    return SUNMAT_ILL_INPUT;
-  const realtype* src = SM_DATA_D(a);
-  realtype* dst = SM_DATA_D(b);
-  for (sunindextype k = 0, n = elements(a); k < n; ++k) dst[k] = src[k];
-  return SUNMAT_SUCCESS;
-}
-
-int mat_scale_add_i(realtype c, SUNMatrix a) {  // a <- c a + I: the product, then + 1 on the diagonal
-  realtype* d = SM_DATA_D(a);
-  const sunindextype rows = SM_ROWS_D(a);
-  for (sunindextype k = 0, n = elements(a); k < n; ++k) d[k] *= c;
-  for (sunindextype j = 0, cols = SM_COLUMNS_D(a); j < cols && j < rows; ++j) d[j * rows + j] += 1.0;
-  return SUNMAT_SUCCESS;
-}
-
-void install(SUNMatrix a);
-
-SUNMatrix mat_clone(SUNMatrix a) {  // CVODE's saved Jacobian is a clone: give it these kernels
-  SUNMatrix b = SUNDenseMatrix(SM_ROWS_D(a), SM_COLUMNS_D(a), a->sunctx);
-  if (b) install(b);
-  return b;
-}
-
-void install(SUNMatrix a) {
-  a->ops->zero = &mat_zero;
-  a->ops->copy = &mat_copy;
-  a->ops->scaleaddi = &mat_scale_add_i;
-  a->ops->clone = &mat_clone;
-}
-
-}  // namespace fast
-
-static_assert(DenseLu<15>::kPanel == EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH,
-              "DenseLu reproduces Eigen's triangular-solve panels: keep the widths equal");
-
-// The same SUNLinearSolver on DenseLu<N>, Eigen's factorisation and solves reproduced with
-// compile-time loop bounds (bit-identical, see dense_lu.hpp).
-template <int N>
-struct FixedDenseLs {
-  DenseLu<N> lu;
-  long last_flag = 0;
-
-  static FixedDenseLs& self(SUNLinearSolver s) { return *static_cast<FixedDenseLs*>(s->content); }
-  static SUNLinearSolver_Type gettype(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-  static SUNLinearSolver_ID getid(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
-  static int initialize(SUNLinearSolver) { return SUNLS_SUCCESS; }
-  static int setup(SUNLinearSolver s, SUNMatrix a) {
-    auto& me = self(s);
-    const int flag = me.lu.factor(SM_DATA_D(a)) ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
-    me.last_flag = flag;
-    return flag;
-  }
-  static int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
-    auto& me = self(s);
-    me.lu.solve(NV_DATA_S(b), NV_DATA_S(x));
-    return static_cast<int>(me.last_flag = SUNLS_SUCCESS);
-  }
-  static sunindextype lastflag(SUNLinearSolver s) { return self(s).last_flag; }
-  static int free(SUNLinearSolver s) {
-    if (!s) return 0;
-    delete static_cast<FixedDenseLs*>(s->content);
-    s->content = nullptr;
-    SUNLinSolFreeEmpty(s);
-    return 0;
-  }
-  static SUNLinearSolver create(SUNContext ctx) {
-    SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
-    if (!s) return nullptr;
-    s->ops->gettype = &gettype;
-    s->ops->getid = &getid;
-    s->ops->initialize = &initialize;
-    s->ops->setup = &setup;
-    s->ops->solve = &solve;
-    s->ops->lastflag = &lastflag;
-    s->ops->free = &free;
-    s->content = new FixedDenseLs();
-    return s;
-  }
-};
-
 SUNLinearSolver make_linear_solver(LinearSolverKind kind, N_Vector y, SUNMatrix a, SUNContext ctx,
-                                   int n, bool compiled) {
+                                   int n, bool compiled, const FixedSizeKernels& k) {
   if (kind == LinearSolverKind::kSundialsDense) return SUNLinSol_Dense(y, a, ctx);
-  if (n == 15) {
-    if (compiled) return FixedDenseLs<15>::create(ctx);
-    return EigenDenseLs<15>::create(ctx, n);
-  }
-  return EigenDenseLs<Eigen::Dynamic>::create(ctx, n);
+#ifdef EHSA_PLANT_HAVE_KLU
+  if (kind == LinearSolverKind::kKlu) return SUNLinSol_KLU(y, a, ctx);
+#endif
+  if (compiled && k.n == n) return k.dense_lu(ctx);
+  // The reference: Eigen's LU at the table's fixed size (n = 0: dynamic).
+  return k.eigen_lu(ctx, n);
 }
 
 }  // namespace
@@ -445,25 +72,109 @@ struct CvodeIntegrator::Impl {
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinSolDeleter> ls;
   std::unique_ptr<void, CvodeMemDeleter> mem;
   std::string last_message;  // CVODE's own text for the last error, appended to SolverError
+  OdeSystem* sys = nullptr;
+  SparsityPattern pattern;   // kKlu: the system's CSC pattern, written into the matrix per call
 
   // Every vector CVODE hands back is the serial state vector or one of its clones, and the
   // matrix our dense one or its clone: read their data directly (SUNDIALS' accessor functions
   // are -O0 calls, twice per right-hand side).
   static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
-    auto* sys = static_cast<OdeSystem*>(user);
+    auto* sys = static_cast<Impl*>(user)->sys;
     return sys->rhs(t, NV_DATA_S(y), NV_DATA_S(ydot)) ? 0 : 1;
   }
   static int jac(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix j, void* user, N_Vector,
                  N_Vector, N_Vector) {
-    auto* sys = static_cast<OdeSystem*>(user);
+    auto* sys = static_cast<Impl*>(user)->sys;
     return sys->jacobian(t, NV_DATA_S(y), SM_DATA_D(j)) ? 0 : 1;
   }
+#ifdef EHSA_PLANT_HAVE_KLU
+  // CVODE zeroes the sparse matrix (values and indices) before every call: write the pattern,
+  // then the values in its order.
+  static int jac_sparse(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix j, void* user,
+                        N_Vector, N_Vector, N_Vector) {
+    auto* self = static_cast<Impl*>(user);
+    const SparsityPattern& p = self->pattern;
+    sunindextype* ptr = SM_INDEXPTRS_S(j);
+    sunindextype* idx = SM_INDEXVALS_S(j);
+    for (int c = 0; c <= p.n; ++c) ptr[c] = p.col_start[static_cast<std::size_t>(c)];
+    for (int k = 0, nnz = p.nonzeros(); k < nnz; ++k) idx[k] = p.row_index[static_cast<std::size_t>(k)];
+    return self->sys->sparse_jacobian(t, NV_DATA_S(y), SM_DATA_S(j)) ? 0 : 1;
+  }
+#endif
   static void err_handler(int /*code*/, const char* module, const char* function, char* msg,
                           void* data) {
     auto* self = static_cast<Impl*>(data);
     self->last_message = std::string(module) + "/" + function + ": " + msg;
   }
 };
+
+bool klu_available() {
+#ifdef EHSA_PLANT_HAVE_KLU
+  return true;
+#else
+  return false;
+#endif
+}
+
+int SparsityPattern::find(int row, int col) const {
+  if (col < 0 || col >= n) return -1;
+  const auto c = static_cast<std::size_t>(col);
+  for (int k = col_start[c]; k < col_start[c + 1]; ++k)
+    if (row_index[static_cast<std::size_t>(k)] == row) return k;
+  return -1;
+}
+
+bool SparsityPattern::well_formed() const {
+  if (n <= 0 || col_start.size() != static_cast<std::size_t>(n) + 1 || col_start[0] != 0) return false;
+  if (row_index.size() != static_cast<std::size_t>(nonzeros())) return false;
+  for (std::size_t c = 0; c < static_cast<std::size_t>(n); ++c) {
+    if (col_start[c + 1] < col_start[c]) return false;
+    for (int k = col_start[c]; k < col_start[c + 1]; ++k) {
+      const int r = row_index[static_cast<std::size_t>(k)];
+      if (r < 0 || r >= n) return false;
+      if (k > col_start[c] && r <= row_index[static_cast<std::size_t>(k) - 1]) return false;
+    }
+  }
+  return true;
+}
+
+bool SparsityPattern::has_diagonal() const {
+  for (int i = 0; i < n; ++i)
+    if (find(i, i) < 0) return false;
+  return true;
+}
+
+SparsityPattern SparsityPattern::from_dense_mask(int n, const std::vector<char>& mask) {
+  SparsityPattern p;
+  p.n = n;
+  p.col_start.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (int c = 0; c < n; ++c) {
+    for (int r = 0; r < n; ++r)
+      if (r == c || mask[static_cast<std::size_t>(c) * static_cast<std::size_t>(n) + static_cast<std::size_t>(r)])
+        p.row_index.push_back(r);
+    p.col_start[static_cast<std::size_t>(c) + 1] = static_cast<int>(p.row_index.size());
+  }
+  return p;
+}
+
+SparsityPattern SparsityPattern::dense(int n) {
+  return from_dense_mask(n, std::vector<char>(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 1));
+}
+
+CvodeOptions make_cvode_options(const IntegratorParams& g, const double* state_scale, int n) {
+  CvodeOptions o;
+  o.rel_tol = g.rel_tol;
+  o.abs_tol.assign(state_scale, state_scale + n);
+  for (auto& v : o.abs_tol) v *= g.abs_tol_fraction;
+  o.max_order = g.max_order;
+  o.max_steps = g.max_steps_per_sample;
+  o.max_step_s = g.max_step_s;
+  o.stab_lim_det = g.stability_limit_detection;
+  o.dgmax_lsetup = g.lsetup_gamma_tolerance;
+  o.linear_solver = g.linear_solver == kLinSolSundialsDense ? LinearSolverKind::kSundialsDense
+                                                            : LinearSolverKind::kEigenDense;
+  return o;
+}
 
 void CvodeIntegrator::check(int flag, const char* call) const {
   if (flag >= 0) return;
@@ -477,11 +188,19 @@ void CvodeIntegrator::check_ls(int flag, const char* call) const {
 }
 
 CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, const std::vector<double>& x0, double t0,
-                                 const CvodeOptions& opt)
-    : sys_(sys), x_(x0), abs_tol_(opt.abs_tol), t_(t0), impl_(std::make_unique<Impl>()) {
+                                 const CvodeOptions& opt, const FixedSizeKernels* fixed)
+    : sys_(sys), x_(x0), abs_tol_(opt.abs_tol), t_(t0), kind_(opt.linear_solver),
+      impl_(std::make_unique<Impl>()) {
   const auto n = static_cast<sunindextype>(x_.size());
   if (static_cast<int>(x_.size()) != sys.size() || abs_tol_.size() != x_.size())
     throw SolverError("CvodeIntegrator", -22, "CV_ILL_INPUT (state/tolerance size mismatch)", t0, x0);
+  if (fixed && fixed->n != sys.size())
+    throw SolverError("CvodeIntegrator", -22,
+                      "CV_ILL_INPUT (kernels for " + std::to_string(fixed->n) + " states, system has " +
+                          std::to_string(sys.size()) + ")",
+                      t0, x0);
+  const FixedSizeKernels& kernels = fixed ? *fixed : dynamic_size_kernels();
+  impl_->sys = &sys_;
   SUNContext ctx = nullptr;
   if (SUNContext_Create(nullptr, &ctx) != 0 || !ctx)
     throw SolverError("SUNContext_Create", -1, "SUNDIALS context creation failed", t0, x0);
@@ -490,22 +209,43 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, const std::vector<double>& x0, 
   impl_->abstol.reset(N_VMake_Serial(n, abs_tol_.data(), ctx));
   if (!impl_->y || !impl_->abstol) throw SolverError("N_VMake_Serial", -20, "CV_MEM_FAIL", t0, x0);
   if (opt.compiled_kernels) {  // before CVodeInit and CVodeSVtolerances clone them
-    fast::install(impl_->y.get());
-    fast::install(impl_->abstol.get());
+    kernels.install_vector(impl_->y.get());
+    kernels.install_vector(impl_->abstol.get());
   }
   impl_->mem.reset(CVodeCreate(CV_BDF, ctx));
   if (!impl_->mem) throw SolverError("CVodeCreate", -20, "CV_MEM_FAIL", t0, x0);
   void* mem = impl_->mem.get();
   check(CVodeSetErrHandlerFn(mem, &Impl::err_handler, impl_.get()), "CVodeSetErrHandlerFn");
   check(CVodeInit(mem, &Impl::rhs, t0, impl_->y.get()), "CVodeInit");
-  check(CVodeSetUserData(mem, &sys_), "CVodeSetUserData");
-  impl_->mat.reset(SUNDenseMatrix(n, n, ctx));
-  if (!impl_->mat) throw SolverError("SUNDenseMatrix", -20, "CV_MEM_FAIL", t0, x0);
-  if (opt.compiled_kernels) fast::install(impl_->mat.get());
+  check(CVodeSetUserData(mem, impl_.get()), "CVodeSetUserData");
+  if (opt.linear_solver == LinearSolverKind::kKlu) {
+#ifdef EHSA_PLANT_HAVE_KLU
+    if (!sys_.has_sparse_jacobian())
+      throw SolverError("SUNLinSol_KLU", -22, "CV_ILL_INPUT (KLU needs the system's sparse Jacobian)", t0, x0);
+    impl_->pattern = sys_.jacobian_pattern();
+    const SparsityPattern& p = impl_->pattern;
+    if (p.n != sys.size() || !p.well_formed() || !p.has_diagonal())
+      throw SolverError("SUNSparseMatrix", -22,
+                        "CV_ILL_INPUT (Jacobian pattern: n x n CSC, sorted rows, full diagonal)", t0, x0);
+    impl_->mat.reset(SUNSparseMatrix(n, n, p.nonzeros(), CSC_MAT, ctx));
+    if (!impl_->mat) throw SolverError("SUNSparseMatrix", -20, "CV_MEM_FAIL", t0, x0);
+#else
+    throw SolverError("SUNLinSol_KLU", -22, "CV_ILL_INPUT (built without sunlinsol_klu)", t0, x0);
+#endif
+  } else {
+    impl_->mat.reset(SUNDenseMatrix(n, n, ctx));
+    if (!impl_->mat) throw SolverError("SUNDenseMatrix", -20, "CV_MEM_FAIL", t0, x0);
+    if (opt.compiled_kernels) kernels.install_matrix(impl_->mat.get());
+  }
   impl_->ls.reset(make_linear_solver(opt.linear_solver, impl_->y.get(), impl_->mat.get(), ctx,
-                                     static_cast<int>(n), opt.compiled_kernels));
-  if (!impl_->ls) throw SolverError("SUNLinSol_Dense", -20, "CV_MEM_FAIL", t0, x0);
+                                     static_cast<int>(n), opt.compiled_kernels, kernels));
+  if (!impl_->ls) throw SolverError("SUNLinSol", -20, "CV_MEM_FAIL", t0, x0);
   check_ls(CVodeSetLinearSolver(mem, impl_->ls.get(), impl_->mat.get()), "CVodeSetLinearSolver");
+#ifdef EHSA_PLANT_HAVE_KLU
+  if (opt.linear_solver == LinearSolverKind::kKlu)
+    check_ls(CVodeSetJacFn(mem, &Impl::jac_sparse), "CVodeSetJacFn");
+  else
+#endif
   if (sys_.has_jacobian()) check_ls(CVodeSetJacFn(mem, &Impl::jac), "CVodeSetJacFn");
   set_options(opt);
 }

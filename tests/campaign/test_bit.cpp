@@ -8,7 +8,7 @@
 #include "ehsa/campaign/bit.hpp"
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/campaign/failure.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 
 using ehsa::campaign::BitConfig;
 

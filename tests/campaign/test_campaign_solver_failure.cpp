@@ -17,8 +17,8 @@
 
 #include "ehsa/campaign/campaign.hpp"
 #include "ehsa/campaign/selection.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/plant/errors.hpp"
-#include "ehsa/plant/params.hpp"
 #include "ehsa/sim/config_error.hpp"
 
 namespace ehsa::campaign {

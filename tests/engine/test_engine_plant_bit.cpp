@@ -18,8 +18,8 @@
 #include "ehsa/campaign/bit.hpp"
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/engine/phm_engine.hpp"
-#include "ehsa/plant/ehsa_plant.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/ehsa_plant.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 
 namespace eng = ehsa::engine;
 using ehsa::core::SensorFrame;

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "ehsa/plant/ehsa_model.hpp"
-#include "ehsa/plant/ehsa_plant.hpp"
+#include "ehsa/plant/ehsa/ehsa_model.hpp"
+#include "ehsa/plant/ehsa/ehsa_plant.hpp"
 
 using namespace ehsa::plant;
 using ehsa::core::SensorFrame;
@@ -301,9 +301,9 @@ TEST(EhsaPlantTest, AnalyticJacobianMatchesFiniteDifferences) {
   p.leakage.k2_m3_s_sqrtpa = 1.0e-10;
   EhsaModel m(p);
   ModelInputs mi;
-  mi.i_cmd_a = 0.004;
-  mi.i_cmd_prev_a = 0.002;
-  mi.aero = {1500.0, -3.0e5};
+  mi.held.value[ModelInputs::kHeldCurrent] = {0.002, 0.004};  // ramps over the sample
+  mi.held.value[ModelInputs::kHeldAeroForce] = {0.0, 1500.0};
+  mi.aero_stiffness_n_m = -3.0e5;
   m.set_inputs(mi);
   const auto rest = m.rest_state(mi.supply_pa, mi.return_pa);
   const auto scale = m.state_scale();

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "ehsa/plant/fluid.hpp"
+#include "ehsa/plant/components/fluid.hpp"
 
 using namespace ehsa::plant;
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "ehsa/plant/loads.hpp"
+#include "ehsa/plant/components/loads.hpp"
 
 using namespace ehsa::plant;
 

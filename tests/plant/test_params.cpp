@@ -7,8 +7,8 @@
 #include <type_traits>
 
 #include "ehsa/plant/degradation.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/plant/errors.hpp"
-#include "ehsa/plant/params.hpp"
 
 using namespace ehsa::plant;
 

@@ -12,9 +12,10 @@
 
 #include "alloc_counter.hpp"
 #include "ehsa/core/rng.hpp"
+#include "ehsa/plant/cvode_kernels.hpp"
 #include "ehsa/plant/dense_lu.hpp"
-#include "ehsa/plant/ehsa_model.hpp"
-#include "ehsa/plant/ehsa_plant.hpp"
+#include "ehsa/plant/ehsa/ehsa_model.hpp"
+#include "ehsa/plant/ehsa/ehsa_plant.hpp"
 #include "ehsa/plant/integrator.hpp"
 
 using namespace ehsa::plant;
@@ -96,7 +97,8 @@ struct Trajectory {
   std::vector<double> x;
   CvodeStats stats;
 };
-Trajectory integrate(bool compiled, LinearSolverKind ls) {
+Trajectory integrate(bool compiled, LinearSolverKind ls,
+                     const FixedSizeKernels* kernels = &fixed_size_kernels<EhsaModel::kStateCount>()) {
   EhsaParams p;
   EhsaModel model(p);
   ModelInputs mi;
@@ -111,19 +113,17 @@ Trajectory integrate(bool compiled, LinearSolverKind ls) {
   o.dgmax_lsetup = p.integrator.lsetup_gamma_tolerance;
   o.linear_solver = ls;
   o.compiled_kernels = compiled;
-  CvodeIntegrator in(model, std::vector<double>(x0.begin(), x0.end()), 0.0, o);
+  CvodeIntegrator in(model, std::vector<double>(x0.begin(), x0.end()), 0.0, o, kernels);
   ehsa::core::Rng rng(3, 4);
   const double dt = 1.0e-3;
   double i_prev = 0.0, f_prev = 0.0;
   for (int k = 0; k < 3000; ++k) {
-    mi.t0_s = k * dt;
-    mi.dt_s = dt;
-    mi.i_cmd_prev_a = i_prev;
-    mi.i_cmd_a = 0.008 * std::sin(2.0 * 3.14159265358979 * 3.0 * k * dt) + 2e-4 * rng.normal();
-    mi.aero_force_prev_n = f_prev;
-    mi.aero.force_n = 2000.0 * rng.normal();
-    i_prev = mi.i_cmd_a;
-    f_prev = mi.aero.force_n;
+    mi.held.window = SampleWindow{k * dt, dt};
+    mi.held.value[ModelInputs::kHeldCurrent] = {
+        i_prev, 0.008 * std::sin(2.0 * 3.14159265358979 * 3.0 * k * dt) + 2e-4 * rng.normal()};
+    mi.held.value[ModelInputs::kHeldAeroForce] = {f_prev, 2000.0 * rng.normal()};
+    i_prev = mi.held.value[ModelInputs::kHeldCurrent].cur;
+    f_prev = mi.held.value[ModelInputs::kHeldAeroForce].cur;
     model.set_inputs(mi);
     in.advance_to((k + 1) * dt);
   }

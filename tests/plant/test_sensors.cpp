@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "ehsa/plant/sensors.hpp"
+#include "ehsa/plant/components/sensors.hpp"
 
 using namespace ehsa::plant;
 

@@ -5,9 +5,9 @@
 #include <functional>
 #include <vector>
 
+#include "ehsa/plant/components/servovalve.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/plant/integrator.hpp"
-#include "ehsa/plant/params.hpp"
-#include "ehsa/plant/servovalve.hpp"
 
 namespace ehsa::plant::test {
 
@@ -18,17 +18,21 @@ class ValveRig : public OdeSystem {
     FluidParams f;
     fs_ = make_fluid_state(f, temp_k, 0.5 * (ps + pr));
     c_ = make_servovalve_const(s, fs_, ps, pr, temp_k);
+    ps_ = ps;
+    pr_ = pr;
     p1_ = p2_ = 0.5 * (ps + pr);
   }
   void set_ports(double p1, double p2) { p1_ = p1; p2_ = p2; }
   void set_current(std::function<double(double)> i) { current_ = std::move(i); }
   const ServoValveConst& constants() const { return c_; }
   const FluidState& fluid() const { return fs_; }
+  double supply_pa() const { return ps_; }
+  double return_pa() const { return pr_; }
 
   int size() const override { return ServoValveState::kCount; }
   bool rhs(double t, const double* x, double* dx) override {
     ServoValveFlows<double> f;
-    servovalve_rhs(c_, current_(t), x, p1_, p2_, dx, f);
+    servovalve_rhs(c_, current_(t), x, ps_, pr_, p1_, p2_, dx, f);
     return true;
   }
   bool jacobian(double, const double*, double*) override { return false; }
@@ -36,14 +40,14 @@ class ValveRig : public OdeSystem {
   ServoValveFlows<double> flows(double t, const std::vector<double>& x) const {
     double dx[ServoValveState::kCount];
     ServoValveFlows<double> f;
-    servovalve_rhs(c_, current_(t), x.data(), p1_, p2_, dx, f);
+    servovalve_rhs(c_, current_(t), x.data(), ps_, pr_, p1_, p2_, dx, f);
     return f;
   }
 
   // Valve at null, pilot pressures balanced.
   std::vector<double> null_state() const {
     std::vector<double> x(ServoValveState::kCount, 0.0);
-    x[ServoValveState::kPa] = x[ServoValveState::kPb] = pilot_null_pressure_pa(c_);
+    x[ServoValveState::kPa] = x[ServoValveState::kPb] = pilot_null_pressure_pa(c_, ps_, pr_);
     return x;
   }
   static CvodeOptions tight() {
@@ -57,7 +61,7 @@ class ValveRig : public OdeSystem {
  private:
   FluidState fs_;
   ServoValveConst c_;
-  double p1_ = 0.0, p2_ = 0.0;
+  double ps_ = 0.0, pr_ = 0.0, p1_ = 0.0, p2_ = 0.0;
   std::function<double(double)> current_ = [](double) { return 0.0; };
 };
 

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/field_table.hpp"
 #include "ehsa/sim/params_config.hpp"

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "ehsa/core/rng.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/embedded.hpp"
 #include "ehsa/sim/params_config.hpp"

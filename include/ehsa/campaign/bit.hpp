@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "ehsa/core/sensor_frame.hpp"
-#include "ehsa/plant/ehsa_plant.hpp"
+#include "ehsa/plant/ehsa/ehsa_plant.hpp"
 #include "ehsa/sim/scenario.hpp"
 
 namespace ehsa::campaign {

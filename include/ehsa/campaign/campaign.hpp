@@ -14,7 +14,7 @@
 #include "ehsa/campaign/life.hpp"
 #include "ehsa/engine/health_report.hpp"
 #include "ehsa/engine/phm_engine.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 
 namespace ehsa::campaign {
 

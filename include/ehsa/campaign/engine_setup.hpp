@@ -6,7 +6,7 @@
 
 #include "ehsa/campaign/bit.hpp"
 #include "ehsa/engine/phm_engine.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 
 namespace ehsa::campaign {
 

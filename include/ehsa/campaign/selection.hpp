@@ -10,7 +10,7 @@
 
 #include "ehsa/campaign/bit.hpp"
 #include "ehsa/campaign/features.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 
 namespace ehsa::campaign {
 

@@ -16,8 +16,8 @@
 #include "ehsa/campaign/bit.hpp"
 #include "ehsa/core/sensor_frame.hpp"
 #include "ehsa/engine/phm_engine.hpp"
-#include "ehsa/plant/ehsa_plant.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/ehsa_plant.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 
 namespace ehsa::hil {
 

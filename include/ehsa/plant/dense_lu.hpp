@@ -4,13 +4,19 @@
 // (unblocked_lu for N <= 16, then the permuted unit-lower and upper triangular_solve_vector
 // with their 8-wide panels and the column-major matrix-vector product between panels), in the
 // same order, so the plant's trajectory does not change by a bit when it replaces Eigen; the
-// test DenseLuTest.MatchesEigenPartialPivLuBitForBit checks it. Eigen's general code spends most
-// of its time on dynamic blocking and dispatch at N = 15 (3 LU + 1.7 solve kinstructions per
-// sample, callgrind); these loops have compile-time bounds.
+// tests DenseLuTest.* check it at several N. Eigen's general code spends most of its time on
+// dynamic blocking and dispatch at N = 15 (3 LU + 1.7 solve kinstructions per sample,
+// callgrind); these loops have compile-time bounds.
+//
+// Any N >= 1. Above kUnblockedMax = 16 Eigen factors in blocks (its blocked_lu), so there the
+// factorisation is the same unblocked algorithm with run-time step bounds (one instantiation
+// per step would grow the code as N^2), correct to round-off but no longer Eigen's bits; the
+// solves are Eigen's at every N. A sparse model (the helicopter's ~140 states) uses KLU.
 //
 // Column-major storage a[col * N + row], as SUNDIALS' dense matrix.
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 // The triangular solves are fully unrolled at N = 15 (unrolling changes no operation or its
 // order; it makes every trip count a constant).
@@ -21,14 +27,19 @@ namespace ehsa::plant {
 template <int N>
 class DenseLu {
  public:
-  static_assert(N > 0 && N <= 16, "Eigen blocks above 16: the unblocked order would differ");
-  static constexpr int kPanel = 8;  // Eigen's EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH (checked in integrator.cpp)
+  static_assert(N > 0, "a dense LU of at least one row");
+  static constexpr int kPanel = 8;  // Eigen's EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH (checked in cvode_kernels.hpp)
+  static constexpr int kUnblockedMax = 16;  // Eigen's unblocked_lu limit: bit-identical up to here
 
   // Factors a copy of m (column-major). Returns false if a pivot is exactly zero or not finite
   // (a singular iteration matrix: CVODE retries with a smaller step).
   bool factor(const double* m) {
     for (int k = 0; k < N * N; ++k) lu_[k] = m[k];
-    eliminate<0>();
+    if constexpr (N <= kUnblockedMax) {
+      eliminate<0>();
+    } else {
+      for (int k = 0; k < N - 1; ++k) step(k);
+    }
     piv_[N - 1] = N - 1;
     for (int i = 0; i < N; ++i) {
       const double d = at(i, i);
@@ -69,33 +80,41 @@ class DenseLu {
   template <int K>
   void eliminate() {
     if constexpr (K < N - 1) {
-      // Pivot: the first row with the largest |a_iK| (Eigen's maxCoeff keeps the first maximum).
-      int p = K;
-      double biggest = std::fabs(at(K, K));
-      for (int i = K + 1; i < N; ++i) {
-        const double s = std::fabs(at(i, K));
-        if (s > biggest) {
-          biggest = s;
-          p = i;
-        }
-      }
-      piv_[K] = p;
-      if (biggest != 0.0) {
-        if (p != K)
-          for (int j = 0; j < N; ++j) {
-            const double t = at(K, j);
-            at(K, j) = at(p, j);
-            at(p, j) = t;
-          }
-        const double d = at(K, K);
-        for (int i = K + 1; i < N; ++i) at(i, K) /= d;  // a division, as Eigen's /=
-      }
-      // Rank-1 update of the trailing block, column by column: a_ij -= u_Kj * l_iK.
-      for (int j = K + 1; j < N; ++j) {
-        const double u = at(K, j);
-        for (int i = K + 1; i < N; ++i) at(i, j) -= u * at(i, K);
-      }
+      step(std::integral_constant<int, K>{});
       eliminate<K + 1>();
+    }
+  }
+
+  // One elimination step; KT is std::integral_constant (a compile-time K) or int. Inlined into
+  // eliminate<K> so its loop bounds are constants there.
+  template <class KT>
+  __attribute__((always_inline)) inline void step(KT k_step) {
+    const int K = k_step;
+    // Pivot: the first row with the largest |a_iK| (Eigen's maxCoeff keeps the first maximum).
+    int p = K;
+    double biggest = std::fabs(at(K, K));
+    for (int i = K + 1; i < N; ++i) {
+      const double s = std::fabs(at(i, K));
+      if (s > biggest) {
+        biggest = s;
+        p = i;
+      }
+    }
+    piv_[K] = p;
+    if (biggest != 0.0) {
+      if (p != K)
+        for (int j = 0; j < N; ++j) {
+          const double t = at(K, j);
+          at(K, j) = at(p, j);
+          at(p, j) = t;
+        }
+      const double d = at(K, K);
+      for (int i = K + 1; i < N; ++i) at(i, K) /= d;  // a division, as Eigen's /=
+    }
+    // Rank-1 update of the trailing block, column by column: a_ij -= u_Kj * l_iK.
+    for (int j = K + 1; j < N; ++j) {
+      const double u = at(K, j);
+      for (int i = K + 1; i < N; ++i) at(i, j) -= u * at(i, K);
     }
   }
 

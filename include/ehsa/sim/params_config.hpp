@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/sim/field_table.hpp"
 
 namespace ehsa::sim {

@@ -11,8 +11,8 @@
 
 #include "ehsa/core/sensor_frame.hpp"
 #include "ehsa/plant/degradation.hpp"
-#include "ehsa/plant/ehsa_plant.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/ehsa_plant.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/sim/scenario.hpp"
 
 namespace ehsa::sim {

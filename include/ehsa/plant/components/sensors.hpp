@@ -2,7 +2,7 @@
 // Sensor models (seed 000 section 2.1 and 3): LVDT demodulation low-pass (2nd order), additive
 // seeded noise and ADC quantisation with a validity flag when the value leaves the ADC range.
 #include "ehsa/core/rng.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/components/component_params.hpp"
 
 namespace ehsa::plant {
 

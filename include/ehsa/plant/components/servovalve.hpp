@@ -5,8 +5,13 @@
 // flow forces and friction, and a main stage whose four metering lands pass laminar or
 // turbulent flow with radial-clearance leakage near null.
 //
-// A component: it reads its own 7 states and its port pressures and writes its 7 derivatives
-// and its port flows. A tandem actuator uses two of them unchanged, each on its own ports.
+// A component: it reads its own 7 states and its four port pressures (supply p_s, return p_r,
+// load ports p_1, p_2) and writes its 7 derivatives and its port flows. The port pressures are
+// arguments, not constants: with a supply node (seed 001's PCM) p_s and p_r are states, and
+// instantiated on duals the Jacobian sees dq/dp_s and dq/dp_r. The supply-side and return-side
+// flows are returned separately, as node continuity needs them (they differ by the flows into
+// the load ports and the pilot volumes' compression). A tandem actuator uses two valves, each on
+// its own ports.
 //
 // Sign convention: positive current rotates the armature (th > 0), moves the flapper toward
 // nozzle a (x_f = r th), raises p_a and drives the spool to x_s > 0, which opens supply -> port 1
@@ -14,9 +19,9 @@
 // torque K_w (r + b) d and the spool with force K_w d.
 #include <cmath>
 
-#include "ehsa/plant/fluid.hpp"
-#include "ehsa/plant/params.hpp"
-#include "ehsa/plant/smooth.hpp"
+#include "ehsa/plant/components/component_params.hpp"
+#include "ehsa/plant/components/fluid.hpp"
+#include "ehsa/plant/components/smooth.hpp"
 
 namespace ehsa::plant {
 
@@ -24,8 +29,11 @@ struct ServoValveState {
   enum : int { kCurrent = 0, kTheta, kOmega, kPa, kPb, kSpool, kSpoolVel, kCount };
 };
 
-// Everything constant over one sample: parameters folded into coefficients, fluid properties
-// at the sample's temperature, supply/return pressure and the held current command.
+// Everything constant over one sample: parameters folded into coefficients and fluid
+// properties at the sample's temperature. Two terms use the sample's nominal supply and return
+// pressures, not the ports' instantaneous ones: the null shift with supply pressure (a slow
+// calibration effect, 1e-12 A/Pa) and the pilot volumes' bulk modulus, taken at the pilot null
+// pressure (a stiffness coefficient that moves by a few per cent over the supply range).
 struct ServoValveConst {
   double i_null_a = 0.0, inv_tau = 5.0e3;
   double kt = 0.0, k_net = 0.0, inv_j = 0.0, b_arm = 0.0;
@@ -40,7 +48,6 @@ struct ServoValveConst {
   double clearance = 0.0;    ///< radial clearance c_r: opening h(x) = (x + sqrt(x^2 + c_r^2)) / 2
   double lam_k2 = 0.0;       ///< (transition pressure * h^2)^2: p_tr(h) = sqrt(lam_k2) / h^2
   double c_flow_force = 0.0; ///< flow_force_coef * w
-  double ps = 20.7e6, pr = 0.4e6;
 };
 
 ServoValveConst make_servovalve_const(const ServoValveParams& s, const FluidState& fs,
@@ -48,15 +55,19 @@ ServoValveConst make_servovalve_const(const ServoValveParams& s, const FluidStat
                                       double temp_k);
 
 // Pilot pressure at null: inlet orifice and nozzle flows balance (closed form).
-double pilot_null_pressure_pa(const ServoValveConst& c);
+double pilot_null_pressure_pa(const ServoValveConst& c, double supply_pa, double return_pa);
 
 template <class T>
 struct ServoValveFlows {
-  T q1{}, q2{};              ///< main-stage flow into ports 1 and 2 (m^3/s)
-  T q_supply_main{};         ///< main-stage flow drawn from supply (m^3/s)
-  T q_pilot{};               ///< pilot flow supply -> return (m^3/s)
+  T q1{}, q2{};              ///< main-stage flow into load ports 1 and 2 (m^3/s)
+  T q_supply{};              ///< drawn from the supply port: q_p1 + q_p2 + q_oa + q_ob (m^3/s)
+  T q_return{};              ///< delivered to the return port: q_1t + q_2t + q_na + q_nb (m^3/s)
+  T q_supply_main{};         ///< main-stage share of q_supply, q_p1 + q_p2 (m^3/s)
+  T q_pilot{};               ///< pilot share of q_return, nozzle flows q_na + q_nb (m^3/s)
   T flow_force{};            ///< on the spool (N)
 };
+// Continuity of the valve: q_supply - q_return = q1 + q2 + (pilot inlet - nozzle flows), the
+// last term the pilot volumes' compression (zero in a steady state).
 
 // Main-stage flow through one metering land of opening h (m) at drop dp (Pa): turbulent
 // C_d w h sqrt(2 |dp| / rho) sgn(dp) blended to laminar below the transition pressure
@@ -69,9 +80,11 @@ T land_flow(const ServoValveConst& c, const T& h, const T& dp) {
   return c.c_main * h * dp / sqrt(sqrt(dp * dp + ptr2));
 }
 
-template <class T>
-void servovalve_rhs(const ServoValveConst& c, double i_drive_a, const T* x, const T& p1,
-                    const T& p2, T* dx, ServoValveFlows<T>& out) {
+// P, the port-pressure type of supply and return, is double (a held supply: the EHSA) or T (a
+// supply node whose pressure is a state: its derivatives then reach the Jacobian).
+template <class T, class P>
+void servovalve_rhs(const ServoValveConst& c, double i_drive_a, const T* x, const P& ps,
+                    const P& pr, const T& p1, const T& p2, T* dx, ServoValveFlows<T>& out) {
   using std::sqrt;
   using S = ServoValveState;
   const T& i = x[S::kCurrent];
@@ -90,10 +103,10 @@ void servovalve_rhs(const ServoValveConst& c, double i_drive_a, const T* x, cons
   const T xf = c.r * th;
   const T ga = soft_pos(c.xf0 - xf, c.gap_eps);
   const T gb = soft_pos(c.xf0 + xf, c.gap_eps);
-  const T qna = c.c_nozzle * ga * signed_root(pa - c.pr, c.pilot_pt);
-  const T qnb = c.c_nozzle * gb * signed_root(pb - c.pr, c.pilot_pt);
-  const T qoa = c.c_inlet * signed_root(c.ps - pa, c.pilot_pt);
-  const T qob = c.c_inlet * signed_root(c.ps - pb, c.pilot_pt);
+  const T qna = c.c_nozzle * ga * signed_root(pa - pr, c.pilot_pt);
+  const T qnb = c.c_nozzle * gb * signed_root(pb - pr, c.pilot_pt);
+  const T qoa = c.c_inlet * signed_root(ps - pa, c.pilot_pt);
+  const T qob = c.c_inlet * signed_root(ps - pb, c.pilot_pt);
   dx[S::kPa] = c.beta_pilot_over_v * (qoa - qna - c.as * vs);
   dx[S::kPb] = c.beta_pilot_over_v * (qob - qnb + c.as * vs);
   out.q_pilot = qna + qnb;
@@ -112,7 +125,7 @@ void servovalve_rhs(const ServoValveConst& c, double i_drive_a, const T* x, cons
   const T root = sqrt(xs * xs + c.clearance * c.clearance);
   const T hp = 0.5 * (root + xs);
   const T hm = 0.5 * (root - xs);
-  const T dp_p1 = c.ps - p1, dp_1t = p1 - c.pr, dp_p2 = c.ps - p2, dp_2t = p2 - c.pr;
+  const T dp_p1 = ps - p1, dp_1t = p1 - pr, dp_p2 = ps - p2, dp_2t = p2 - pr;
   const T q_p1 = land_flow(c, hp, dp_p1);
   const T q_1t = land_flow(c, hm, dp_1t);
   const T q_p2 = land_flow(c, hm, dp_p2);
@@ -120,6 +133,8 @@ void servovalve_rhs(const ServoValveConst& c, double i_drive_a, const T* x, cons
   out.q1 = q_p1 - q_1t;
   out.q2 = q_p2 - q_2t;
   out.q_supply_main = q_p1 + q_p2;
+  out.q_supply = out.q_supply_main + (qoa + qob);
+  out.q_return = (q_1t + q_2t) + out.q_pilot;
   // Steady flow force 2 C_d C_v w h dp cos(69 deg) per land, always closing (Merritt 5-66).
   out.flow_force = -c.c_flow_force * (hp * (dp_p1 + dp_2t) - hm * (dp_p2 + dp_1t));
 

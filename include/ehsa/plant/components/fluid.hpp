@@ -5,8 +5,8 @@
 // air (Merritt-style mixture) and wall compliance.
 #include <cmath>
 
-#include "ehsa/plant/params.hpp"
-#include "ehsa/plant/smooth.hpp"
+#include "ehsa/plant/components/component_params.hpp"
+#include "ehsa/plant/components/smooth.hpp"
 
 namespace ehsa::plant {
 

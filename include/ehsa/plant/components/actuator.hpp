@@ -1,14 +1,14 @@
 #pragma once
 // Actuator components (PHYSICS.md "Equations"; seed 000 section 3): chamber continuity with a
 // pressure/temperature/air-dependent bulk modulus and dead volumes, internal leakage (seed 000
-// eq. 1), seal friction depending on the chamber pressures, viscous friction and end stops.
-// Each is a free function of its local state and port pressures, so the helicopter's tandem
-// actuator (four chambers on one rod) reuses them unchanged.
+// eq. 1), seal friction depending on the chamber pressures and viscous friction (the end stops
+// and the masses are in mechanics.hpp). Each is a free function of its local state and port
+// pressures, so the helicopter's tandem actuator (four chambers on one rod) reuses them.
 #include <cmath>
 
-#include "ehsa/plant/fluid.hpp"
-#include "ehsa/plant/params.hpp"
-#include "ehsa/plant/smooth.hpp"
+#include "ehsa/plant/components/component_params.hpp"
+#include "ehsa/plant/components/fluid.hpp"
+#include "ehsa/plant/components/smooth.hpp"
 
 namespace ehsa::plant {
 
@@ -36,15 +36,6 @@ T seal_friction(const FrictionParams& f, const T& p1, const T& p2, const T& v) {
   return (f.seal_breakaway_n + f.seal_pressure_coef_n_pa * (p1 + p2)) *
              soft_sign(v, f.seal_velocity_m_s) +
          f.viscous_n_s_m * v;
-}
-
-// End stops at +/- half_stroke: stiff spring, damper active only while in contact.
-template <class T>
-T end_stop_force(const MechanicsParams& m, double half_stroke_m, const T& x, const T& v) {
-  const double xv = value_of(x);
-  if (xv > half_stroke_m) return -m.stop_stiffness_n_m * (x - half_stroke_m) - m.stop_damping_n_s_m * v;
-  if (xv < -half_stroke_m) return -m.stop_stiffness_n_m * (x + half_stroke_m) - m.stop_damping_n_s_m * v;
-  return T(0.0);
 }
 
 }  // namespace ehsa::plant

@@ -1,4 +1,4 @@
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 
 #include <cmath>
 #include <string>
@@ -36,20 +36,26 @@ struct RangeCheck {
   }
 };
 
-void require(bool ok, const char* path, double value, const std::string& limit) {
-  if (!ok) throw ParameterError(path, value, limit);
+// The limit text is built only on failure: the cross-field rules run every sample while a
+// profile moves a field, and must not allocate there.
+template <class Limit>
+void require(bool ok, const char* path, double value, Limit limit) {
+  if (!ok) throw ParameterError(path, value, limit());
 }
 
 void check_channel(const ChannelParams& c, const char* path_max) {
   require(c.range_max > c.range_min, path_max, c.range_max,
-          "range_max > range_min = " + ParameterError::format(c.range_min));
+          [&] { return "range_max > range_min = " + ParameterError::format(c.range_min); });
 }
 
 }  // namespace
 
 void validate(const EhsaParams& p) {
   visit_params(p, RangeCheck{});
-  // Cross-field rules.
+  validate_cross_fields(p);
+}
+
+void validate_cross_fields(const EhsaParams& p) {
   const auto& s = p.servovalve;
   const double strength2 = s.magnet_strength * s.magnet_strength;
   const double k_total = s.armature_stiffness_n_m_rad - s.magnetic_spring_n_m_rad * strength2 +
@@ -57,10 +63,10 @@ void validate(const EhsaParams& p) {
                              (s.flapper_length_m + s.wire_length_m);
   // A torque motor whose magnetic spring beats armature + wire stiffness latches to a nozzle.
   require(k_total > 0.0, "servovalve.magnetic_spring_n_m_rad", s.magnetic_spring_n_m_rad,
-          "K_a + K_w (r + b)^2 - K_m s^2 > 0 (statically stable armature)");
+          [] { return std::string("K_a + K_w (r + b)^2 - K_m s^2 > 0 (statically stable armature)"); });
   require(std::fabs(p.mechanics.initial_position_m) < 0.5 * p.actuator.stroke_m,
           "mechanics.initial_position_m", p.mechanics.initial_position_m,
-          "|x0| < stroke / 2 = " + ParameterError::format(0.5 * p.actuator.stroke_m));
+          [&] { return "|x0| < stroke / 2 = " + ParameterError::format(0.5 * p.actuator.stroke_m); });
   const auto& n = p.sensors;
   check_channel(n.rod_lvdt.ch, "sensors.rod_lvdt.range_max_m");
   check_channel(n.spool_lvdt.ch, "sensors.spool_lvdt.range_max_m");
@@ -69,6 +75,12 @@ void validate(const EhsaParams& p) {
   check_channel(n.current, "sensors.current.range_max_a");
   check_channel(n.oil_temp, "sensors.oil_temp.range_max_k");
   check_channel(n.supply, "sensors.supply.range_max_pa");
+}
+
+void check_profile(const ParameterProfile& prof) { check_profile_for<EhsaParams>(prof); }
+
+void apply_profiles(EhsaParams& p, const std::vector<ParameterProfile>& profiles, double t_s) {
+  for (const auto& prof : profiles) *find_double_field(p, prof.path).field = profile_value(prof, t_s);
 }
 
 }  // namespace ehsa::plant

@@ -1,4 +1,4 @@
-#include "ehsa/plant/fluid.hpp"
+#include "ehsa/plant/components/fluid.hpp"
 
 #include <cmath>
 

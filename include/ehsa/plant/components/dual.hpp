@@ -5,7 +5,7 @@
 // CVODE receives as its analytic Jacobian. Only the operations the model uses are defined.
 #include <cmath>
 
-#include "ehsa/plant/smooth.hpp"
+#include "ehsa/plant/components/smooth.hpp"
 
 namespace ehsa::plant {
 

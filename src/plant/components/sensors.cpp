@@ -1,4 +1,4 @@
-#include "ehsa/plant/sensors.hpp"
+#include "ehsa/plant/components/sensors.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -3,15 +3,18 @@
 // chambers with internal leakage (eq. 1), seal friction, 3-DOF mechanics, aerodynamic hinge load
 // with Dryden gusts, sampled position loop, LVDT/pressure/current sensors with noise and ADC.
 // step() advances exactly one sample period with CVODE (BDF, Newton, dense) to a stop time, so
-// the controller, ADC and noise draws run on the fixed grid.
+// the controller, ADC and noise draws run on the fixed grid. It is the EHSA instance of the
+// generic driver SampledPlant (sampled_plant.hpp) on EhsaSampledModel, behind a pimpl so this
+// header needs neither SUNDIALS nor Eigen.
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "ehsa/core/sensor_frame.hpp"
 #include "ehsa/plant/degradation.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/plant/errors.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/integrator.hpp"
 
 namespace ehsa::plant {
 
@@ -58,16 +61,6 @@ struct PlantTruth {
   double viscosity_m2_s = 0.0;
 };
 
-struct IntegratorStats {
-  long steps = 0;                ///< CVODE internal steps
-  long rhs_evals = 0;            ///< right-hand-side evaluations (incl. for difference quotients)
-  long jac_evals = 0;            ///< Jacobian evaluations
-  long lin_setups = 0;           ///< linear-solver setups (LU factorisations)
-  long error_test_failures = 0;
-  long nonlinear_failures = 0;
-  long samples = 0;              ///< plant steps (sample periods) taken
-};
-
 class EhsaPlant {
  public:
   EhsaPlant(const EhsaParams& p, std::uint64_t seed);  // validates, throws ParameterError
@@ -80,9 +73,15 @@ class EhsaPlant {
   // Advances exactly one sample period. Throws ParameterError on a NaN/Inf or out-of-range
   // input (naming it) and SolverError if CVODE fails.
   ehsa::core::SensorFrame step(const PlantInputs& in);
-  void set_params(const EhsaParams& p);  // validated; applied from the next step
-  // Progressive profiles, applied at the start of every step at the step's start time.
-  void set_profiles(std::vector<ParameterProfile> profiles);  // each checked
+  // Validated; applied from the next step by reinitialising CVODE at the current state (a new
+  // linear solver or Jacobian source rebuilds it); stats() counts both.
+  void set_params(const EhsaParams& p);
+  // Progressive profiles, applied at the start of every step at the step's start time. Each
+  // path is resolved once here (throws ParameterError: unknown, not a double, out of range, or
+  // a field no profile may move: controller.sample_period_s, integrator.*); every sample then
+  // checks only the moved value's range and the cross-field rules. A profile faster than one
+  // sample period is a step and restarts CVODE (CVodeReInit).
+  void set_profiles(std::vector<ParameterProfile> profiles);
   const EhsaParams& params() const;
   // True states at the end of the last step. Flows and forces (one extra right-hand-side
   // evaluation) are filled on the first call after a step: call it from the stepping thread.

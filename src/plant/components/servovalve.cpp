@@ -1,4 +1,4 @@
-#include "ehsa/plant/servovalve.hpp"
+#include "ehsa/plant/components/servovalve.hpp"
 
 #include <cmath>
 
@@ -36,9 +36,8 @@ ServoValveConst make_servovalve_const(const ServoValveParams& s, const FluidStat
   c.c_nozzle = s.nozzle_cd * kPi * s.nozzle_diameter_m * root2_rho;
   c.c_inlet = s.inlet_orifice_cd * kPi * 0.25 * s.inlet_orifice_diameter_m * s.inlet_orifice_diameter_m * root2_rho;
   c.pilot_pt = kPilotTransitionPa;
-  c.ps = supply_pa;
-  c.pr = return_pa;
-  c.beta_pilot_over_v = effective_bulk_modulus(fs, pilot_null_pressure_pa(c)) / s.pilot_volume_m3;
+  c.beta_pilot_over_v =
+      effective_bulk_modulus(fs, pilot_null_pressure_pa(c, supply_pa, return_pa)) / s.pilot_volume_m3;
   c.as = kPi * 0.25 * s.spool_diameter_m * s.spool_diameter_m;
   c.inv_ms = 1.0 / s.spool_mass_kg;
   c.bs = s.spool_viscous_n_s_m;
@@ -54,11 +53,11 @@ ServoValveConst make_servovalve_const(const ServoValveParams& s, const FluidStat
   return c;
 }
 
-double pilot_null_pressure_pa(const ServoValveConst& c) {
+double pilot_null_pressure_pa(const ServoValveConst& c, double supply_pa, double return_pa) {
   // c_inlet sqrt(ps - pi) = c_nozzle g0 sqrt(pi - pr), g0 the smoothed null gap.
   const double g0 = soft_pos(c.xf0, c.gap_eps);
   const double k = c.c_nozzle * g0 / c.c_inlet;
-  return (c.ps + k * k * c.pr) / (1.0 + k * k);
+  return (supply_pa + k * k * return_pa) / (1.0 + k * k);
 }
 
 }  // namespace ehsa::plant

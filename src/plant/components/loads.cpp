@@ -1,4 +1,4 @@
-#include "ehsa/plant/loads.hpp"
+#include "ehsa/plant/components/loads.hpp"
 
 #include <algorithm>
 #include <cmath>

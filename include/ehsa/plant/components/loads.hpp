@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "ehsa/core/rng.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/components/component_params.hpp"
 
 namespace ehsa::plant {
 
