@@ -22,6 +22,7 @@
 #include <cmath>
 #include <vector>
 
+#include "ehsa/plant/cvode_kernels.hpp"
 #include "ehsa/plant/ehsa/ehsa_plant.hpp"
 #include "ehsa/plant/integrator.hpp"
 
@@ -83,7 +84,8 @@ void cvode_floor(benchmark::State& state, bool compiled_kernels) {
   o.abs_tol.assign(15, 1e-5);
   o.max_order = 2;
   o.compiled_kernels = compiled_kernels;
-  ehsa::plant::CvodeIntegrator integ(sys, std::vector<double>(15, 1.0), 0.0, o);
+  ehsa::plant::CvodeIntegrator integ(sys, std::vector<double>(15, 1.0), 0.0, o,
+                                     &ehsa::plant::fixed_size_kernels<15>());
   long k = 0;
   for (auto _ : state) integ.advance_to(static_cast<double>(++k) * 1e-3);
   const double n = static_cast<double>(state.iterations());

@@ -45,10 +45,10 @@ target_compile_features(ehsa_plant PUBLIC cxx_std_17)
 target_include_directories(ehsa_plant PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# cvode_kernels.hpp and sampled_plant.hpp need SUNDIALS' headers (system include path) and
-# Eigen's: a target that includes them (the plant's tests, ehsa-bench) links Eigen3::Eigen
-# itself; ehsa::plant's users (sim, campaign, hil) see only SUNDIALS-free headers.
-target_link_libraries(ehsa_plant PUBLIC ehsa::core PRIVATE Eigen3::Eigen ${_ehsa_sundials})
+# SUNDIALS' and Eigen's headers are usage requirements of cvode_kernels.hpp and
+# sampled_plant.hpp, which a target instantiating the fixed-size kernels includes (the plant's
+# tests, ehsa-bench): PUBLIC. EhsaPlant's own header needs neither.
+target_link_libraries(ehsa_plant PUBLIC ehsa::core Eigen3::Eigen ${_ehsa_sundials})
 if(_ehsa_klu)
   target_link_libraries(ehsa_plant PRIVATE ${_ehsa_klu})
   if(EHSA_KLU_INCLUDE_DIR)

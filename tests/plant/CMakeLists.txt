@@ -5,3 +5,6 @@ ehsa_add_gtest(test_plant_servovalve SOURCES test_servovalve.cpp LIBS ehsa::plan
 ehsa_add_gtest(test_plant_ehsa SOURCES test_ehsa_plant.cpp LIBS ehsa::plant Eigen3::Eigen LABELS plant)
 ehsa_add_gtest(test_plant_sensors SOURCES test_sensors.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_plant_speed SOURCES test_plant_speed.cpp LIBS ehsa::plant Eigen3::Eigen ehsa_test_alloc_counter LABELS plant)
+ehsa_add_gtest(test_plant_mechanics SOURCES test_mechanics.cpp LIBS ehsa::plant LABELS plant)
+ehsa_add_gtest(test_plant_integrator SOURCES test_integrator.cpp LIBS ehsa::plant LABELS plant)
+ehsa_add_gtest(test_plant_sampled SOURCES test_sampled_plant.cpp LIBS ehsa::plant LABELS plant)

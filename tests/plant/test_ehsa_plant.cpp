@@ -548,3 +548,135 @@ TEST(EhsaPlantTest, DefaultToleranceMeetsItsDocumentedAccuracy) {
   std::printf("default vs reference rms: rod %.2g m, p1 %.2g Pa, spool %.2g m\n", std::sqrt(ex / m),
               std::sqrt(ep / m), std::sqrt(es / m));
 }
+
+// ---------------------------------------------------------------------------------------------
+// Degradation profiles resolved once, and new parameters applied by reinitialising CVODE.
+
+namespace {
+PlantInputs airborne() {
+  PlantInputs in;
+  in.on_ground = false;
+  in.airspeed_m_s = 110.0;
+  in.altitude_m = 300.0;
+  return in;
+}
+}  // namespace
+
+// Five ramps at once, in every dependency class (leakage read live by the RHS, the valve's
+// constants, the fluid state, the chamber geometry, the mechanics' constants): the run is bit
+// for bit the one the string-lookup implementation produced (path search, full validate() and
+// a parameter copy every sample; recorded at commit fa6d5b6 with the same inputs and seed).
+TEST(EhsaPlantProfileTest, ResolvedPathsReproduceTheStringLookupRunBitForBit) {
+  EhsaPlant plant(EhsaParams{}, 42);
+  plant.set_profiles({{"leakage.k1_m3_s_pa", 4e-15, 3e-13, 0.2, 1.2, kShapeLinear},
+                      {"servovalve.magnet_strength", 1.0, 0.8, 0.1, 1.4, kShapeExp},
+                      {"fluid.air_content", 0.001, 0.01, 0.0, 1.0, kShapeLinear},
+                      {"actuator.dead_volume_1_m3", 3e-5, 5e-5, 0.5, 1.0, kShapeLinear},
+                      {"mechanics.rod_end_stiffness_n_m", 3e8, 1.5e8, 0.3, 0.9, kShapeLinear}});
+  PlantInputs in = airborne();
+  double sum_pos = 0.0, sum_dp = 0.0;
+  for (int k = 0; k < 1500; ++k) {
+    in.pos_cmd_m = 0.004 * std::sin(2.0 * kPi * 1.5 * k * 1e-3);
+    in.ext_force_n = k < 700 ? 2000.0 : -8000.0;
+    const auto f = plant.step(in);
+    sum_pos += f.pos_m;
+    sum_dp += f.dp_pa;
+  }
+  const PlantTruth& t = plant.truth();
+  EXPECT_EQ(sum_pos, 0x1.19fc28f5c28f2p-2);
+  EXPECT_EQ(sum_dp, 0x1.1168fd42ep+31);
+  EXPECT_EQ(t.pos_rel_m, 0x1.a8ef5e0b3267bp-9);
+  EXPECT_EQ(t.p1_pa, 0x1.7a1c90e618dacp+23);
+  EXPECT_EQ(t.p2_pa, 0x1.098499d047a31p+23);
+  EXPECT_EQ(t.spool_m, 0x1.75bd935dbd539p-15);
+  EXPECT_EQ(t.coil_current_a, 0x1.87e99fd09e32ap-10);
+  EXPECT_EQ(t.leak_m3_s, 0x1.291d7bd307d8bp-20);
+  EXPECT_EQ(plant.stats().steps, 2224);
+  EXPECT_EQ(plant.stats().rhs_evals, 2645);
+  // A ramp changes its field a little every sample, like a held input: no restart.
+  EXPECT_EQ(plant.stats().reinits, 0);
+  EXPECT_EQ(plant.stats().rebuilds, 0);
+  EXPECT_EQ(plant.params().servovalve.magnet_strength, 0.8);
+}
+
+// A profile faster than the sample grid is a jump of the RHS: applied with one CVodeReInit at
+// the sample it lands on, never a rebuild; the leakage follows eq. (1) with the new k1 after.
+TEST(EhsaPlantProfileTest, StepProfileReinitialisesCvodeOnceAndNeverRebuildsIt) {
+  EhsaPlant plant(EhsaParams{}, 3);
+  plant.set_profiles({{"leakage.k1_m3_s_pa", 4e-15, 4e-13, 0.25, 0.25, kShapeLinear}});
+  PlantInputs in;
+  in.ext_force_n = -15000.0;
+  for (int k = 0; k < 400; ++k) {
+    plant.step(in);
+    // The value is `from` up to t0_s inclusive: the jump lands on the sample after 0.25 s.
+    if (k == 250) {
+      EXPECT_EQ(plant.stats().reinits, 0);
+    }
+    if (k == 251) {
+      EXPECT_EQ(plant.stats().reinits, 1);
+    }
+  }
+  EXPECT_EQ(plant.stats().reinits, 1);
+  EXPECT_EQ(plant.stats().rebuilds, 0);
+  const PlantTruth& t = plant.truth();
+  EXPECT_NEAR(t.leak_m3_s, 4e-13 * (t.p1_pa - t.p2_pa), 1e-9 * std::fabs(t.leak_m3_s));
+  EXPECT_EQ(plant.stats().samples, 400);
+}
+
+// set_params reinitialises CVODE at the current state (counted), a new linear solver or
+// Jacobian source rebuilds it; the statistics carry over both.
+TEST(EhsaPlantProfileTest, SetParamsReinitialisesCvodeAndOnlyANewLinearSolverRebuildsIt) {
+  EhsaPlant plant(EhsaParams{}, 5);
+  PlantInputs in;
+  in.pos_cmd_m = 0.002;
+  for (int k = 0; k < 100; ++k) plant.step(in);
+  const long steps_before = plant.stats().steps;
+  EhsaParams p = plant.params();
+  p.leakage.k1_m3_s_pa = 1e-13;
+  p.integrator.rel_tol = 5e-4;
+  plant.set_params(p);
+  for (int k = 0; k < 100; ++k) plant.step(in);
+  EXPECT_EQ(plant.stats().reinits, 1);
+  EXPECT_EQ(plant.stats().rebuilds, 0);
+  EXPECT_GT(plant.stats().steps, steps_before);  // carried over the reinit
+  p.integrator.linear_solver = kLinSolSundialsDense;
+  plant.set_params(p);
+  for (int k = 0; k < 100; ++k) plant.step(in);
+  EXPECT_EQ(plant.stats().reinits, 1);
+  EXPECT_EQ(plant.stats().rebuilds, 1);
+  EXPECT_NEAR(plant.truth().pos_rel_m, 0.002, 2e-4);  // still tracking
+}
+
+// Only the moved value is range-checked per sample, but the cross-field rules run whenever a
+// profile moved something: a magnetic spring ramped past the armature's static stability
+// (K_a + K_w (r + b)^2 - K_m = 7.8 N m/rad at the reference) stops the run there, naming it.
+TEST(EhsaPlantProfileTest, ProfileCrossingACrossFieldRuleThrowsAtThatSample) {
+  EhsaPlant plant(EhsaParams{}, 1);
+  plant.set_profiles({{"servovalve.magnetic_spring_n_m_rad", 2.4, 12.4, 0.0, 1.0, kShapeLinear}});
+  int failed_at = -1;
+  try {
+    for (int k = 0; k < 1000; ++k) {
+      failed_at = k;
+      plant.step(PlantInputs{});
+    }
+    failed_at = -1;
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.path(), "servovalve.magnetic_spring_n_m_rad");
+  }
+  // K_m = 2.4 + 10 t reaches 7.8 at t = 0.54 s: the sample starting there.
+  EXPECT_EQ(failed_at, 540);
+}
+
+// The sample grid and the integrator settings are not profile targets (set_params reinitialises
+// CVODE for them); an unknown path or a non-double field is refused as before; a refused list
+// leaves the previous profiles in place.
+TEST(EhsaPlantProfileTest, RejectsProfilesOnTheGridTheIntegratorAndUnknownFields) {
+  EhsaPlant plant(EhsaParams{}, 1);
+  plant.set_profiles({{"leakage.k1_m3_s_pa", 4e-15, 8e-15, 0.0, 0.01, kShapeLinear}});
+  EXPECT_THROW(plant.set_profiles({{"controller.sample_period_s", 1e-3, 2e-3, 0, 1, kShapeLinear}}), ParameterError);
+  EXPECT_THROW(plant.set_profiles({{"integrator.rel_tol", 1e-3, 1e-4, 0, 1, kShapeLinear}}), ParameterError);
+  EXPECT_THROW(plant.set_profiles({{"integrator.max_order", 1, 2, 0, 1, kShapeLinear}}), ParameterError);
+  EXPECT_THROW(plant.set_profiles({{"leakage.nope", 0, 1, 0, 1, kShapeLinear}}), ParameterError);
+  for (int k = 0; k < 20; ++k) plant.step(PlantInputs{});
+  EXPECT_EQ(plant.params().leakage.k1_m3_s_pa, 8e-15);  // the first list still applies
+}

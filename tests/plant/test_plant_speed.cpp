@@ -175,3 +175,25 @@ TEST(EhsaPlantSpeedTest, StepAllocatesNothingAfterTheFirstSample) {
 }
 
 }  // namespace
+
+namespace {
+// A profile resolved once: the per-sample write, range check and cross-field rules allocate
+// nothing either (the string lookup and full validation they replace built strings).
+TEST(EhsaPlantSpeedTest, StepWithActiveProfilesAllocatesNothing) {
+  EhsaPlant plant(EhsaParams{}, 7);
+  plant.set_profiles({{"leakage.k1_m3_s_pa", 4e-15, 4e-13, 0.0, 10.0, kShapeLinear},
+                      {"servovalve.magnet_strength", 1.0, 0.9, 0.0, 10.0, kShapeExp},
+                      {"fluid.air_content", 0.001, 0.002, 0.0, 10.0, kShapeLinear}});
+  PlantInputs in;
+  (void)plant.step(in);
+  double acc = 0.0;
+  ehsa::test::AllocScope scope;
+  for (int k = 0; k < 1000; ++k) {
+    in.pos_cmd_m = 0.004 * std::sin(0.01 * k);
+    acc += plant.step(in).pos_m;
+  }
+  const auto stats = scope.stop();
+  EXPECT_EQ(stats.allocations, 0u) << stats.bytes << " bytes";
+  EXPECT_TRUE(std::isfinite(acc));
+}
+}  // namespace

@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
+#include "ehsa/plant/components/dual.hpp"
 #include "valve_rig.hpp"
 
 using namespace ehsa::plant;
@@ -148,4 +150,77 @@ TEST(ServoValveTest, WeakerMagnetReducesTheSpoolOpeningProportionally) {
   const double xa = settle(a, 0.008, pm + 0.5 * pl, pm - 0.5 * pl).x[S::kSpool];
   const double xb = settle(b, 0.008, pm + 0.5 * pl, pm - 0.5 * pl).x[S::kSpool];
   EXPECT_NEAR(xb / xa, 0.8, 0.016);
+}
+
+namespace {
+// Everything the valve returns at one point, for a port-pressure type P (double: a held
+// supply; Dual: supply and return as variables).
+template <class T, class P>
+std::array<T, 11> valve_outputs(const ServoValveConst& c, const std::vector<double>& x,
+                                const P& ps, const P& pr, double p1, double p2) {
+  T xs[S::kCount];
+  for (int i = 0; i < S::kCount; ++i) xs[i] = T(x[static_cast<std::size_t>(i)]);
+  T dx[S::kCount];
+  ServoValveFlows<T> f;
+  servovalve_rhs(c, 0.004, xs, ps, pr, T(p1), T(p2), dx, f);
+  return {dx[0], dx[1], dx[2], dx[3], dx[4], dx[5], dx[6], f.q1, f.q2, f.q_supply, f.q_return};
+}
+}  // namespace
+
+// The supply and return pressures are port arguments the Jacobian sees: dq/dp_s and dq/dp_r
+// (and the pilot pressures' and the spool's derivatives) from duals against central
+// differences. The valve is smooth in both pressures (signed roots with a transition
+// pressure), so with h = 20 kPa the O(h^2) truncation is below 1e-6 of each row's largest
+// derivative times h; at the spool positions open either way and at null (laminar lands).
+TEST(ServoValveTest, PortJacobianMatchesFiniteDifferencesForSupplyAndReturnPressure) {
+  ValveRig rig(no_bias());
+  const ServoValveConst& c = rig.constants();
+  const double ps = rig.supply_pa(), pr = rig.return_pa();
+  using D = Dual<2>;
+  for (double spool : {1.2e-4, -6.0e-5, 0.0}) {
+    std::vector<double> x = rig.null_state();
+    x[S::kSpool] = spool;
+    x[S::kSpoolVel] = 0.02;
+    x[S::kTheta] = 2.0e-4;
+    x[S::kPa] += 0.3e6;
+    x[S::kPb] -= 0.2e6;
+    const double p1 = 12.0e6, p2 = 7.5e6;
+    const auto exact = valve_outputs<D>(c, x, D::variable(ps, 0), D::variable(pr, 1), p1, p2);
+    const auto held = valve_outputs<double>(c, x, ps, pr, p1, p2);
+    const double h = 2.0e4;
+    const auto sp = valve_outputs<double>(c, x, ps + h, pr, p1, p2);
+    const auto sm = valve_outputs<double>(c, x, ps - h, pr, p1, p2);
+    const auto rp = valve_outputs<double>(c, x, ps, pr + h, p1, p2);
+    const auto rm = valve_outputs<double>(c, x, ps, pr - h, p1, p2);
+    for (std::size_t row = 0; row < exact.size(); ++row) {
+      // A held supply (P = double) computes the same values as the dual ports.
+      EXPECT_EQ(exact[row].v, held[row]) << "row " << row;
+      const double fd_s = (sp[row] - sm[row]) / (2.0 * h);
+      const double fd_r = (rp[row] - rm[row]) / (2.0 * h);
+      const double scale = std::fmax(std::fabs(exact[row].d[0]), std::fabs(exact[row].d[1]));
+      EXPECT_NEAR(exact[row].d[0], fd_s, 1e-6 * scale + 1e-300) << "d/dps row " << row << " spool " << spool;
+      EXPECT_NEAR(exact[row].d[1], fd_r, 1e-6 * scale + 1e-300) << "d/dpr row " << row << " spool " << spool;
+    }
+    // Each side sees its own port only (the pilot and load pressures are states here), and
+    // both derivatives are there (the test is not vacuous).
+    EXPECT_GT(exact[9].d[0], 0.0);   // more supply pressure, more supply flow
+    EXPECT_EQ(exact[9].d[1], 0.0);
+    EXPECT_LT(exact[10].d[1], 0.0);  // more return pressure, less return flow
+    EXPECT_EQ(exact[10].d[0], 0.0);
+    EXPECT_GT(exact[S::kPa].d[0], 0.0);  // the pilot inlets fill from the supply
+  }
+}
+
+// Continuity of the valve as a node sees it: in a steady state the pilot volumes do not
+// compress, so what the supply port delivers leaves through the return port and the load
+// ports, q_s - q_r = q1 + q2 (here with a load drop, q1 = -q2 != 0). 1e-6: the settling
+// residual of the pilot pressures after 50 ms.
+TEST(ServoValveTest, SupplyAndReturnFlowsBalanceTheLoadFlowsInASteadyState) {
+  ValveRig rig(no_bias());
+  const double pm = 0.5 * (kPs + kPr);
+  const auto st = settle(rig, 0.006, pm + 2.0e6, pm - 2.0e6);
+  EXPECT_GT(std::fabs(st.f.q1), 1e-4);
+  EXPECT_NEAR(st.f.q_supply - st.f.q_return, st.f.q1 + st.f.q2, 1e-6 * st.f.q_supply);
+  EXPECT_GT(st.f.q_supply, st.f.q_supply_main);  // the pilot inlets draw from the supply too
+  EXPECT_GT(st.f.q_return, st.f.q_pilot);        // the main stage returns through the lands
 }

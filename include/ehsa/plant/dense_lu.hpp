@@ -2,8 +2,8 @@
 // Fixed-size dense LU with partial pivoting for CVODE's Newton matrix M = I - gamma J, written
 // to perform exactly the IEEE operations of Eigen 3.4's PartialPivLU<Matrix<double, N, N>>
 // (unblocked_lu for N <= 16, then the permuted unit-lower and upper triangular_solve_vector
-// with their 8-wide panels and the column-major matrix-vector product between panels), in the
-// same order, so the plant's trajectory does not change by a bit when it replaces Eigen; the
+// with their 8-wide panels and the column-major matrix-vector product between panels, or for
+// N <= 8 Eigen's completely unrolled fixed-size triangular solves), in the same order, so the plant's trajectory does not change by a bit when it replaces Eigen; the
 // tests DenseLuTest.* check it at several N. Eigen's general code spends most of its time on
 // dynamic blocking and dispatch at N = 15 (3 LU + 1.7 solve kinstructions per sample,
 // callgrind); these loops have compile-time bounds.
@@ -30,6 +30,7 @@ class DenseLu {
   static_assert(N > 0, "a dense LU of at least one row");
   static constexpr int kPanel = 8;  // Eigen's EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH (checked in cvode_kernels.hpp)
   static constexpr int kUnblockedMax = 16;  // Eigen's unblocked_lu limit: bit-identical up to here
+  static constexpr int kUnrolledSolveMax = 8;  // Eigen unrolls fixed-size triangular solves up to 8
 
   // Factors a copy of m (column-major). Returns false if a pivot is exactly zero or not finite
   // (a singular iteration matrix: CVODE retries with a smaller step).
@@ -62,8 +63,13 @@ class DenseLu {
         v[p] = t;
       }
     }
-    lower_unit(v);
-    upper(v);
+    if constexpr (N <= kUnrolledSolveMax) {
+      lower_unit_unrolled<0>(v);
+      upper_unrolled<0>(v);
+    } else {
+      lower_unit(v);
+      upper(v);
+    }
     EHSA_DENSE_LU_UNROLL
     for (int i = 0; i < N; ++i) x[i] = v[i];
   }
@@ -115,6 +121,36 @@ class DenseLu {
     for (int j = K + 1; j < N; ++j) {
       const double u = at(K, j);
       for (int i = K + 1; i < N; ++i) at(i, j) -= u * at(i, K);
+    }
+  }
+
+  // Eigen's completely unrolled triangular solve (fixed-size right-hand sides of at most 8
+  // entries, SolveTriangular.h's triangular_solver_unroller): row by row, the row's dot product
+  // with the solved entries summed as Eigen's unrolled reduction does, halves first
+  // (redux_novec_unroller: sum[s, s + n) = sum[s, s + n/2) + sum[s + n/2, s + n)), no skipping
+  // of zero entries.
+  template <int Start, int Len>
+  double tree_dot(int row, const double* v) const {
+    if constexpr (Len == 1) {
+      return at(row, Start) * v[Start];
+    } else {
+      return tree_dot<Start, Len / 2>(row, v) + tree_dot<Start + Len / 2, Len - Len / 2>(row, v);
+    }
+  }
+  template <int I>
+  void lower_unit_unrolled(double* v) const {
+    if constexpr (I < N) {
+      if constexpr (I > 0) v[I] -= tree_dot<0, I>(I, v);
+      lower_unit_unrolled<I + 1>(v);
+    }
+  }
+  template <int Loop>
+  void upper_unrolled(double* v) const {
+    if constexpr (Loop < N) {
+      constexpr int i = N - Loop - 1;
+      if constexpr (Loop > 0) v[i] -= tree_dot<i + 1, Loop>(i, v);
+      v[i] /= at(i, i);
+      upper_unrolled<Loop + 1>(v);
     }
   }
 
