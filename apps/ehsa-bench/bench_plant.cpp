@@ -8,7 +8,10 @@
 // sample, which bounds the real-time factor any 15-state CVODE plant can reach on the machine;
 // BM_CvodeFloorTrivial15LibraryKernels the same with SUNDIALS' own serial vector and dense
 // matrix kernels (CvodeOptions::compiled_kernels = false): Debian builds them at -O0, and the
-// difference is what the compiled kernels in integrator.cpp save (bit-identical results).
+// difference is what the compiled kernels of cvode_kernels.hpp save (bit-identical results;
+// the fixed-size table, fixed_size_kernels<15>(), is passed explicitly, as SampledPlant does
+// for its model's state count). BM_CvodeEhsaDenseLu / BM_CvodeEhsaKlu: the EHSA model alone
+// on the wrapper under a noisy current and hinge force, dense LU vs KLU on its sparse pattern.
 //
 // Measured 2026-12-14 on the shared 2-core machine (load 2-4), CPU time per sample, before ->
 // after the compiled kernels, DenseLu<15> and the cheaper sensor path (same flags, A/B runs
@@ -17,12 +20,21 @@
 //   BM_CvodeFloorTrivial15      1.7-1.8 us (library)    ->  0.58-0.65 us
 // callgrind (valgrind --tool=callgrind, instruction counts repeatable under load): 25.4k ->
 // 10.9k instructions per sample of the reference plant.
+// After the generic driver (SampledPlant<EhsaSampledModel>, kernels instantiated for
+// kStateCount, mechanics and valve ports as components), A/B against the commit before it, 3
+// rounds of 5 repetitions interleaved, CPU medians: BM_PlantReferenceEhsa 1.022 us -> 1.025 us;
+// callgrind 10,423 -> 10,470 instructions per sample (+0.45 %: the valve's two new port flows
+// and the restructured RHS); same steps, RHS, Jacobians and LUs per sample (bit-identical).
+// BM_CvodeEhsaDenseLu 4.9 us vs BM_CvodeEhsaKlu 7.1 us per sample (1.9 LU per sample): at 15
+// states KLU costs about 1.2 us more per factorisation and solve sequence.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <vector>
 
+#include "ehsa/core/rng.hpp"
 #include "ehsa/plant/cvode_kernels.hpp"
+#include "ehsa/plant/ehsa/ehsa_model.hpp"
 #include "ehsa/plant/ehsa/ehsa_plant.hpp"
 #include "ehsa/plant/integrator.hpp"
 
@@ -97,5 +109,49 @@ BENCHMARK(BM_CvodeFloorTrivial15)->MinTime(2.0);
 
 void BM_CvodeFloorTrivial15LibraryKernels(benchmark::State& state) { cvode_floor(state, false); }
 BENCHMARK(BM_CvodeFloorTrivial15LibraryKernels)->MinTime(2.0);
+
+// The EHSA model alone on the CVODE wrapper (no sensors, no loop): a 3 Hz current sine with
+// noise and a random hinge force per sample, default tolerances, factored by DenseLu<15>
+// (dense Jacobian) or by KLU on the model's sparse pattern (Jacobian gathered from the same
+// dual evaluation). At 15 states the dense LU wins; the comparison is the baseline for the
+// helicopter's choice (HELICOPTER.md 2.3: measure first).
+void cvode_ehsa(benchmark::State& state, ehsa::plant::LinearSolverKind ls) {
+  using namespace ehsa::plant;
+  if (ls == LinearSolverKind::kKlu && !klu_available()) {
+    state.SkipWithError("built without sunlinsol_klu");
+    return;
+  }
+  EhsaParams p;
+  EhsaModel model(p);
+  ModelInputs mi;
+  model.set_inputs(mi);
+  const auto x0 = model.rest_state(mi.supply_pa, mi.return_pa);
+  const auto scale = model.state_scale();
+  CvodeOptions o = make_cvode_options(p.integrator, scale.data(), EhsaModel::kStateCount);
+  o.linear_solver = ls;
+  CvodeIntegrator integ(model, std::vector<double>(x0.begin(), x0.end()), 0.0, o,
+                        &fixed_size_kernels<EhsaModel::kStateCount>());
+  ehsa::core::Rng rng(3, 4);
+  long k = 0;
+  for (auto _ : state) {
+    const double t0 = static_cast<double>(k) * 1e-3;
+    mi.held.window = SampleWindow{t0, 1e-3};
+    mi.held.value[ModelInputs::kHeldCurrent].next(0.006 * std::sin(2.0 * 3.141592653589793 * 3.0 * t0) +
+                                                  2e-4 * rng.normal());
+    mi.held.value[ModelInputs::kHeldAeroForce].next(2000.0 * rng.normal());
+    model.set_inputs(mi);
+    integ.advance_to(t0 + 1e-3);
+    ++k;
+  }
+  const double n = static_cast<double>(state.iterations());
+  const auto st = integ.stats();
+  state.counters["rt_factor"] = benchmark::Counter(n * 1e-3, benchmark::Counter::kIsRate);
+  state.counters["steps_per_sample"] = static_cast<double>(st.steps) / n;
+  state.counters["lu_per_sample"] = static_cast<double>(st.lin_setups) / n;
+}
+void BM_CvodeEhsaDenseLu(benchmark::State& state) { cvode_ehsa(state, ehsa::plant::LinearSolverKind::kEigenDense); }
+BENCHMARK(BM_CvodeEhsaDenseLu)->MinTime(2.0);
+void BM_CvodeEhsaKlu(benchmark::State& state) { cvode_ehsa(state, ehsa::plant::LinearSolverKind::kKlu); }
+BENCHMARK(BM_CvodeEhsaKlu)->MinTime(2.0);
 
 }  // namespace

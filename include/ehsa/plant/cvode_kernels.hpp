@@ -378,7 +378,7 @@ struct EigenLu {
   }
 };
 
-static_assert(DenseLu<15>::kPanel == EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH,
+static_assert(DenseLu<1>::kPanel == EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH,
               "DenseLu reproduces Eigen's triangular-solve panels: keep the widths equal");
 
 template <int N>

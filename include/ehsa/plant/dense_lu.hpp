@@ -18,7 +18,7 @@
 #include <cstring>
 #include <type_traits>
 
-// The triangular solves are fully unrolled at N = 15 (unrolling changes no operation or its
+// The triangular solves are fully unrolled up to N = 16 (unrolling changes no operation or its
 // order; it makes every trip count a constant).
 #define EHSA_DENSE_LU_UNROLL _Pragma("GCC unroll 16")
 
