@@ -14,9 +14,9 @@ double profile_value(const ParameterProfile& prof, double t_s) {
   return prof.from + (prof.to - prof.from) * s;
 }
 
-void reject_param_value(std::string_view path, double v, const ParamInfo& info, const char* what) {
+void reject_param_value(std::string_view path, double v, const ParamInfo& info) {
   throw ParameterError(std::string(path), v,
-                       std::string(what) + (std::isfinite(v) ? "" : "finiteness, ") + "range [" +
+                       std::string(std::isfinite(v) ? "" : "finiteness, ") + "range [" +
                            ParameterError::format(info.min) + ", " +
                            ParameterError::format(info.max) + "] " + info.unit);
 }

@@ -680,3 +680,25 @@ TEST(EhsaPlantProfileTest, RejectsProfilesOnTheGridTheIntegratorAndUnknownFields
   for (int k = 0; k < 20; ++k) plant.step(PlantInputs{});
   EXPECT_EQ(plant.params().leakage.k1_m3_s_pa, 8e-15);  // the first list still applies
 }
+
+// A profile on an LVDT's bandwidth re-discretises its demodulation filter (the sensor filter is
+// derived state, refreshed when its field moves): at 2 Hz the reading of a rod moving at about
+// 20 mm/s lags the truth by the filter's delay 2 z / w = 0.11 s, i.e. by millimetres, where at
+// the reference 300 Hz it lags by micrometres.
+TEST(EhsaPlantProfileTest, LvdtBandwidthProfileReconfiguresTheDemodulationFilter) {
+  EhsaParams p;
+  p.sensors.rod_lvdt.ch.noise_sd = 0.0;
+  EhsaPlant slow(p, 1), ref(p, 1);
+  slow.set_profiles({{"sensors.rod_lvdt.bandwidth_hz", 300.0, 2.0, 0.0, 0.0, kShapeLinear}});
+  PlantInputs in;
+  double lag_slow = 0.0, lag_ref = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    in.pos_cmd_m = 0.02 * 1e-3 * k;  // 20 mm/s ramp
+    const double m_slow = slow.step(in).pos_m;
+    const double m_ref = ref.step(in).pos_m;
+    lag_slow = slow.truth().pos_rel_m - m_slow;
+    lag_ref = ref.truth().pos_rel_m - m_ref;
+  }
+  EXPECT_GT(lag_slow, 1e-3);
+  EXPECT_LT(std::fabs(lag_ref), 5e-5);
+}

@@ -41,12 +41,11 @@ struct ParamField {
 
 // Throws the ParameterError of an out-of-range (or NaN) value of `path` (the message is built
 // only here, off the per-sample path).
-[[noreturn]] void reject_param_value(std::string_view path, double v, const ParamInfo& info,
-                                     const char* what);
+[[noreturn]] void reject_param_value(std::string_view path, double v, const ParamInfo& info);
 
 // Per-sample range check of one field value: !(min <= v <= max) is "NaN or out of range".
 inline void check_param_value(std::string_view path, double v, const ParamInfo& info) {
-  if (!(v >= info.min && v <= info.max)) reject_param_value(path, v, info, "");
+  if (!(v >= info.min && v <= info.max)) reject_param_value(path, v, info);
 }
 
 namespace detail {

@@ -32,6 +32,12 @@ struct BasicParamEnum {
 using ParamEnum = BasicParamEnum<int>;
 using ConstParamEnum = BasicParamEnum<const int>;
 
+// Whether a field path lies in a group ("fluid." ...): how a model maps a path to what a change
+// of it invalidates.
+inline bool path_starts_with(std::string_view path, std::string_view prefix) {
+  return path.substr(0, prefix.size()) == prefix;
+}
+
 namespace detail {
 
 // ParamEnum for a mutable parameter struct P, ConstParamEnum for a const one.

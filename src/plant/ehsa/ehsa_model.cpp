@@ -7,17 +7,11 @@
 
 namespace ehsa::plant {
 
-namespace {
-bool starts_with(std::string_view s, std::string_view prefix) {
-  return s.substr(0, prefix.size()) == prefix;
-}
-}  // namespace
-
 unsigned EhsaModel::dependencies(std::string_view path) {
-  if (starts_with(path, "fluid.")) return kDepFluid;
-  if (starts_with(path, "servovalve.")) return kDepValve;
-  if (starts_with(path, "actuator.")) return kDepGeometry;
-  if (starts_with(path, "mechanics.")) return kDepMechanics;
+  if (path_starts_with(path, "fluid.")) return kDepFluid;
+  if (path_starts_with(path, "servovalve.")) return kDepValve;
+  if (path_starts_with(path, "actuator.")) return kDepGeometry;
+  if (path_starts_with(path, "mechanics.")) return kDepMechanics;
   return kDepNone;
 }
 

@@ -1,6 +1,5 @@
 #include "ehsa/plant/ehsa/ehsa_plant.hpp"
 
-#include <cmath>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -10,29 +9,19 @@
 
 namespace ehsa::plant {
 
-namespace {
-
-bool starts_with(std::string_view s, std::string_view prefix) {
-  return s.substr(0, prefix.size()) == prefix;
-}
-
-}  // namespace
-
 void reject_plant_input(const char* name, double v, double lo, double hi, const char* unit) {
-  throw ParameterError(std::string("input.") + name, v,
-                         std::string(std::isfinite(v) ? "" : "finiteness, ") + "range [" +
-                             ParameterError::format(lo) + ", " + ParameterError::format(hi) +
-                             "] " + unit);
+  reject_param_value(std::string("input.") + name, v, ParamInfo{lo, hi, unit, "-"});
 }
 
 unsigned EhsaSampledModel::profile_dependencies(std::string_view path) const {
-  if (path == "controller.sample_period_s" || starts_with(path, "integrator."))
+  if (path == "controller.sample_period_s" || path_starts_with(path, "integrator."))
     throw ParameterError(std::string(path), 0.0,
                          "profile target (the sample grid and the integrator settings change "
                          "with set_params, not along a profile)");
   unsigned deps = EhsaModel::dependencies(path);
-  if (starts_with(path, "sensors.rod_lvdt.bandwidth_hz") || starts_with(path, "sensors.rod_lvdt.damping") ||
-      starts_with(path, "sensors.spool_lvdt.bandwidth_hz") || starts_with(path, "sensors.spool_lvdt.damping"))
+  // The LVDT filters' discretisation; the channels' noise and ranges are read every sample.
+  if (path == "sensors.rod_lvdt.bandwidth_hz" || path == "sensors.rod_lvdt.damping" ||
+      path == "sensors.spool_lvdt.bandwidth_hz" || path == "sensors.spool_lvdt.damping")
     deps |= kDepSensors;
   return deps;
 }
