@@ -7,7 +7,7 @@
 
 #include "ehsa/campaign/engine_setup.hpp"
 #include "ehsa/campaign/failure.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/sim/bit.hpp"
 #include "ehsa/sim/bit_config.hpp"
 #include "ehsa/sim/engine_config.hpp"

@@ -5,7 +5,7 @@
 #include "ehsa/campaign/features.hpp"
 #include "ehsa/campaign/life.hpp"
 #include "ehsa/campaign/settings.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include <vector>
 
 using ehsa::campaign::FailureDefinition;

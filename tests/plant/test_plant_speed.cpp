@@ -13,9 +13,10 @@
 #include "alloc_counter.hpp"
 #include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/core/rng.hpp"
+#include "ehsa/plant/cvode_kernels.hpp"
 #include "ehsa/plant/dense_lu.hpp"
-#include "ehsa/plant/ehsa_model.hpp"
-#include "ehsa/plant/ehsa_plant.hpp"
+#include "ehsa/plant/ehsa/ehsa_model.hpp"
+#include "ehsa/plant/ehsa/ehsa_plant.hpp"
 #include "ehsa/plant/integrator.hpp"
 
 using namespace ehsa::plant;
@@ -97,7 +98,8 @@ struct Trajectory {
   std::vector<double> x;
   CvodeStats stats;
 };
-Trajectory integrate(bool compiled, LinearSolverKind ls) {
+Trajectory integrate(bool compiled, LinearSolverKind ls,
+                     const FixedSizeKernels* kernels = &fixed_size_kernels<EhsaModel::kStateCount>()) {
   EhsaParams p;
   EhsaModel model(p);
   ModelInputs mi;
@@ -112,19 +114,17 @@ Trajectory integrate(bool compiled, LinearSolverKind ls) {
   o.dgmax_lsetup = p.integrator.lsetup_gamma_tolerance;
   o.linear_solver = ls;
   o.compiled_kernels = compiled;
-  CvodeIntegrator in(model, std::vector<double>(x0.begin(), x0.end()), 0.0, o);
+  CvodeIntegrator in(model, std::vector<double>(x0.begin(), x0.end()), 0.0, o, kernels);
   ehsa::core::Rng rng(3, 4);
   const double dt = 1.0e-3;
   double i_prev = 0.0, f_prev = 0.0;
   for (int k = 0; k < 3000; ++k) {
-    mi.t0_s = k * dt;
-    mi.dt_s = dt;
-    mi.i_cmd_prev_a = i_prev;
-    mi.i_cmd_a = 0.008 * std::sin(2.0 * 3.14159265358979 * 3.0 * k * dt) + 2e-4 * rng.normal();
-    mi.aero_force_prev_n = f_prev;
-    mi.aero.force_n = 2000.0 * rng.normal();
-    i_prev = mi.i_cmd_a;
-    f_prev = mi.aero.force_n;
+    mi.held.window = SampleWindow{k * dt, dt};
+    mi.held.value[ModelInputs::kHeldCurrent] = {
+        i_prev, 0.008 * std::sin(2.0 * 3.14159265358979 * 3.0 * k * dt) + 2e-4 * rng.normal()};
+    mi.held.value[ModelInputs::kHeldAeroForce] = {f_prev, 2000.0 * rng.normal()};
+    i_prev = mi.held.value[ModelInputs::kHeldCurrent].cur;
+    f_prev = mi.held.value[ModelInputs::kHeldAeroForce].cur;
     model.set_inputs(mi);
     in.advance_to((k + 1) * dt);
   }
@@ -175,4 +175,26 @@ TEST(EhsaPlantSpeedTest, StepAllocatesNothingAfterTheFirstSample) {
   EXPECT_TRUE(std::isfinite(acc));
 }
 
+}  // namespace
+
+namespace {
+// A profile resolved once: the per-sample write, range check and cross-field rules allocate
+// nothing either (the string lookup and full validation they replace built strings).
+TEST(EhsaPlantSpeedTest, StepWithActiveProfilesAllocatesNothing) {
+  EhsaPlant plant(EhsaParams{}, 7);
+  plant.set_profiles({{"leakage.k1_m3_s_pa", 4e-15, 4e-13, 0.0, 10.0, kShapeLinear},
+                      {"servovalve.magnet_strength", 1.0, 0.9, 0.0, 10.0, kShapeExp},
+                      {"fluid.air_content", 0.001, 0.002, 0.0, 10.0, kShapeLinear}});
+  PlantInputs in;
+  (void)plant.step(in);
+  double acc = 0.0;
+  ehsa::test::AllocScope scope;
+  for (int k = 0; k < 1000; ++k) {
+    in.pos_cmd_m = 0.004 * std::sin(0.01 * k);
+    acc += plant.step(in).value[ehsa::core::kChPos];
+  }
+  const auto stats = scope.stop();
+  EXPECT_EQ(stats.allocations, 0u) << stats.bytes << " bytes";
+  EXPECT_TRUE(std::isfinite(acc));
+}
 }  // namespace

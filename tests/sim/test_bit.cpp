@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/sim/bit_config.hpp"
 #include "ehsa/sim/plant_inputs.hpp"
 

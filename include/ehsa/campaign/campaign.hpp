@@ -13,7 +13,7 @@
 #include "ehsa/campaign/life.hpp"
 #include "ehsa/engine/health_report.hpp"
 #include "ehsa/engine/phm_engine.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/sim/bit.hpp"
 #include "ehsa/sim/engine_config.hpp"
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "ehsa/engine/phm_engine.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/sim/bit.hpp"
 #include "ehsa/sim/engine_config.hpp"
 

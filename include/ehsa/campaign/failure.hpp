@@ -24,7 +24,7 @@
 #include <string>
 
 #include "ehsa/engine/phm_engine.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/sim/bit.hpp"
 #include "ehsa/sim/engine_config.hpp"
 

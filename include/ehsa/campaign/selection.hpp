@@ -12,7 +12,7 @@
 #include "ehsa/campaign/features.hpp"
 #include "ehsa/sim/bit.hpp"
 #include "ehsa/sim/engine_config.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 
 namespace ehsa::campaign {
 

@@ -15,8 +15,8 @@
 
 #include "ehsa/core/sensor_frame.hpp"
 #include "ehsa/engine/phm_engine.hpp"
-#include "ehsa/plant/ehsa_plant.hpp"
-#include "ehsa/plant/params.hpp"
+#include "ehsa/plant/ehsa/ehsa_plant.hpp"
+#include "ehsa/plant/ehsa/params.hpp"
 #include "ehsa/sim/bit.hpp"
 #include "ehsa/sim/engine_config.hpp"
 

@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "ehsa/core/sensor_frame.hpp"
-#include "ehsa/plant/ehsa_plant.hpp"
+#include "ehsa/plant/ehsa/ehsa_plant.hpp"
 #include "ehsa/sim/scenario.hpp"
 
 namespace ehsa::sim {

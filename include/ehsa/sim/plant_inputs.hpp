@@ -2,7 +2,7 @@
 // The one conversion from a run's operating conditions (sim::Environment) to the plant's
 // inputs: every run loop (ehsa-sim's scenarios, the BIT stimulus, the HIL life's idle frames)
 // starts its PlantInputs here, so a new environment field reaches them all at once.
-#include "ehsa/plant/ehsa_plant.hpp"
+#include "ehsa/plant/ehsa/ehsa_plant.hpp"
 #include "ehsa/sim/scenario.hpp"
 
 namespace ehsa::sim {

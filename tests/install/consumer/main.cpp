@@ -10,7 +10,7 @@
 #include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/engine/phm_engine.hpp"
 #include "ehsa/eval/prognostic_metrics.hpp"
-#include "ehsa/plant/ehsa_plant.hpp"
+#include "ehsa/plant/ehsa/ehsa_plant.hpp"
 #include "ehsa/sim/params_config.hpp"
 
 namespace {
