@@ -1,7 +1,7 @@
 # Reference parameter set of the EHSA plant (ehsa::plant::EhsaParams). Loaded by
 # ehsa::sim::load_params_* and compiled into the binaries as <builtin>/ehsa_reference.yaml, so
 # the apps run with no arguments on exactly these values; a test checks that loading this file
-# gives exactly the default-constructed EhsaParams (include/ehsa/plant/params.hpp).
+# gives exactly the default-constructed EhsaParams (include/ehsa/plant/ehsa/params.hpp).
 #
 # Every key is required and must be a path of ehsa::plant::visit_params; values are SI with the
 # unit in the key suffix and in the comment. Comments: meaning (unit) [tag] source, with the tags
