@@ -58,6 +58,7 @@ Status PhmEngineT<N>::init(const EngineConfig& c) noexcept {
   segmenter_.configure(phases, c.sample_hz, c.checks.bit_max_gap_s, c.checks.bit_max_bad_share,
                        need_temperature);
   predictor_.cancel();
+  predictions_queued_ = false;
   predicting_ = kNoChain;
   next_chain_ = 0;
   report_ = HealthReport{};
@@ -134,12 +135,11 @@ Status PhmEngineT<N>::step(const core::SensorFrame& frame, HealthReport& report)
 
   if (segmenter_.in_window()) {
     segmenter_.note_used();
-    const FrameChecks& k = config_.checks;
-    for (std::uint32_t i = 0; i < k.channel_count; ++i) {
-      if (k.channels[i].role != ChannelRole::kAuxiliary) continue;
+    for (std::uint32_t a = 0; a < screen_.auxiliary_count(); ++a) {
+      const std::uint32_t i = screen_.auxiliary_index(a);
       const bool ok = screen_.judge_auxiliary(i, frame, bits, channels);
       if (ok && static_cast<int>(i) == temperature_index_)
-        segmenter_.add_temperature(frame.value[k.channels[i].channel]);
+        segmenter_.add_temperature(frame.value[config_.checks.channels[i].channel]);
     }
     const core::Phase phase = segmenter_.current().phase;
     for (std::uint32_t c = 0; c < config_.chain_count; ++c)
@@ -196,6 +196,7 @@ void PhmEngineT<N>::close_window() noexcept {
 template <std::size_t N>
 void PhmEngineT<N>::after_feature(std::uint32_t k) noexcept {
   if (report_.chains[k].feature_new) report_.usage_h = chains_[k].last_feature_usage_h();
+  predictions_queued_ = predictions_queued_ || chains_[k].prediction_wanted();
   // A new request supersedes the chain's running prediction (its filter has moved on).
   if (chains_[k].prediction_wanted() && predicting_ == k && predictor_.active())
     predictor_.cancel();
@@ -226,6 +227,7 @@ Status PhmEngineT<N>::continue_prediction(HealthReport& report) noexcept {
 
 template <std::size_t N>
 void PhmEngineT<N>::advance_predictions() noexcept {
+  if (!predictions_queued_) return;  // nothing running, nothing asked for: the common frame
   const std::uint32_t n = config_.chain_count;
   std::size_t budget = config_.prediction_budget;
   while (budget > 0) {
@@ -250,9 +252,14 @@ void PhmEngineT<N>::advance_predictions() noexcept {
     if (s == Status::kBudgetExhausted) break;
     chains_[predicting_].complete_prediction(predictor_, s, report_.chains[predicting_]);
   }
-  if (predictor_.active()) report_.chains[predicting_].status |= kHealthPredictionPending;
-  for (std::uint32_t c = 0; c < n; ++c)
-    if (chains_[c].prediction_wanted()) report_.chains[c].status |= kHealthPredictionPending;
+  bool queued = predictor_.active();
+  if (queued) report_.chains[predicting_].status |= kHealthPredictionPending;
+  for (std::uint32_t c = 0; c < n; ++c) {
+    if (!chains_[c].prediction_wanted()) continue;
+    report_.chains[c].status |= kHealthPredictionPending;
+    queued = true;
+  }
+  predictions_queued_ = queued;
 }
 
 template class PhmEngineT<1>;

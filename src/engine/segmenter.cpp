@@ -45,18 +45,6 @@ void Segmenter::note_dropped(bool stuck) noexcept {
   if (stuck) taint_ |= kTaintStuck;
 }
 
-void Segmenter::note_continued(double dt_s, bool reanchored) noexcept {
-  const double periods = dt_s * sample_hz_;
-  if (periods >= 1.5) missing_ += std::round(periods) - 1.0;
-  if (dt_s > max_gap_s_) taint_ |= kTaintTimeGap;
-  if (reanchored) taint_ |= kTaintReanchored;
-}
-
-void Segmenter::add_temperature(double t_k) noexcept {
-  temp_sum_k_ += t_k;
-  ++temp_n_;
-}
-
 const WindowSummary& Segmenter::end() noexcept {
   in_window_ = false;
   const double bad = rejected_ + missing_;

@@ -50,16 +50,6 @@ void PressureGainExtractor::begin(const core::SensorFrame& first) noexcept {
   gain_.begin(0.0);
 }
 
-void PressureGainExtractor::add(const core::SensorFrame& frame) noexcept {
-  // Finite by the engine's screen: these updates cannot refuse.
-  (void)lp_dp_.update(frame.value[config_.dp_channel]);
-  (void)lp_spool_.update(frame.value[config_.spool_channel]);
-  (void)speed_.update(frame.value[config_.pos_channel]);
-  (void)dp_rate_.update(lp_dp_.value());
-  if (++samples_ > settle_samples_)
-    (void)gain_.add(lp_spool_.value(), lp_dp_.value(), speed_.value(), dp_rate_.value());
-}
-
 FeatureResult PressureGainExtractor::finish() const noexcept {
   FeatureResult r;
   if (!gain_.configured()) return r;

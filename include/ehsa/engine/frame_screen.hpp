@@ -11,12 +11,14 @@
 // doubtful value is flagged and left out, the frame stays.
 //
 // O(channels) per frame, no allocation, no exceptions, no clock.
+#include <cmath>
 #include <cstdint>
 
 #include "ehsa/core/sensor_frame.hpp"
 #include "ehsa/core/status.hpp"
 #include "ehsa/engine/capacity.hpp"
 #include "ehsa/engine/frame_monitor.hpp"
+#include "ehsa/engine/health_report.hpp"
 
 namespace ehsa::engine {
 
@@ -53,6 +55,10 @@ class FrameScreen {
   bool judge_auxiliary(std::uint32_t index, const core::SensorFrame& f, std::uint32_t& bits,
                        core::ChannelMask& channels) noexcept;
 
+  // The auxiliary channels' list indices (in list order).
+  std::uint32_t auxiliary_count() const noexcept { return n_auxiliary_; }
+  std::uint32_t auxiliary_index(std::uint32_t k) const noexcept { return auxiliary_index_[k]; }
+
   // List index of channel id `channel`, or -1.
   int index_of(std::uint8_t channel) const noexcept;
   const FrameChecks& checks() const noexcept { return checks_; }
@@ -64,6 +70,16 @@ class FrameScreen {
   double sample_hz_ = 1000.0;
   double max_time_gap_factor_ = 3.0;
   core::ChannelMask required_ = 0;
+  // The required channels, precomputed so the per-frame loops touch nothing else: channel id
+  // and range (their monitors are monitors_[0 .. n_required_ - 1]); slot_ maps a list index to
+  // its monitor.
+  std::uint32_t n_required_ = 0;
+  std::uint8_t slot_[kMaxScreenedChannels] = {};
+  std::uint8_t required_channel_[kMaxScreenedChannels] = {};
+  double required_min_[kMaxScreenedChannels] = {};
+  double required_max_[kMaxScreenedChannels] = {};
+  std::uint32_t n_auxiliary_ = 0;
+  std::uint8_t auxiliary_index_[kMaxScreenedChannels] = {};
   ChannelMonitor monitors_[kMaxScreenedChannels];
   bool have_aux_[kMaxScreenedChannels] = {};  ///< auxiliary monitor has a reference in the window
   std::uint64_t last_time_us_ = 0;
@@ -73,5 +89,140 @@ class FrameScreen {
   bool have_usage_ = false;
   std::uint32_t usage_rejections_ = 0; ///< consecutive frames dropped for decreasing usage
 };
+
+// Inline: screen(), judge_window() and judge_auxiliary() run on every frame.
+inline ScreenVerdict FrameScreen::screen(const core::SensorFrame& f, bool continues_window) noexcept {
+  ScreenVerdict v;
+  const std::uint32_t n = n_required_;
+  const auto drop = [&](std::uint32_t bits, core::Status s) {
+    v.bits |= bits;
+    v.status = s;
+    // A frame that arrived, even unusable, is not a missing sample: remember its time for the
+    // gap measurement (unless its clock is the problem).
+    if (!(bits & kHealthFrameTimeBackwards) && (!have_time_ || f.time_us > last_time_us_) &&
+        f.time_us > delivered_us_)
+      delivered_us_ = f.time_us;
+    return v;
+  };
+  if ((f.valid & required_) != required_) {
+    v.channels |= required_ & ~f.valid;
+    return drop(kHealthFrameInvalid, core::Status::kInvalidArgument);
+  }
+  // One pass over the values for both the finite and the range check; the checks still report
+  // in their order (non-finite before the clocks, range after).
+  bool finite = std::isfinite(f.usage_h);
+  core::ChannelMask out_of_range = 0;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const double x = f.value[required_channel_[k]];
+    finite &= std::isfinite(x);
+    if (!(x >= required_min_[k] && x <= required_max_[k]))
+      out_of_range |= core::channel_bit(required_channel_[k]);
+  }
+  if (!finite) return drop(kHealthFrameNonFinite, core::Status::kNotFinite);
+  if (have_time_ && f.time_us <= last_time_us_)
+    return drop(kHealthFrameTimeBackwards, core::Status::kOutOfRange);
+  if (f.usage_h < checks_.usage_min_h) return drop(kHealthFrameUsageInvalid, core::Status::kOutOfRange);
+  if (have_usage_ && f.usage_h < last_usage_h_) {
+    // A single corrupted (too large) usage value must not lock every later frame out.
+    if (usage_rejections_ < checks_.reanchor_after) {
+      ++usage_rejections_;
+      return drop(kHealthFrameUsageInvalid, core::Status::kOutOfRange);
+    }
+    v.reanchored = true;
+    v.bits |= kHealthFrameReanchored;
+  }
+  if (out_of_range != 0) {
+    v.channels |= out_of_range;
+    return drop(kHealthFrameOutOfRange, core::Status::kOutOfRange);
+  }
+  if (continues_window) {
+    const core::Status s = judge_window(f, v);
+    if (s != core::Status::kOk) return drop(0, s);
+  }
+  // Accepted. Gap: the time without any frame delivered (dropped ones included: they are
+  // counted as dropped, not missing).
+  if (have_time_) {
+    const std::uint64_t since_us =
+        delivered_us_ > last_time_us_ && delivered_us_ < f.time_us ? delivered_us_
+                                                                    : last_time_us_;
+    v.dt_s = static_cast<double>(f.time_us - since_us) * 1e-6;
+    if (v.dt_s * sample_hz_ > max_time_gap_factor_) v.bits |= kHealthFrameTimeGap;
+  }
+  last_time_us_ = f.time_us;
+  delivered_us_ = f.time_us;
+  have_time_ = true;
+  last_usage_h_ = f.usage_h;
+  have_usage_ = true;
+  usage_rejections_ = 0;
+  return v;
+}
+
+inline core::Status FrameScreen::judge_window(const core::SensorFrame& f, ScreenVerdict& v) noexcept {
+  const std::uint32_t n = n_required_;
+  // Every required channel is judged (no early exit), so each one's run length and jump count
+  // see every frame of the window. The common case, all kOk, costs one pass and one accept pass;
+  // the bits are worked out only when a channel failed.
+  ChannelVerdict verdict[kMaxScreenedChannels];
+  bool all_ok = true;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    verdict[k] = monitors_[k].judge(f.value[required_channel_[k]], f.time_us);
+    all_ok &= verdict[k] == ChannelVerdict::kOk;
+  }
+  if (!all_ok) {
+    std::uint32_t drop_bits = 0;
+    core::ChannelMask drop_channels = 0, anchor_channels = 0;
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const core::ChannelMask bit = core::channel_bit(required_channel_[k]);
+      switch (verdict[k]) {
+        case ChannelVerdict::kOk: break;
+        case ChannelVerdict::kStuck:
+          drop_bits |= kHealthFrameStuck;
+          drop_channels |= bit;
+          break;
+        case ChannelVerdict::kJump:
+          drop_bits |= kHealthFrameJump;
+          drop_channels |= bit;
+          break;
+        case ChannelVerdict::kReanchored:
+          anchor_channels |= bit;
+          break;
+      }
+    }
+    if (drop_bits != 0) {
+      v.bits |= drop_bits;
+      v.channels |= drop_channels;
+      return (drop_bits & kHealthFrameStuck) ? core::Status::kInvalidArgument : core::Status::kOutOfRange;
+    }
+    v.reanchored = true;
+    v.bits |= kHealthFrameReanchored;
+    v.channels |= anchor_channels;
+  }
+  for (std::uint32_t k = 0; k < n; ++k) monitors_[k].accept(f.value[required_channel_[k]]);
+  return core::Status::kOk;
+}
+
+// An auxiliary value only serves a window mean: a doubtful one leaves it, the frame stays. Its
+// jump check runs against the window's last accepted value.
+inline bool FrameScreen::judge_auxiliary(std::uint32_t index, const core::SensorFrame& f,
+                                  std::uint32_t& bits, core::ChannelMask& channels) noexcept {
+  const std::uint8_t c = checks_.channels[index].channel;
+  if (!(f.valid & core::channel_bit(c))) return false;  // the source has none
+  ChannelMonitor& m = monitors_[slot_[index]];
+  const double x = f.value[c];
+  bool ok = std::isfinite(x) && m.in_range(x);
+  if (ok && !have_aux_[index]) {
+    m.start(x, f.time_us);
+    have_aux_[index] = true;
+  } else if (ok) {
+    const ChannelVerdict verdict = m.judge(x, f.time_us);
+    ok = verdict == ChannelVerdict::kOk || verdict == ChannelVerdict::kReanchored;
+    if (ok) m.accept(x);
+  }
+  if (!ok) {
+    bits |= kHealthOilTempRejected;
+    channels |= core::channel_bit(c);
+  }
+  return ok;
+}
 
 }  // namespace ehsa::engine

@@ -1,7 +1,10 @@
 #pragma once
 // What the PHM engine publishes after every step: plain data, first field the timestamp
 // (PX4 sample-struct style), units in trailing comments, problems as health bits.
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 
 #include "ehsa/core/sensor_frame.hpp"
 #include "ehsa/detect/detector.hpp"
@@ -113,26 +116,16 @@ struct HealthReport {
   ChainReport chains[kMaxChains];  // each entry default-initialised by its members
 };
 
-// Copies the used part of a report (the header and chain_count chain entries).
+// Copies the used part of a report: the header (every member before `chains`) and chain_count
+// chain entries. HealthReport is standard-layout plain data, so the header is one block.
 inline void copy_report(const HealthReport& from, HealthReport& to) noexcept {
-  to.time_us = from.time_us;
-  to.usage_h = from.usage_h;
-  to.status = from.status;
-  to.frames_rejected = from.frames_rejected;
-  to.rejected_invalid = from.rejected_invalid;
-  to.rejected_non_finite = from.rejected_non_finite;
-  to.rejected_time = from.rejected_time;
-  to.rejected_usage = from.rejected_usage;
-  to.rejected_range = from.rejected_range;
-  to.rejected_jump = from.rejected_jump;
-  to.rejected_stuck = from.rejected_stuck;
-  to.channels = from.channels;
-  to.bit_taint = from.bit_taint;
-  to.bits_tainted = from.bits_tainted;
-  to.prediction_steps = from.prediction_steps;
-  to.chain_count = from.chain_count;
+  std::memcpy(static_cast<void*>(&to), static_cast<const void*>(&from),
+              offsetof(HealthReport, chains));
   for (std::uint32_t k = 0; k < from.chain_count && k < kMaxChains; ++k)
     to.chains[k] = from.chains[k];
 }
+static_assert(std::is_standard_layout<HealthReport>::value &&
+                  std::is_trivially_copyable<HealthReport>::value,
+              "copy_report copies the header as bytes");
 
 }  // namespace ehsa::engine

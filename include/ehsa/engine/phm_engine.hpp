@@ -136,6 +136,7 @@ class PhmEngineT {
   FeatureSlot features_[kChainCapacity];
   Chain chains_[kChainCapacity];
   Predictor predictor_{};
+  bool predictions_queued_ = false;      ///< a prediction runs or a chain asked for one
   std::uint32_t predicting_ = kNoChain;  ///< chain of the predictor's current/last prediction
   std::uint32_t next_chain_ = 0;         ///< round robin: the first chain looked at next
   HealthReport report_{};

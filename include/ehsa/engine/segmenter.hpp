@@ -11,6 +11,7 @@
 // a gap exceeded bit_max_gap_s, more than bit_max_bad_share of its samples were dropped or
 // missing (inferred from the time stamps), or a chain needs the temperature and none was
 // usable.
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -57,10 +58,18 @@ class Segmenter {
   // A frame of the window was dropped (stuck: it was a stuck-at).
   void note_dropped(bool stuck) noexcept;
   // An accepted frame continues the window: dt_s since the last delivered frame.
-  void note_continued(double dt_s, bool reanchored) noexcept;
+  void note_continued(double dt_s, bool reanchored) noexcept {
+    const double periods = dt_s * sample_hz_;
+    if (periods >= 1.5) missing_ += std::round(periods) - 1.0;
+    if (dt_s > max_gap_s_) taint_ |= kTaintTimeGap;
+    if (reanchored) taint_ |= kTaintReanchored;
+  }
   // An accepted frame was used (after begin() or note_continued()).
   void note_used() noexcept { ++summary_.samples; }
-  void add_temperature(double t_k) noexcept;
+  void add_temperature(double t_k) noexcept {
+    temp_sum_k_ += t_k;
+    ++temp_n_;
+  }
   // Ends the window in progress: its summary (taint decided here).
   const WindowSummary& end() noexcept;
 

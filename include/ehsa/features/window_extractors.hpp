@@ -74,4 +74,15 @@ class ChannelMeanExtractor {
   double sum_ = 0.0;
 };
 
+// Inline: it runs on every frame of a BIT window.
+inline void PressureGainExtractor::add(const core::SensorFrame& frame) noexcept {
+  // Finite by the engine's screen: these updates cannot refuse.
+  (void)lp_dp_.update(frame.value[config_.dp_channel]);
+  (void)lp_spool_.update(frame.value[config_.spool_channel]);
+  (void)speed_.update(frame.value[config_.pos_channel]);
+  (void)dp_rate_.update(lp_dp_.value());
+  if (++samples_ > settle_samples_)
+    (void)gain_.add(lp_spool_.value(), lp_dp_.value(), speed_.value(), dp_rate_.value());
+}
+
 }  // namespace ehsa::features
