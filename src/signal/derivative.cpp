@@ -24,15 +24,6 @@ Status Derivative::configure(double bandwidth_hz, double sample_hz) noexcept {
   return Status::kOk;
 }
 
-Status Derivative::update(double x) noexcept {
-  if (!configured_) return Status::kNotInitialized;
-  if (!std::isfinite(x)) return Status::kNotFinite;
-  const double d = (x - x1_) * sample_hz_;  // backward difference (unit/s)
-  y1_ = y1_ + beta_ * (d - y1_);
-  x1_ = x;
-  return Status::kOk;
-}
-
 void Derivative::reset(double value, double slope_per_s) noexcept {
   x1_ = value;
   y1_ = slope_per_s;

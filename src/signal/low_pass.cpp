@@ -10,15 +10,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kSqrt2 = 1.41421356237309504880;
 
-// y + lo + inc by TwoSum (Knuth): returns the rounded sum and leaves in lo what rounding dropped,
-// so increments smaller than half an ulp of y accumulate instead of vanishing.
-inline double accumulate(double y, double& lo, double inc) noexcept {
-  const double t = inc + lo;
-  const double s = y + t;
-  const double tb = s - y;
-  lo = (y - (s - tb)) + (t - tb);
-  return s;
-}
 }  // namespace
 
 Status validate_cutoff(double cutoff_hz, double sample_hz) noexcept {
@@ -48,7 +39,7 @@ Status LowPass1::update(double x) noexcept {
   if (!configured_) return Status::kNotInitialized;
   if (!std::isfinite(x)) return Status::kNotFinite;
   // y = b0 x + b0 x1 - a1 y1 with -a1 = 1 - 2 b0, rearranged so a constant input is a fixed point.
-  y1_ = accumulate(y1_, y1_lo_, b0_ * ((x + x1_) - 2.0 * y1_));
+  y1_ = detail::accumulate(y1_, y1_lo_, b0_ * ((x + x1_) - 2.0 * y1_));
   x1_ = x;
   return Status::kOk;
 }
@@ -83,20 +74,6 @@ Status LowPass2::configure(double cutoff_hz, double sample_hz) noexcept {
   sample_hz_ = sample_hz;
   configured_ = true;
   reset(y1_);
-  return Status::kOk;
-}
-
-Status LowPass2::update(double x) noexcept {
-  if (!configured_) return Status::kNotInitialized;
-  if (!std::isfinite(x)) return Status::kNotFinite;
-  // y = b0 (x + 2 x1 + x2) - a1 y1 - a2 y2 with a1 = 4 b0 - 1 - a2 (unity DC gain), i.e.
-  // y = y1 + a2 (y1 - y2) + b0 (x + 2 x1 + x2 - 4 y1): constant input is an exact fixed point.
-  const double s = (x + 2.0 * x1_) + x2_;
-  const double inc = a2_ * dy1_ + b0_ * (s - 4.0 * y1_);
-  y1_ = accumulate(y1_, y1_lo_, inc);
-  dy1_ = inc;  // the exact state difference y - y1 (the rounded-off part sits in y1_lo_)
-  x2_ = x1_;
-  x1_ = x;
   return Status::kOk;
 }
 

@@ -10,6 +10,8 @@
 // Algebraically H(z) = (2K/T)(1 - z^-1) / ((1 + K) + (K - 1) z^-1), K = tan(pi f_b T), which is
 // the backward difference (x - x1)/T smoothed by y = y1 + beta (d - y1), beta = 2K / (1 + K).
 // That is the form implemented: a constant slope is an exact fixed point.
+#include <cmath>
+
 #include "ehsa/core/status.hpp"
 
 namespace ehsa::signal {
@@ -40,5 +42,15 @@ class Derivative {
   double y1_ = 0.0;
   bool configured_ = false;
 };
+
+// Inline: two of these run on every BIT frame (the engine's conditioning).
+inline core::Status Derivative::update(double x) noexcept {
+  if (!configured_) return core::Status::kNotInitialized;
+  if (!std::isfinite(x)) return core::Status::kNotFinite;
+  const double d = (x - x1_) * sample_hz_;  // backward difference (unit/s)
+  y1_ = y1_ + beta_ * (d - y1_);
+  x1_ = x;
+  return core::Status::kOk;
+}
 
 }  // namespace ehsa::signal

@@ -19,6 +19,8 @@
 //
 // No allocation, no exceptions: configure() and update() return a Status; bad input leaves the
 // filter untouched.
+#include <cmath>
+
 #include "ehsa/core/status.hpp"
 
 namespace ehsa::signal {
@@ -70,6 +72,18 @@ class LowPass1 {
   bool configured_ = false;
 };
 
+namespace detail {
+// y + lo + inc by TwoSum (Knuth): returns the rounded sum and leaves in lo what rounding dropped,
+// so increments smaller than half an ulp of y accumulate instead of vanishing.
+inline double accumulate(double y, double& lo, double inc) noexcept {
+  const double t = inc + lo;
+  const double s = y + t;
+  const double tb = s - y;
+  lo = (y - (s - tb)) + (t - tb);
+  return s;
+}
+}  // namespace detail
+
 // Second-order Butterworth low-pass: H(s) = 1 / ((s/w_c)^2 + sqrt(2) s/w_c + 1).
 class LowPass2 {
  public:
@@ -96,5 +110,21 @@ class LowPass2 {
   double sample_hz_ = 0.0;
   bool configured_ = false;
 };
+
+// Inline: two of these run on every BIT frame (the engine's conditioning). The operations and
+// their order are those of the out-of-line version; -ffp-contract=off keeps them unfused.
+inline core::Status LowPass2::update(double x) noexcept {
+  if (!configured_) return core::Status::kNotInitialized;
+  if (!std::isfinite(x)) return core::Status::kNotFinite;
+  // y = b0 (x + 2 x1 + x2) - a1 y1 - a2 y2 with a1 = 4 b0 - 1 - a2 (unity DC gain), i.e.
+  // y = y1 + a2 (y1 - y2) + b0 (x + 2 x1 + x2 - 4 y1): constant input is an exact fixed point.
+  const double s = (x + 2.0 * x1_) + x2_;
+  const double inc = a2_ * dy1_ + b0_ * (s - 4.0 * y1_);
+  y1_ = detail::accumulate(y1_, y1_lo_, inc);
+  dy1_ = inc;  // the exact state difference y - y1 (the rounded-off part sits in y1_lo_)
+  x2_ = x1_;
+  x1_ = x;
+  return core::Status::kOk;
+}
 
 }  // namespace ehsa::signal
