@@ -1,5 +1,6 @@
-// extern "C" adapter over the engine with kMaxChains chains (MultiChainEngine). The engine is constructed by placement new in storage the
-// caller owns: no heap (placement new allocates nothing).
+// extern "C" adapter over the engine with kMaxChains chains (MultiChainEngine). The engine is
+// constructed by placement new in storage the caller owns: no heap (placement new allocates
+// nothing).
 #include "ehsa/engine/ehsa_engine.h"
 
 #include <cstdint>

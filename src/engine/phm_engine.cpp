@@ -84,7 +84,8 @@ template <std::size_t N>
 void PhmEngineT<N>::finish_report(std::uint32_t bits, core::ChannelMask channels,
                                   HealthReport& out) noexcept {
   report_.status |= bits;
-  for (std::uint32_t k = 0; k < config_.chain_count; ++k) report_.status |= report_.chains[k].status;
+  for (std::uint32_t k = 0; k < config_.chain_count; ++k)
+    report_.status |= report_.chains[k].status;
   report_.channels = channels;
   copy_report(report_, out);
 }

@@ -33,7 +33,8 @@ core::Status FaultChain<Model>::validate(const ChainConfig& c) noexcept {
       (t.lower == 0.0 && t.upper == 0.0))
     return core::Status::kInvalidArgument;
   if (t.sd > 0.0 && !(t.lower < t.upper)) return core::Status::kInvalidArgument;
-  if (t.units == ThresholdUnits::kFeature && !(t.lower > 0.0)) return core::Status::kInvalidArgument;
+  if (t.units == ThresholdUnits::kFeature && !(t.lower > 0.0))
+    return core::Status::kInvalidArgument;
   core::Status s = detect::Detector::validate(c.detector);
   if (s != core::Status::kOk) return s;
 

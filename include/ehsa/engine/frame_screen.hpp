@@ -91,7 +91,9 @@ class FrameScreen {
 };
 
 // Inline: screen(), judge_window() and judge_auxiliary() run on every frame.
-inline ScreenVerdict FrameScreen::screen(const core::SensorFrame& f, bool continues_window) noexcept {
+// always_inline: the verdict then stays in registers of PhmEngine::step() (GCC and clang).
+[[gnu::always_inline]] inline ScreenVerdict FrameScreen::screen(const core::SensorFrame& f,
+                                                                bool continues_window) noexcept {
   ScreenVerdict v;
   const std::uint32_t n = n_required_;
   const auto drop = [&](std::uint32_t bits, core::Status s) {
@@ -121,7 +123,8 @@ inline ScreenVerdict FrameScreen::screen(const core::SensorFrame& f, bool contin
   if (!finite) return drop(kHealthFrameNonFinite, core::Status::kNotFinite);
   if (have_time_ && f.time_us <= last_time_us_)
     return drop(kHealthFrameTimeBackwards, core::Status::kOutOfRange);
-  if (f.usage_h < checks_.usage_min_h) return drop(kHealthFrameUsageInvalid, core::Status::kOutOfRange);
+  if (f.usage_h < checks_.usage_min_h)
+    return drop(kHealthFrameUsageInvalid, core::Status::kOutOfRange);
   if (have_usage_ && f.usage_h < last_usage_h_) {
     // A single corrupted (too large) usage value must not lock every later frame out.
     if (usage_rejections_ < checks_.reanchor_after) {
@@ -157,7 +160,8 @@ inline ScreenVerdict FrameScreen::screen(const core::SensorFrame& f, bool contin
   return v;
 }
 
-inline core::Status FrameScreen::judge_window(const core::SensorFrame& f, ScreenVerdict& v) noexcept {
+[[gnu::always_inline]] inline core::Status FrameScreen::judge_window(const core::SensorFrame& f,
+                                                                     ScreenVerdict& v) noexcept {
   const std::uint32_t n = n_required_;
   // Every required channel is judged (no early exit), so each one's run length and jump count
   // see every frame of the window. The common case, all kOk, costs one pass and one accept pass;
@@ -191,7 +195,8 @@ inline core::Status FrameScreen::judge_window(const core::SensorFrame& f, Screen
     if (drop_bits != 0) {
       v.bits |= drop_bits;
       v.channels |= drop_channels;
-      return (drop_bits & kHealthFrameStuck) ? core::Status::kInvalidArgument : core::Status::kOutOfRange;
+      return (drop_bits & kHealthFrameStuck) ? core::Status::kInvalidArgument
+                                             : core::Status::kOutOfRange;
     }
     v.reanchored = true;
     v.bits |= kHealthFrameReanchored;

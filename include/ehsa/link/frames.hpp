@@ -1,8 +1,8 @@
 #pragma once
 // Wire format between a rig (or the plant that plays it) and the PHM engine: one UDP datagram
-// carries exactly one frame. Two frame types whose sizes follow from their counts, every field serialised explicitly
-// little-endian, byte by byte (never a memcpy of a struct: padding and host byte order are not
-// part of the contract). Reals are IEEE-754 binary64 bit patterns, sent as the u64 of their
+// carries exactly one frame. Two frame types whose sizes follow from their counts (channels,
+// chains); every field serialised explicitly little-endian, byte by byte (never a memcpy of a
+// struct: padding and host byte order are not part of the contract). Reals are IEEE-754 binary64 bit patterns, sent as the u64 of their
 // bits, so every value (including -0.0, denormals, infinities and NaN payloads) crosses the
 // wire bit-exact. Allocation-free, no exceptions: part of ehsa::core.
 //
