@@ -37,7 +37,7 @@ inline ehsa::core::SensorFrame to_sensor_frame(const EhsaReadings& r, double tim
   f.pos_cmd_m = pos_cmd_m;
   std::uint32_t valid = static_cast<std::uint32_t>(channel_bit(kChPosCmd));
   auto set = [&](EhsaChannel ch, bool ok) {
-    if (ok) valid |= channel_bit(ch);
+    if (ok) valid |= static_cast<std::uint32_t>(channel_bit(ch));
   };
   f.pos_m = r.pos.value;
   set(kChPos, r.pos.in_range);
