@@ -5,6 +5,13 @@
 if(NOT EHSA_INSTALL)
   return()
 endif()
+# A sanitizer build installs instrumented static libraries: the consumer must link the same
+# sanitizer runtimes (as a rig project built against them would).
+set(_consumer_flags "")
+if(EHSA_SANITIZE)
+  list(JOIN EHSA_SANITIZE "," _consumer_san)
+  set(_consumer_flags "-fsanitize=${_consumer_san}")
+endif()
 add_test(NAME install.ConsumerProjectFindsAndLinksCore
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
@@ -12,6 +19,7 @@ add_test(NAME install.ConsumerProjectFindsAndLinksCore
     -DCONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX=${CMAKE_CXX_COMPILER}
+    "-DCONSUMER_FLAGS=${_consumer_flags}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(install.ConsumerProjectFindsAndLinksCore PROPERTIES
   LABELS install TIMEOUT 300 PASS_REGULAR_EXPRESSION "consumer: ok")
