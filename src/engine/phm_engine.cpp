@@ -38,9 +38,10 @@ Status PhmEngineT<N>::init(const EngineConfig& c) noexcept {
     s = Chain::validate(cc);
     if (s != Status::kOk) return s;
   }
-  FrameScreen screen_probe;
-  s = screen_probe.configure(c.checks, c.sample_hz, c.max_time_gap_factor);
-  if (s != Status::kOk) return s;
+  // What FrameScreen::configure() checks beyond the list (validated above).
+  if (!(std::isfinite(c.sample_hz) && c.sample_hz > 0.0) ||
+      !(std::isfinite(c.max_time_gap_factor) && c.max_time_gap_factor > 1.0))
+    return Status::kInvalidArgument;
 
   // Validated above: nothing below can refuse.
   config_ = c;
