@@ -4,7 +4,14 @@
 //   1. six BIT runs of 2001 frames through PhmEngine::step (conditioning, pressure gain),
 //   2. re-init, then the whole synthetic feature history (history seed 3, up to its end of
 //      life) through step_feature with each pending RUL prediction run to completion (PF
-//      update plus prediction slices).
+//      update plus prediction slices);
+//   3. the same history again with resampling after every update (the filter's worst case),
+//      for the cost figures only.
+// Every engine call is counted in instructions (cycle_counter.h: SysTick under qemu's
+// -icount shift=0, calibrated on a loop of known length) and the "cost" lines report, per kind
+// of call, the largest and mean counts, the longest call against the configuration's cycle
+// budget (call_budget.hpp), the cost model's coefficients as measured here against the values
+// the configuration assumes, and how many calls the longest prediction took.
 // Every line of tests/golden/determinism_{frames,engine_h3_f7}.txt (recorded on x86-64 with
 // glibc) is printed through semihosting in exactly that format: the frame reports, and per
 // feature the history point ("in") and the report ("out"), so .ci/embedded compares the whole
@@ -22,6 +29,7 @@
 // Only the header's configuration and closed forms (synthetic_engine_config,
 // SyntheticHistoryConfig, synthetic_eol_h); its std::vector generator is not used here.
 #include "ehsa/eval/synthetic_history.hpp"
+#include "cycle_counter.h"
 #include "semihosting.h"
 
 namespace {
@@ -105,6 +113,59 @@ void put_report(const HealthReport& r) {
   field_r("rul_reference_usage_h", r.chains[0].rul_reference_usage_h);
 }
 
+// Instruction counts of engine calls. SysTick ticks are converted with the calibrated
+// instructions per tick (40 under qemu's 25 MHz CPU clock at -icount shift=0).
+std::uint64_t g_insns_per_tick = 0;
+bool g_vectors = true;  // false: the cost-only pass prints no vector lines
+
+struct CallCost {
+  std::uint64_t calls = 0, max_insns = 0, sum_insns = 0;
+  void add(std::uint64_t insns) {
+    ++calls;
+    sum_insns += insns;
+    if (insns > max_insns) max_insns = insns;
+  }
+};
+CallCost g_cost_step, g_cost_feature, g_cost_continue;
+// Coefficients of the cost model (call_budget.hpp), measured. Fixed: the largest call that did
+// no filter update and no prediction. Per step: the largest full slice (a call that only
+// predicted, budget particle-steps) less the measured fixed cost, per particle-step. Per
+// particle: the largest updating call less the measured fixed and slice costs, per particle
+// (computed at the end from the logged updating calls).
+std::uint64_t g_fixed_max = 0;
+double g_per_step_max = 0.0;
+constexpr std::size_t kUpdateLog = 1024;
+std::uint64_t g_update_insns[kUpdateLog];
+std::uint32_t g_update_steps[kUpdateLog];
+std::size_t g_updates_logged = 0;
+std::uint64_t g_calls_this_prediction = 0, g_calls_per_prediction_max = 0;
+
+template <class F>
+ehsa::core::Status timed(CallCost& cost, HealthReport& r, F&& call) {
+  const std::uint32_t t0 = ehsa_cycles_now();
+  const ehsa::core::Status s = call();
+  const std::uint64_t insns = ehsa_cycles_elapsed(t0, ehsa_cycles_now()) * g_insns_per_tick;
+  cost.add(insns);
+  const std::uint32_t budget = g_engine.prediction_budget_in_use();
+  const bool updated = r.chains[0].feature_new && r.chains[0].prognosis_active;
+  if (!updated && r.prediction_steps == 0 && insns > g_fixed_max) g_fixed_max = insns;
+  if (!updated && r.prediction_steps == budget) {
+    const double per_step = (static_cast<double>(insns) - static_cast<double>(g_fixed_max)) / budget;
+    if (per_step > g_per_step_max) g_per_step_max = per_step;
+  }
+  if (updated) {
+    if (g_updates_logged < kUpdateLog) {
+      g_update_insns[g_updates_logged] = insns;
+      g_update_steps[g_updates_logged++] = r.prediction_steps;
+    }
+    g_calls_this_prediction = 0;
+  }
+  if (r.prediction_steps > 0) ++g_calls_this_prediction;
+  if (g_calls_this_prediction > g_calls_per_prediction_max)
+    g_calls_per_prediction_max = g_calls_this_prediction;
+  return s;
+}
+
 // The BIT runs of frame_lines() in test_determinism_vectors.cpp.
 bool run_frames(HealthReport& r) {
   if (g_engine.init(ehsa::eval::synthetic_engine_config(7)) != ehsa::core::Status::kOk) return false;
@@ -127,7 +188,7 @@ bool run_frames(HealthReport& r) {
         f.value[ehsa::core::kChSpool] = 40e-6 * tri;
         f.value[ehsa::core::kChDp] = gain_pa_m * f.value[ehsa::core::kChSpool] + 2e4 * rng.normal();
       }
-      const auto s = g_engine.step(f, r);
+      const auto s = timed(g_cost_step, r, [&] { return g_engine.step(f, r); });
       if (i % 250 == 0 || i == n) {
         put("frame ");
         put_u(k);
@@ -142,8 +203,10 @@ bool run_frames(HealthReport& r) {
 
 // The feature history of make_synthetic_history() (same arithmetic, one point at a time), run
 // as engine_lines(3, 7) runs it.
-bool run_features(HealthReport& r) {
-  if (g_engine.init(ehsa::eval::synthetic_engine_config(7)) != ehsa::core::Status::kOk) return false;
+bool run_features(HealthReport& r, bool resample_every_update) {
+  ehsa::engine::EngineConfig config = ehsa::eval::synthetic_engine_config(7);
+  if (resample_every_update) config.chains[0].filter.policy = ehsa::prognosis::ResamplingPolicy::kEveryStep;
+  if (g_engine.init(config) != ehsa::core::Status::kOk) return false;
   ehsa::eval::SyntheticHistoryConfig c;
   c.seed = 3;
   ehsa::core::Rng rng(c.seed, 0x5e11);
@@ -157,24 +220,78 @@ bool run_features(HealthReport& r) {
         t <= onset_h ? 0.0 : c.initial_indicator * std::exp(c.growth_per_h * (t - onset_h));
     const double feature =
         c.healthy_feature * (1.0 - d) * (1.0 + c.noise_relative_sd * rng.normal());
-    put("in ");
-    put_u(static_cast<std::uint64_t>(k - 1));
-    field_r("usage_h", t);
-    field_r("feature", feature);
-    field_r("true_indicator", d);
-    flush();
-    const auto s = g_engine.step_feature(t, feature, r);
+    if (g_vectors) {
+      put("in ");
+      put_u(static_cast<std::uint64_t>(k - 1));
+      field_r("usage_h", t);
+      field_r("feature", feature);
+      field_r("true_indicator", d);
+      flush();
+    }
+    const auto s = timed(g_cost_feature, r, [&] { return g_engine.step_feature(t, feature, r); });
     for (int i = 0; i < 10000 && (r.status & ehsa::engine::kHealthPredictionPending); ++i) {
-      (void)g_engine.continue_prediction(r);
+      (void)timed(g_cost_continue, r, [&] { return g_engine.continue_prediction(r); });
     }
     if (r.chains[0].rul_valid && r.chains[0].rul_reference_usage_h == t) ++predictions;
-    put("out ");
-    put_u(static_cast<std::uint64_t>(k - 1));
-    field_u("step_status", static_cast<std::uint64_t>(s));
-    put_report(r);
-    flush();
+    if (g_vectors) {
+      put("out ");
+      put_u(static_cast<std::uint64_t>(k - 1));
+      field_u("step_status", static_cast<std::uint64_t>(s));
+      put_report(r);
+      flush();
+    }
   }
   return predictions > 0;  // the vectors must cover prognosis
+}
+
+void print_cost(const char* kind, const CallCost& c) {
+  put("cost call kind=");
+  put(kind);
+  field_u("calls", c.calls);
+  field_u("max_insns", c.max_insns);
+  field_u("mean_insns", c.calls ? c.sum_insns / c.calls : 0);
+  flush();
+}
+
+void print_costs() {
+  const ehsa::engine::EngineConfig& c = g_engine.config();
+  const ehsa::engine::CallCostModel& m = c.call_cost;
+  put("cost calibration");
+  field_u("insns_per_tick", g_insns_per_tick);
+  flush();
+  print_cost("step", g_cost_step);
+  print_cost("step_feature", g_cost_feature);
+  print_cost("continue_prediction", g_cost_continue);
+  std::uint64_t longest = g_cost_step.max_insns;
+  if (g_cost_feature.max_insns > longest) longest = g_cost_feature.max_insns;
+  if (g_cost_continue.max_insns > longest) longest = g_cost_continue.max_insns;
+  put("cost longest");
+  field_u("insns", longest);
+  field_u("call_cycle_budget", c.call_cycle_budget);
+  field_u("prediction_budget_in_use", g_engine.prediction_budget_in_use());
+  flush();
+  double update_per_particle = 0.0;
+  for (std::size_t i = 0; i < g_updates_logged; ++i) {
+    const double u = (static_cast<double>(g_update_insns[i]) - static_cast<double>(g_fixed_max) -
+                      g_per_step_max * g_update_steps[i]) /
+                     c.chains[0].filter.particle_count;
+    if (u > update_per_particle) update_per_particle = u;
+  }
+  put("cost model");
+  field_u("fixed_measured", g_fixed_max);
+  field_u("fixed_configured", m.fixed_cycles);
+  field_u("update_per_particle_measured", static_cast<std::uint64_t>(update_per_particle + 0.999));
+  field_u("update_per_particle_configured", m.update_cycles_per_particle);
+  field_u("per_step_measured", static_cast<std::uint64_t>(g_per_step_max + 0.999));
+  field_u("per_step_configured", m.prediction_cycles_per_step);
+  flush();
+  put("cost prediction");
+  field_u("calls_max", g_calls_per_prediction_max);
+  field_u("calls_bound", ehsa::engine::prediction_calls(c.chains[0].filter.particle_count,
+                                                        c.chains[0].horizon_steps,
+                                                        g_engine.prediction_budget_in_use()));
+  field_u("frame_us", static_cast<std::uint64_t>(1e6 / c.sample_hz + 0.5));
+  flush();
 }
 
 }  // namespace
@@ -182,8 +299,16 @@ bool run_features(HealthReport& r) {
 int main() {
   HealthReport r{};
   ehsa_semihost_write0("ehsa-baremetal: start\n");
+  ehsa_cycles_start();
+  // Calibration: a loop of 2 x 10^6 instructions (subs + bne per turn).
+  const std::uint32_t ticks = ehsa_cycles_loop(1000000u);
+  if (ticks == 0) return 1;
+  g_insns_per_tick = (2000000u + ticks / 2) / ticks;
   if (!run_frames(r)) return 1;
-  if (!run_features(r)) return 1;
+  if (!run_features(r, false)) return 1;
+  g_vectors = false;
+  if (!run_features(r, true)) return 1;
+  print_costs();
   ehsa_semihost_write0("ehsa-baremetal: done\n");
   return 0;
 }

@@ -158,6 +158,10 @@ bool to_cpp(const ehsa_engine_config& c, eng::EngineConfig& out) noexcept {
   out.sample_hz = c.sample_hz;
   out.max_time_gap_factor = c.max_time_gap_factor;
   out.prediction_budget = c.prediction_budget;
+  out.call_cycle_budget = c.call_cycle_budget;
+  out.call_cost.fixed_cycles = c.cost_fixed_cycles;
+  out.call_cost.update_cycles_per_particle = c.cost_update_cycles_per_particle;
+  out.call_cost.prediction_cycles_per_step = c.cost_prediction_cycles_per_step;
   out.checks.channel_count = c.screened_count;
   for (std::uint32_t i = 0; i < c.screened_count; ++i) {
     if (c.screened[i].role != EHSA_ROLE_REQUIRED && c.screened[i].role != EHSA_ROLE_AUXILIARY)
@@ -257,6 +261,10 @@ int ehsa_engine_default_config(ehsa_engine_config* config) {
   c.sample_hz = d.sample_hz;
   c.max_time_gap_factor = d.max_time_gap_factor;
   c.prediction_budget = d.prediction_budget;
+  c.call_cycle_budget = d.call_cycle_budget;
+  c.cost_fixed_cycles = d.call_cost.fixed_cycles;
+  c.cost_update_cycles_per_particle = d.call_cost.update_cycles_per_particle;
+  c.cost_prediction_cycles_per_step = d.call_cost.prediction_cycles_per_step;
   c.screened_count = d.checks.channel_count;
   for (std::uint32_t i = 0; i < d.checks.channel_count; ++i) {
     c.screened[i].channel = d.checks.channels[i].channel;

@@ -52,6 +52,14 @@ Status PhmEngineT<N>::init(const EngineConfig& c) noexcept {
   if (c.chain_count == 0) return Status::kInvalidArgument;
   if (c.chain_count > N) return Status::kCapacityExceeded;
   if (c.prediction_budget == 0) return Status::kInvalidArgument;
+  std::uint32_t budget = c.prediction_budget;
+  if (c.call_cycle_budget > 0) {
+    std::uint64_t particles = 0;
+    for (std::uint32_t k = 0; k < c.chain_count; ++k) particles += c.chains[k].filter.particle_count;
+    const std::uint32_t derived = derive_prediction_budget(c.call_cycle_budget, c.call_cost, particles);
+    if (derived == 0) return Status::kInvalidArgument;  // the updates alone do not fit
+    budget = derived < budget ? derived : budget;
+  }
   Status s = FrameScreen::validate(c.checks);
   if (s != Status::kOk) return s;
   int temperature_index = -1;
@@ -78,6 +86,7 @@ Status PhmEngineT<N>::init(const EngineConfig& c) noexcept {
 
   // Validated above: nothing below can refuse.
   config_ = c;
+  budget_in_use_ = budget;
   (void)screen_.configure(c.checks, c.sample_hz, c.max_time_gap_factor);
   std::uint8_t phases = 0;
   bool need_temperature = false;
@@ -266,7 +275,7 @@ template <std::size_t N>
 void PhmEngineT<N>::advance_predictions() noexcept {
   if (!predictions_queued_) return;  // nothing running, nothing asked for: the common frame
   const std::uint32_t n = chains_in_use();
-  std::size_t budget = config_.prediction_budget;
+  std::size_t budget = budget_in_use_;
   while (budget > 0) {
     if (!predictor_.active()) {
       std::uint32_t next = kNoChain;

@@ -41,11 +41,11 @@ void finish_prediction(Engine& e, engine::HealthReport& r) {
 
 // Field-by-field bit comparison of two reports (memcmp of the struct would read padding).
 inline bool bit_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-inline bool chain_reports_bit_identical(const engine::ChainReport& a,
-                                       const engine::ChainReport& b) {
-  return a.status == b.status && a.window_id == b.window_id && a.feature_new == b.feature_new &&
-         bit_equal(a.feature, b.feature) && bit_equal(a.indicator, b.indicator) &&
-         a.feature_count == b.feature_count && a.detector_state == b.detector_state &&
+// The results of a chain (detector, filter, RUL), without the per-call fields (status bits,
+// window, feature_new) that depend on which call delivered them.
+inline bool chain_results_bit_identical(const engine::ChainReport& a,
+                                        const engine::ChainReport& b) {
+  return bit_equal(a.indicator, b.indicator) && a.detector_state == b.detector_state &&
          bit_equal(a.confidence, b.confidence) && a.alarm == b.alarm &&
          bit_equal(a.alarm_usage_h, b.alarm_usage_h) &&
          a.prognosis_active == b.prognosis_active && bit_equal(a.fault_mean, b.fault_mean) &&
@@ -55,6 +55,12 @@ inline bool chain_reports_bit_identical(const engine::ChainReport& a,
          bit_equal(a.rul_lower_h, b.rul_lower_h) && bit_equal(a.rul_upper_h, b.rul_upper_h) &&
          bit_equal(a.rul_beyond_horizon, b.rul_beyond_horizon) &&
          bit_equal(a.rul_reference_usage_h, b.rul_reference_usage_h);
+}
+inline bool chain_reports_bit_identical(const engine::ChainReport& a,
+                                       const engine::ChainReport& b) {
+  return a.status == b.status && a.window_id == b.window_id && a.feature_new == b.feature_new &&
+         bit_equal(a.feature, b.feature) && a.feature_count == b.feature_count &&
+         chain_results_bit_identical(a, b);
 }
 inline bool reports_bit_identical(const engine::HealthReport& a, const engine::HealthReport& b) {
   if (!(a.time_us == b.time_us && bit_equal(a.usage_h, b.usage_h) && a.status == b.status &&

@@ -169,6 +169,10 @@ typedef struct ehsa_engine_config {
   double sample_hz;
   double max_time_gap_factor;
   uint32_t prediction_budget;   /* particle-steps per call, all chains */
+  /* Cycle budget per call and the target's cost model (ehsa/engine/call_budget.hpp); a zero
+   * call_cycle_budget keeps prediction_budget as it is. */
+  uint32_t call_cycle_budget;
+  uint32_t cost_fixed_cycles, cost_update_cycles_per_particle, cost_prediction_cycles_per_step;
   /* Input checks (ehsa::engine::FrameChecks). */
   uint32_t screened_count;
   ehsa_screened_channel screened[EHSA_MAX_SCREENED_CHANNELS];

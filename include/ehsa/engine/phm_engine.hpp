@@ -30,6 +30,7 @@
 #include "ehsa/core/sensor_frame.hpp"
 #include "ehsa/core/status.hpp"
 #include "ehsa/detect/detector.hpp"
+#include "ehsa/engine/call_budget.hpp"
 #include "ehsa/engine/capacity.hpp"
 #include "ehsa/engine/fault_chain.hpp"
 #include "ehsa/engine/feature_slot.hpp"
@@ -50,6 +51,12 @@ struct EngineConfig {
   // (kNoChannel: none; a chain with a temperature exponent then needs step_feature()).
   std::uint8_t temperature_channel = core::kChOilTemp;
   std::uint32_t prediction_budget = 50000;  ///< particle-steps per call, all chains (> 0)
+  // Cycles one call may take on the target (0: no cycle budget). When set, the slice per call is
+  // the smaller of prediction_budget and the slice call_budget.hpp derives from call_cost for
+  // the chains' particle counts; init() refuses a configuration whose filter updates alone
+  // exceed it.
+  std::uint32_t call_cycle_budget = 0;
+  CallCostModel call_cost{};  ///< the target's cycles per part of a call (call_budget.hpp)
   std::uint32_t chain_count = 1;            ///< 1 .. the engine's chain capacity
   ChainConfig chains[kMaxChains];  // entries default-initialised by their members
 };
@@ -104,6 +111,9 @@ class PhmEngineT {
 
   bool initialized() const noexcept { return initialized_; }
   const EngineConfig& config() const noexcept { return config_; }
+  // Particle-steps of prediction per call in use: prediction_budget, or less under a cycle
+  // budget (EngineConfig::call_cycle_budget).
+  std::uint32_t prediction_budget_in_use() const noexcept { return budget_in_use_; }
   const HealthReport& last_report() const noexcept { return report_; }
   std::uint32_t chain_count() const noexcept { return config_.chain_count; }
   const Chain& chain(std::uint32_t k = 0) const noexcept { return chains_[k]; }
@@ -132,6 +142,7 @@ class PhmEngineT {
   void advance_predictions() noexcept;
 
   EngineConfig config_{};
+  std::uint32_t budget_in_use_ = 0;
   bool initialized_ = false;
   FrameScreen screen_{};
   Segmenter segmenter_{};
