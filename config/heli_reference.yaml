@@ -38,6 +38,7 @@ servovalve:
   flapper_length_m: 0.008                  # r, pivot to nozzle (m) [E]; valid [0.001, 0.05]
   wire_length_m: 0.012                     # b, nozzle to spool (feedback wire) (m) [E]; valid [0.001, 0.05]
   wire_stiffness_n_m: 4500                 # K_w, feedback-wire stiffness at the ball (N/m) [E]; valid [0, 1e5]
+  feedback_backlash_m: 0                   # free play of the wire's ball in the spool slot, total (m) [E]; 0 healthy, a worn or cracked connection > 0; valid [0, 5e-5]
   flapper_contact_stiffness_n_m: 1e6       # flapper on nozzle stop (N/m) [E]; valid [0, 1e9]
   nozzle_diameter_m: 2e-4                  # D_n (m) [E]; valid [5e-5, 0.002]
   flapper_null_gap_m: 4e-5                 # x_f0 (m) [E]; valid [5e-6, 2e-4]

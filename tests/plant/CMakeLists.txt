@@ -2,6 +2,7 @@ ehsa_add_gtest(test_plant_fluid SOURCES test_fluid.cpp LIBS ehsa::plant LABELS p
 ehsa_add_gtest(test_plant_loads SOURCES test_loads.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_plant_params SOURCES test_params.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_plant_servovalve SOURCES test_servovalve.cpp LIBS ehsa::plant LABELS plant)
+ehsa_add_gtest(test_plant_valve_faults SOURCES test_valve_faults.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_plant_ehsa SOURCES test_ehsa_plant.cpp LIBS ehsa::plant Eigen3::Eigen LABELS plant)
 ehsa_add_gtest(test_plant_sensors SOURCES test_sensors.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_plant_speed SOURCES test_plant_speed.cpp LIBS ehsa::plant Eigen3::Eigen ehsa_test_alloc_counter LABELS plant)

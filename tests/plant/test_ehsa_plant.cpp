@@ -11,21 +11,17 @@
 #include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/plant/ehsa/ehsa_model.hpp"
 #include "ehsa/plant/ehsa/ehsa_plant.hpp"
+#include "plant_test_util.hpp"
 
 using namespace ehsa::plant;
+using ehsa::plant::test::mean_of;
+using ehsa::plant::test::quiet_params;
 using ehsa::core::SensorFrame;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-EhsaParams quiet_params() {
-  EhsaParams p;
-  p.servovalve.null_bias_a = 0.0;
-  p.servovalve.null_shift_a_per_k = 0.0;
-  p.servovalve.null_shift_a_per_pa = 0.0;
-  return p;
-}
 
 PlantInputs open_loop(double current_a) {
   PlantInputs in;
@@ -92,11 +88,6 @@ RingDown ring_down(double mount_n_m, double rod_end_n_m) {
           std::sqrt(k_series / p.mechanics.load_mass_kg) / (2.0 * kPi)};
 }
 
-double mean_of(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
 
 }  // namespace
 

@@ -84,6 +84,7 @@ void visit_servovalve(SV& s, V& v) {
   v("servovalve.flapper_length_m", s.flapper_length_m, ParamInfo{1.0e-3, 0.05, "m", "E"});
   v("servovalve.wire_length_m", s.wire_length_m, ParamInfo{1.0e-3, 0.05, "m", "E"});
   v("servovalve.wire_stiffness_n_m", s.wire_stiffness_n_m, ParamInfo{0.0, 1.0e5, "N/m", "E"});
+  v("servovalve.feedback_backlash_m", s.feedback_backlash_m, ParamInfo{0.0, 5.0e-5, "m", "E"});
   v("servovalve.flapper_contact_stiffness_n_m", s.flapper_contact_stiffness_n_m, ParamInfo{0.0, 1.0e9, "N/m", "E"});
   v("servovalve.nozzle_diameter_m", s.nozzle_diameter_m, ParamInfo{5.0e-5, 2.0e-3, "m", "E"});
   v("servovalve.flapper_null_gap_m", s.flapper_null_gap_m, ParamInfo{5.0e-6, 2.0e-4, "m", "E"});

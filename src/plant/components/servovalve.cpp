@@ -29,6 +29,8 @@ ServoValveConst make_servovalve_const(const ServoValveParams& s, const FluidStat
   c.r = s.flapper_length_m;
   c.rb = s.flapper_length_m + s.wire_length_m;
   c.kw = s.wire_stiffness_n_m;
+  c.backlash_half = 0.5 * s.feedback_backlash_m;
+  c.backlash_eps = 0.05 * c.backlash_half;  // 5 % of the play: sharp, yet smooth for CVODE
   c.k_contact = s.flapper_contact_stiffness_n_m;
   c.xf0 = s.flapper_null_gap_m;
   c.gap_eps = 0.02 * s.flapper_null_gap_m;

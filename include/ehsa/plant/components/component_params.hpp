@@ -41,6 +41,7 @@ struct ServoValveParams {
   double flapper_length_m = 0.008;           ///< r, pivot to nozzle (m) [E]
   double wire_length_m = 0.012;              ///< b, nozzle to spool (feedback wire) (m) [E]
   double wire_stiffness_n_m = 4500.0;        ///< K_w, feedback-wire stiffness at the ball (N/m) [E]
+  double feedback_backlash_m = 0.0;          ///< free play of the wire's ball in the spool slot (total, m) [E]: a worn or cracked connection, 0 healthy
   double flapper_contact_stiffness_n_m = 1.0e6; ///< flapper on nozzle stop (N/m) [E]
   // Flapper-nozzle pilot stage.
   double nozzle_diameter_m = 2.0e-4;         ///< D_n (m) [E]

@@ -17,7 +17,11 @@
 // Sign convention: positive current rotates the armature (th > 0), moves the flapper toward
 // nozzle a (x_f = r th), raises p_a and drives the spool to x_s > 0, which opens supply -> port 1
 // and port 2 -> return. The wire deflection d = (r + b) th + x_s pulls the armature back with
-// torque K_w (r + b) d and the spool with force K_w d.
+// torque K_w (r + b) d and the spool with force K_w d. With free play g = 2 g_h of the ball in
+// the spool's slot (a worn or cracked feedback connection, seed 000 sec. 2.1 and seed 001 sec.
+// 3.3 "spring crack or backlash") the wire is loaded only beyond the play: d becomes the smooth
+// dead zone soft_pos(d - g_h) - soft_pos(-d - g_h), so the spool's position feedback vanishes
+// within +/-g_h and the pilot-spool loop hunts there (spool_backlash_dead_zone below).
 #include <cmath>
 
 #include "ehsa/plant/components/component_params.hpp"
@@ -39,6 +43,8 @@ struct ServoValveConst {
   double i_null_a = 0.0, inv_tau = 5.0e3;
   double kt = 0.0, k_net = 0.0, inv_j = 0.0, b_arm = 0.0;
   double r = 0.0, rb = 0.0, kw = 0.0, k_contact = 0.0, xf0 = 0.0, gap_eps = 0.0;
+  double backlash_half = 0.0;  ///< half the ball's free play (m); 0: a rigid connection
+  double backlash_eps = 0.0;   ///< smoothing width of the dead zone's corners (m)
   double an_r = 0.0;         ///< nozzle area times r: pressure torque on the flapper
   double c_nozzle = 0.0;     ///< C_df pi D_n sqrt(2 / rho)
   double c_inlet = 0.0;      ///< C_do A_o sqrt(2 / rho)
@@ -103,6 +109,14 @@ T land_flow(const ServoValveConst& c, const T& s, const T& dp) {
   return 2.0 * dp / (rl + sqrt(rl * rl + 4.0 * rt * adp));
 }
 
+// The wire's deflection beyond the ball's free play (smooth dead zone of half width c.backlash_half;
+// corners rounded over c.backlash_eps).
+template <class T>
+T wire_deflection(const ServoValveConst& c, const T& d) {
+  if (c.backlash_half <= 0.0) return d;
+  return soft_pos(d - c.backlash_half, c.backlash_eps) - soft_pos(-d - c.backlash_half, c.backlash_eps);
+}
+
 // P, the port-pressure type of supply and return, is double (a held supply: the EHSA) or T (a
 // supply node whose pressure is a state: its derivatives then reach the Jacobian).
 template <class T, class P>
@@ -135,7 +149,7 @@ void servovalve_rhs(const ServoValveConst& c, double i_drive_a, const T* x, cons
   out.q_pilot = qna + qnb;
 
   // Torque motor + armature: J th'' = K_t i - B th' - (K_a - K_m) th - T_fb - T_nozzle.
-  const T d = c.rb * th + xs;
+  const T d = wire_deflection(c, T(c.rb * th + xs));
   T torque = c.kt * (i + c.i_null_a) - c.b_arm * w - c.k_net * th - c.kw * c.rb * d -
              c.an_r * (pa - pb);
   const double xfv = value_of(xf);
