@@ -1,1 +1,1 @@
-target_sources(ehsa_core PRIVATE statistics.cpp detector.cpp)
+target_sources(ehsa_core PRIVATE statistics.cpp detector.cpp isolation.cpp)
