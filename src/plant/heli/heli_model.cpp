@@ -239,4 +239,20 @@ std::vector<double> HeliModel::state_scale() const {
   return s;
 }
 
+CvodeOptions heli_cvode_options(const HeliParams& p, const HeliModel& m) {
+  CvodeOptions o;
+  o.rel_tol = p.integrator.rel_tol;
+  const std::vector<double> sc = m.state_scale();
+  o.abs_tol.resize(sc.size());
+  for (std::size_t i = 0; i < sc.size(); ++i) o.abs_tol[i] = p.integrator.abs_tol_fraction * sc[i];
+  o.max_order = p.integrator.max_order;
+  o.max_steps = p.integrator.max_steps_per_sample;
+  o.max_step_s = p.integrator.max_step_s;
+  // Run-time-length kernels and Eigen's blocked dynamic LU: at 112 states 30 % faster per sample
+  // than fixed_size_kernels<112>() with DenseLu's unblocked loops (BM_HeliFirstAssembly 2.4 vs
+  // 3.4 ms), and allocation-free once HeliModel supplies its own Jacobian.
+  o.linear_solver = LinearSolverKind::kEigenDense;
+  return o;
+}
+
 }  // namespace ehsa::plant

@@ -14,18 +14,7 @@ HeliSimulation::HeliSimulation(const HeliParams& p, const HeliCondition& c, std:
     : model_(p), rng_(seed, kHeliRngStream), loads_(p.rotor, rng_), loads_on_(loads_on),
       k_eq_(p.controller.equalisation_a_pa), cond_(c), sensors_(p) {
   model_.set_condition(c);
-  CvodeOptions o;
-  o.rel_tol = p.integrator.rel_tol;
-  const std::vector<double> sc = model_.state_scale();
-  o.abs_tol.resize(sc.size());
-  for (std::size_t i = 0; i < sc.size(); ++i) o.abs_tol[i] = p.integrator.abs_tol_fraction * sc[i];
-  o.max_order = p.integrator.max_order;
-  o.max_steps = p.integrator.max_steps_per_sample;
-  o.max_step_s = p.integrator.max_step_s;
-  // Run-time-length kernels and Eigen's blocked dynamic LU: at 112 states 30 % faster per sample
-  // than fixed_size_kernels<112>() with DenseLu's unblocked loops (BM_HeliFirstAssembly 2.4 vs
-  // 3.4 ms), and allocation-free once HeliModel supplies its own Jacobian.
-  integrator_ = std::make_unique<CvodeIntegrator>(model_, model_.rest_state(), 0.0, o);
+  integrator_ = std::make_unique<CvodeIntegrator>(model_, model_.rest_state(), 0.0, heli_cvode_options(p, model_));
 }
 
 HeliSimulation::~HeliSimulation() = default;

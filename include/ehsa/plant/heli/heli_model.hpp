@@ -104,4 +104,9 @@ class HeliModel : public OdeSystem {
   std::vector<double> scale_, xp_, f0_, f1_;  // Jacobian scratch, sized at construction
 };
 
+// The helicopter's integrator configuration, in one place for every driver of HeliModel
+// (HeliSimulation, the generic SampledPlant): tolerances from p.integrator scaled by the model's
+// state scales, order and step limits, and the linear solver the model's Jacobian is built for.
+CvodeOptions heli_cvode_options(const HeliParams& p, const HeliModel& m);
+
 }  // namespace ehsa::plant
