@@ -153,3 +153,18 @@ TEST(HydraulicSystemTest, CloggedFilterDropReachesTheSupplyNode) {
   EXPECT_GT(f.hp_filter, 28.0 * kLpm);
   EXPECT_GT(dp, 4.4e5);
 }
+
+// A control chamber numerically undershot to -1 MPa (the yoke's bounce off its full-stroke stop
+// at loose tolerances) refills: with the outlet at 20 MPa the compensator's inlet flow raises
+// P_c at > 1e6 Pa/s (1 MPa within a second even at the floor's bulk modulus; about 7e8 Pa/s
+// measured). The unfloored air law gave beta ~1 Pa there: ~6e2 Pa/s, a chamber that never
+// refills and a pump that never de-strokes.
+TEST(HydraulicSystemTest, ControlChamberBelowZeroRefills) {
+  SystemRig rig(0.0, 5.0);
+  std::vector<double> x = rig.rest();
+  x[S::kPump + PumpState::kControlPressure] = -1.0e6;
+  x[S::kOutlet] = x[S::kFilterIn] = x[S::kSupply] = 20.0e6;
+  std::vector<double> dx(S::kCount);
+  ASSERT_TRUE(rig.rhs(0.0, x.data(), dx.data()));
+  EXPECT_GT(dx[S::kPump + PumpState::kControlPressure], 1.0e6);
+}

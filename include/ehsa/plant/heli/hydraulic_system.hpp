@@ -77,7 +77,16 @@ void hydraulic_system_rhs(const HydraulicSystemConst& c, const T* x, const T& q_
   const double rho = c.fluid.density_kg_m3;
   f.reservoir_pa = reservoir_pressure_pa(c.reservoir, x[S::kReservoir]);
   const T& p_case = f.reservoir_pa;
-  pump_rhs(c.pump, c.pump_open_pressure_pa, rho, effective_bulk_modulus(c.fluid, x[S::kPump + PumpState::kControlPressure]),
+  // The control chamber's bulk modulus at its pressure floored smoothly at the fluid's
+  // min_pressure_pa (p_m): p_m + soft_pos(P_c - p_m, p_m), equal to P_c to p_m^2/(4 P_c) (5e-6
+  // relative at 1 bar) above a few p_m. Unfloored, a numerical undershoot of P_c below zero when
+  // the yoke bounces off its full-stroke stop (loose tolerances, start-up) lands where the air
+  // law's soft floor makes beta vanish (~1e-3 Pa at -1 MPa): the chamber cannot refill, the
+  // compensator never de-strokes and the system sits on its relief valve (found at rel_tol 1e-3 in
+  // forward flight: HS02 at 25.1 MPa with P_c = -0.9 MPa for the whole run).
+  const double p_m = c.fluid.min_pressure_pa;
+  const T& p_c = x[S::kPump + PumpState::kControlPressure];
+  pump_rhs(c.pump, c.pump_open_pressure_pa, rho, effective_bulk_modulus(c.fluid, p_m + soft_pos(p_c - p_m, p_m)),
            x + S::kPump, p_out, p_case, dx + S::kPump);
   f.delivery = pump_delivery_m3_s(c.pump, c.pump_leak_coef, x[S::kPump + PumpState::kDestroke], p_out, p_case);
   f.case_drain = c.pump_leak_coef * (p_out - p_case);
