@@ -14,18 +14,22 @@ void RotorLoadGenerator::step(double t_s, double dt_s, ehsa::core::Rng& rng) {
   const double am = std::exp(-dt_s / p_.modulation_time_s);
   modulation_ = am * modulation_ + p_.modulation_cv * std::sqrt(1.0 - am * am) * rng.normal();
   const double ab = std::exp(-dt_s / p_.broadband_time_s);
+  broadband_prev_ = broadband_;
   broadband_ = broadband_next_;
   broadband_next_ = ab * broadband_next_ + p_.broadband_sd_m * std::sqrt(1.0 - ab * ab) * rng.normal();
   t_ = t_s;
   dt_ = dt_s;
-  segment_ = {p_.vibration_amplitude_m, 2.0 * M_PI * nbrev_hz(), phase_vib_, broadband_, broadband_next_, t_s, dt_s};
+  segment_ = {p_.vibration_amplitude_m, 2.0 * M_PI * nbrev_hz(), phase_vib_, broadband_prev_, broadband_, broadband_next_, t_s, dt_s};
   frame_ = segment_.at(t_s);
 }
 
 FrameMotion FrameSegment::at(double t_s) const {
-  const double r = (t_s - t0_s) / dt_s;
-  return {amplitude_m * std::sin(omega_rad_s * t_s + phase_rad) + broadband_start_m + r * (broadband_end_m - broadband_start_m),
-          amplitude_m * omega_rad_s * std::cos(omega_rad_s * t_s + phase_rad) + (broadband_end_m - broadband_start_m) / dt_s};
+  const double u = (t_s - t0_s) / dt_s;
+  const double b0 = broadband_prev_m, b1 = broadband_start_m, b2 = broadband_end_m;
+  const double bb = 0.5 * (1.0 - u) * (1.0 - u) * b0 + (0.5 + u - u * u) * b1 + 0.5 * u * u * b2;
+  const double bb_rate = ((u - 1.0) * b0 + (1.0 - 2.0 * u) * b1 + u * b2) / dt_s;
+  return {amplitude_m * std::sin(omega_rad_s * t_s + phase_rad) + bb,
+          amplitude_m * omega_rad_s * std::cos(omega_rad_s * t_s + phase_rad) + bb_rate};
 }
 
 PlateLoad RotorLoadGenerator::plate_load(double heave_m, double lon_rad, double lat_rad) const {

@@ -2,6 +2,7 @@
 // frame vibration (rotor_loads.hpp): HELICOPTER.md sec. 6 checks 24, 26-28, 31-35.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -199,4 +200,34 @@ TEST(RotorLoadTest, SteadyPlusNbRevAndSeededRepeatability) {
   EXPECT_NE(draw(5), draw(6));
   // Tilt moments oppose the tilt.
   EXPECT_LT(g.plate_load(0.0, 0.01, 0.0).lon_n_m, 0.0);
+}
+
+// The frame's broadband part is a quadratic B-spline on the draws: position and speed are
+// continuous at every sample instant (to round-off of the 1e-4 m values: 1e-15 m, 1e-12 m/s
+// after the 1/dt of the speed), where the former linear interpolation stepped the speed; the
+// knot rms is sd sqrt((1 + a)/2) with a = exp(-dt/tau) (20 000 samples of a process with 5
+// correlated samples: 3 % statistical tolerance).
+TEST(RotorLoadTest, BroadbandFrameMotionIsContinuousInPositionAndSpeed) {
+  RotorLoadParams p;
+  p.vibration_amplitude_m = 0.0;
+  ehsa::core::Rng rng(3);
+  RotorLoadGenerator g(p, rng);
+  const double dt = 1e-3;
+  g.step(0.0, dt, rng);
+  FrameSegment prev = g.frame_segment();
+  double max_dv = 0.0, max_dx = 0.0, sum2 = 0.0;
+  const int n = 20000;
+  for (int k = 1; k <= n; ++k) {
+    g.step(k * dt, dt, rng);
+    const FrameSegment& cur = g.frame_segment();
+    const FrameMotion a = prev.at(k * dt), b = cur.at(k * dt);
+    max_dx = std::max(max_dx, std::abs(a.pos_m - b.pos_m));
+    max_dv = std::max(max_dv, std::abs(a.vel_m_s - b.vel_m_s));
+    sum2 += b.pos_m * b.pos_m;
+    prev = cur;
+  }
+  EXPECT_LT(max_dx, 1e-15);
+  EXPECT_LT(max_dv, 1e-12);
+  const double a = std::exp(-dt / p.broadband_time_s);
+  EXPECT_NEAR(std::sqrt(sum2 / n), p.broadband_sd_m * std::sqrt(0.5 * (1.0 + a)), 0.03 * p.broadband_sd_m);
 }

@@ -8,8 +8,8 @@
 //  - oscillatory N_b/rev load: amplitude A_osc at N_b Omega with a phase drawn at start and a
 //    slow first-order amplitude modulation (CV sigma_mod, correlation time tau_mod) [E];
 //  - frame vibration y_h = A_v sin(N_b Omega t + phi_v) + a broadband first-order Markov
-//    component (exact discrete form, drawn one sample ahead and interpolated across the
-//    sample: FrameSegment), its speed y_h' from the same expressions.
+//    component (exact discrete form, drawn one sample ahead; across the samples a uniform
+//    quadratic B-spline on the draws: FrameSegment), its speed y_h' from the same expressions.
 #include <cmath>
 
 #include "ehsa/core/rng.hpp"
@@ -39,15 +39,22 @@ struct FrameMotion {
   double pos_m;
   double vel_m_s;
 };
-// The frame motion over one sample, continuous in position: the N_b/rev sine evaluated at t,
-// the broadband part linear from its value at the sample start to the next one (drawn one
-// sample ahead), so the joint force has no steps at the sample instants.
+// The frame motion over one sample: the N_b/rev sine evaluated at t, and the broadband part a
+// uniform quadratic B-spline on three consecutive draws b_(k-1), b_k, b_(k+1) (the last drawn
+// one sample ahead), y = (1-u)^2/2 b_(k-1) + (1/2 + u - u^2) b_k + u^2/2 b_(k+1), u = (t -
+// t0)/dt. Position and speed are continuous at the sample instants (the joint's spring and
+// damper forces have no steps and no kinks from the broadband part). The linear interpolation
+// used before made y_h' a staircase: the joint damper (3e3 N s/m) stepped by ~50 N at every
+// sample and rang the 460 Hz sleeve mode (zeta 0.04), 18 of the 23 CVODE steps per sample
+// (bench_heli.cpp). The spline is the draws' 3-tap average at the knots: knot rms
+// sd sqrt((1 + a)/2), a = exp(-dt/tau) (0.954 sd at the reference 5 ms).
 struct FrameSegment {
   double amplitude_m = 0.0;
   double omega_rad_s = 0.0;
   double phase_rad = 0.0;
-  double broadband_start_m = 0.0;
-  double broadband_end_m = 0.0;
+  double broadband_prev_m = 0.0;   ///< b_(k-1)
+  double broadband_start_m = 0.0;  ///< b_k
+  double broadband_end_m = 0.0;    ///< b_(k+1)
   double t0_s = 0.0;
   double dt_s = 1.0e-3;
   FrameMotion at(double t_s) const;
@@ -68,7 +75,7 @@ class RotorLoadGenerator {
  private:
   RotorLoadParams p_;
   double phase_load_ = 0.0, phase_vib_ = 0.0;
-  double modulation_ = 0.0, broadband_ = 0.0, broadband_next_ = 0.0;
+  double modulation_ = 0.0, broadband_prev_ = 0.0, broadband_ = 0.0, broadband_next_ = 0.0;
   FrameSegment segment_;
   double t_ = 0.0, dt_ = 1.0e-3;
   FrameMotion frame_{0.0, 0.0};
