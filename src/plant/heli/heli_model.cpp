@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ehsa/plant/components/servovalve.hpp"
+#include "ehsa/plant/components/structural.hpp"
 
 namespace ehsa::plant {
 
@@ -45,9 +46,12 @@ HeliModel::HeliModel(const HeliParams& p) : p_(p) {
   xp_.assign(kStateCount, 0.0);
   f0_.assign(kStateCount, 0.0);
   f1_.assign(kStateCount, 0.0);
+  pattern_ = structural_pattern();
+  values_.assign(static_cast<std::size_t>(pattern_.nonzeros()), 0.0);
+  colour_columns();
 }
 
-bool HeliModel::jacobian(double t, const double* x, double* jac) {
+bool HeliModel::dq_jacobian_dense(double t, const double* x, double* jac) {
   const double sqrt_eps = std::sqrt(2.220446049250313e-16);
   rhs(t, x, f0_.data());
   for (int i = 0; i < kStateCount; ++i) xp_[static_cast<std::size_t>(i)] = x[i];
@@ -64,6 +68,106 @@ bool HeliModel::jacobian(double t, const double* x, double* jac) {
     }
   }
   return true;
+}
+
+bool HeliModel::sparse_jacobian(double t, const double* x, double* values) {
+  const double sqrt_eps = std::sqrt(2.220446049250313e-16);
+  rhs(t, x, f0_.data());
+  for (int i = 0; i < kStateCount; ++i) xp_[static_cast<std::size_t>(i)] = x[i];
+  for (std::size_t g = 0; g + 1 < colour_start_.size(); ++g) {
+    const auto c0 = static_cast<std::size_t>(colour_start_[g]), c1 = static_cast<std::size_t>(colour_start_[g + 1]);
+    for (std::size_t c = c0; c < c1; ++c) {
+      const auto j = static_cast<std::size_t>(colour_cols_[c]);
+      xp_[j] = x[j] + sqrt_eps * std::max(std::abs(x[j]), scale_[j]);
+    }
+    rhs(t, xp_.data(), f1_.data());
+    for (std::size_t c = c0; c < c1; ++c) {
+      const auto j = static_cast<std::size_t>(colour_cols_[c]);
+      const double h = sqrt_eps * std::max(std::abs(x[j]), scale_[j]);
+      const double inv = 1.0 / h;
+      xp_[j] = x[j];
+      for (int k = pattern_.col_start[j]; k < pattern_.col_start[j + 1]; ++k) {
+        const auto r = static_cast<std::size_t>(pattern_.row_index[static_cast<std::size_t>(k)]);
+        values[k] = (f1_[r] - f0_[r]) * inv;
+      }
+    }
+  }
+  return true;
+}
+
+bool HeliModel::jacobian(double t, const double* x, double* jac) {
+  if (!sparse_jacobian(t, x, values_.data())) return false;
+  const auto n = static_cast<std::size_t>(kStateCount);
+  std::fill(jac, jac + n * n, 0.0);
+  for (std::size_t j = 0; j < n; ++j)
+    for (int k = pattern_.col_start[j]; k < pattern_.col_start[j + 1]; ++k)
+      jac[j * n + static_cast<std::size_t>(pattern_.row_index[static_cast<std::size_t>(k)])] = values_[static_cast<std::size_t>(k)];
+  return true;
+}
+
+SparsityPattern HeliModel::structural_pattern() const {
+  using S = Structural<kStateCount>;
+  constexpr auto n = static_cast<std::size_t>(kStateCount);
+  std::vector<char> mask(n * n, 0);
+  auto add = [&](const std::vector<double>& x) {
+    std::vector<S> xs(n), dd(n);
+    for (std::size_t i = 0; i < n; ++i) xs[i] = S::variable(x[i], static_cast<int>(i));
+    HeliAux<S> a;
+    eval(in_.t0_s, xs.data(), dd.data(), a);
+    for (std::size_t row = 0; row < n; ++row)
+      for (std::size_t col = 0; col < n; ++col)
+        if (dd[row].deps.test(col)) mask[col * n + row] = 1;
+  };
+  const std::vector<double> rest = rest_state();
+  add(rest);
+  for (double side : {1.0, -1.0}) {
+    std::vector<double> s = rest;
+    for (int j = 0; j < kHeliActuators; ++j) {
+      const TandemConst& a = act_[static_cast<std::size_t>(j)];
+      const auto m = static_cast<std::size_t>(HeliLayout::actuator(j) + TandemState::kMech);
+      s[m + SleeveRodState::kRodPos] = s[m + SleeveRodState::kSleevePos] + side * 2.0 * a.mech.half_stroke_m;
+    }
+    add(s);
+    s = rest;
+    for (int j = 0; j < kHeliActuators; ++j) {
+      const TandemConst& a = act_[static_cast<std::size_t>(j)];
+      for (int base : {int(TandemState::kValveA), int(TandemState::kValveB)}) {
+        const ServoValveConst& v = base == TandemState::kValveA ? a.valve_a : a.valve_b;
+        s[static_cast<std::size_t>(HeliLayout::actuator(j) + base + ServoValveState::kTheta)] = side * 2.0 * v.xf0 / v.r;
+      }
+    }
+    add(s);
+  }
+  return SparsityPattern::from_dense_mask(kStateCount, mask);
+}
+
+void HeliModel::colour_columns() {
+  // Greedy, columns in order: each joins the first group none of whose columns shares a row.
+  constexpr auto n = static_cast<std::size_t>(kStateCount);
+  std::vector<std::vector<char>> used;  // per group: rows taken
+  std::vector<std::vector<int>> groups;
+  for (std::size_t j = 0; j < n; ++j) {
+    std::size_t g = 0;
+    for (; g < groups.size(); ++g) {
+      bool clash = false;
+      for (int k = pattern_.col_start[j]; k < pattern_.col_start[j + 1] && !clash; ++k)
+        clash = used[g][static_cast<std::size_t>(pattern_.row_index[static_cast<std::size_t>(k)])] != 0;
+      if (!clash) break;
+    }
+    if (g == groups.size()) {
+      groups.emplace_back();
+      used.emplace_back(n, 0);
+    }
+    groups[g].push_back(static_cast<int>(j));
+    for (int k = pattern_.col_start[j]; k < pattern_.col_start[j + 1]; ++k)
+      used[g][static_cast<std::size_t>(pattern_.row_index[static_cast<std::size_t>(k)])] = 1;
+  }
+  colour_start_.assign(1, 0);
+  colour_cols_.clear();
+  for (const auto& grp : groups) {
+    colour_cols_.insert(colour_cols_.end(), grp.begin(), grp.end());
+    colour_start_.push_back(static_cast<int>(colour_cols_.size()));
+  }
 }
 
 void HeliModel::set_condition(const HeliCondition& c) {
@@ -110,24 +214,25 @@ void HeliModel::set_condition(const HeliCondition& c) {
   }
 }
 
-void HeliModel::evaluate(double t, const double* x, double* dx, Aux& aux) const {
+template <class T>
+void HeliModel::eval(double t, const T* x, T* dx, HeliAux<T>& aux) const {
   using L = HeliLayout;
   using H = HydraulicSystemState;
   const double dt = t - in_.t0_s;
   const double r = std::clamp(dt / in_.dt_s, 0.0, 1.0);  // first-order hold across the sample
   const FrameMotion y = in_.frame.at(t);
   const MovingFrame<double> frame{y.pos_m, y.vel_m_s, -kGravity};
-  const double* sw = x + L::kSwash;
-  std::array<double, 3> rod_force{};
-  aux.users_supply = {0.0, 0.0};
-  aux.users_return = {0.0, 0.0};
+  const T* sw = x + L::kSwash;
+  std::array<T, 3> rod_force{};
+  aux.users_supply = {T(0.0), T(0.0)};
+  aux.users_return = {T(0.0), T(0.0)};
   for (int j = 0; j < kHeliActuators; ++j) {
     const auto js = static_cast<std::size_t>(j);
-    const double* s1 = x + L::system(0);
-    const double* s2 = x + L::system(1);
-    const HydraulicPorts<double> hs1{s1[H::kSupply], s1[H::kReturn]};
-    const HydraulicPorts<double> hs2{s2[H::kSupply], s2[H::kReturn]};
-    double port = 0.0, port_v = 0.0;
+    const T* s1 = x + L::system(0);
+    const T* s2 = x + L::system(1);
+    const HydraulicPorts<T> hs1{s1[H::kSupply], s1[H::kReturn]};
+    const HydraulicPorts<T> hs2{s2[H::kSupply], s2[H::kReturn]};
+    T port(0.0), port_v(0.0);
     if (j < 3) {
       const double c = std::cos(swash_.azimuth_rad[js]), s = std::sin(swash_.azimuth_rad[js]);
       port = sw[0] + swash_.radius_m * (sw[1] * c + sw[2] * s);
@@ -161,7 +266,10 @@ void HeliModel::evaluate(double t, const double* x, double* dx, Aux& aux) const 
                         tl.mass_kg;
 }
 
+void HeliModel::evaluate(double t, const double* x, double* dx, Aux& aux) const { eval(t, x, dx, aux); }
+
 bool HeliModel::rhs(double t, const double* x, double* dx) {
+  ++rhs_evals_;
   Aux aux;
   evaluate(t, x, dx, aux);
   return true;
@@ -248,10 +356,12 @@ CvodeOptions heli_cvode_options(const HeliParams& p, const HeliModel& m) {
   o.max_order = p.integrator.max_order;
   o.max_steps = p.integrator.max_steps_per_sample;
   o.max_step_s = p.integrator.max_step_s;
-  // Run-time-length kernels and Eigen's blocked dynamic LU: at 112 states 30 % faster per sample
-  // than fixed_size_kernels<112>() with DenseLu's unblocked loops (BM_HeliFirstAssembly 2.4 vs
-  // 3.4 ms), and allocation-free once HeliModel supplies its own Jacobian.
-  o.linear_solver = LinearSolverKind::kEigenDense;
+  o.stab_lim_det = p.integrator.stability_limit_detection;
+  o.dgmax_lsetup = p.integrator.lsetup_gamma_tolerance;
+  // KLU on the 682-entry pattern: BM_HeliFirstAssembly 1.2-1.4 -> 0.26 ms per sample with loads on
+  // (with the coloured Jacobian). Without KLU: run-time-length kernels and Eigen's blocked dynamic
+  // LU, 30 % faster than fixed_size_kernels<112>() with DenseLu's unblocked loops.
+  o.linear_solver = klu_available() ? LinearSolverKind::kKlu : LinearSolverKind::kEigenDense;
   return o;
 }
 

@@ -14,6 +14,7 @@
 
 #include "ehsa/plant/heli/heli_model.hpp"
 #include "ehsa/plant/heli/heli_simulation.hpp"
+#include "ehsa/plant/heli/mission.hpp"
 #include "ehsa/plant/integrator.hpp"
 
 // tests/support
@@ -153,4 +154,65 @@ TEST(HeliModelTest, EqualisationLoopHoldsWithoutLimitCycle) {
   };
   EXPECT_LT(swing(HeliParams{}.controller.equalisation_a_pa), 0.1e6);
   EXPECT_GT(swing(1e-9), 5e6);
+}
+
+// Forward flight (mission.hpp) at the reference integrator settings against rel_tol 1e-6: both
+// supply pressures agree to 0.1 MPa over the first 0.3 s, which holds the start-up transient
+// (the yokes hit their full-stroke stops at ~6 ms). Measured: ~300 Pa rms over 2 s. Before the
+// control chamber's bulk-modulus floor (hydraulic_system.hpp), HS02's P_c undershot below zero
+// there, stayed, and HS02 ran on its relief valve at 25.1 MPa: a 4.6 MPa difference.
+TEST(HeliModelTest, ForwardFlightSupplyMatchesTightReference) {
+  const HeliScenario sc = heli_scenario("forward-flight");
+  auto supply = [&](const HeliParams& p) {
+    HeliSimulation s(p, sc.condition, 42, sc.loads_on);
+    for (int k = 0; k < 300; ++k) s.step(sc.mission.command(s.time_s()));
+    return std::array<double, 2>{s.state()[static_cast<std::size_t>(L::system(0) + HydraulicSystemState::kSupply)],
+                                 s.state()[static_cast<std::size_t>(L::system(1) + HydraulicSystemState::kSupply)]};
+  };
+  const auto ref = supply(tight(HeliParams{}));
+  const auto run = supply(HeliParams{});
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(run[static_cast<std::size_t>(k)], ref[static_cast<std::size_t>(k)], 0.1e6) << k;
+    EXPECT_LT(run[static_cast<std::size_t>(k)], HeliParams{}.relief_valve.crack_pressure_pa) << k;
+  }
+}
+
+// The coloured sparse Jacobian (HeliModel::sparse_jacobian, what KLU factors) against the
+// column-by-column difference quotient on the dense matrix, at four states of a manoeuvre with
+// loads and vibration on (start-up, cruise, turn, recovery): every entry on the pattern equal
+// to the bit and every entry off it exactly zero in the dense one. Tolerance zero, because a
+// row that depends on one column of a colour group is computed from the same inputs, with the
+// same increment, as when that column is perturbed alone (and -ffp-contract=off); a pattern
+// that missed a dependency would show as a dense non-zero off the pattern or a polluted value.
+TEST(HeliModelTest, ColouredSparseJacobianEqualsDenseDifferenceQuotients) {
+  const HeliScenario sc = heli_scenario("manoeuvre");
+  HeliSimulation s(HeliParams{}, sc.condition, 5, true);
+  HeliModel& m = s.model();
+  const SparsityPattern pat = m.jacobian_pattern();
+  ASSERT_TRUE(pat.well_formed());
+  ASSERT_TRUE(pat.has_diagonal());
+  constexpr int n = HeliModel::kStateCount;
+  EXPECT_LT(m.jacobian_colours(), n / 3);  // the point of colouring (29 measured; 682 non-zeros)
+  RecordProperty("nonzeros", std::to_string(pat.nonzeros()));
+  RecordProperty("colours", std::to_string(m.jacobian_colours()));
+  std::vector<double> dense(static_cast<std::size_t>(n) * n), values(static_cast<std::size_t>(pat.nonzeros()));
+  int checked = 0;
+  for (int k = 0; k <= 6000; ++k) {
+    s.step(sc.mission.command(s.time_s()));
+    if (k != 10 && k != 2000 && k != 4500 && k != 6000) continue;
+    const std::vector<double> x = s.state();
+    ASSERT_TRUE(m.dq_jacobian_dense(s.time_s(), x.data(), dense.data()));
+    ASSERT_TRUE(m.sparse_jacobian(s.time_s(), x.data(), values.data()));
+    for (int c = 0; c < n; ++c)
+      for (int r = 0; r < n; ++r) {
+        const int at = pat.find(r, c);
+        const double d = dense[static_cast<std::size_t>(c) * n + static_cast<std::size_t>(r)];
+        if (at < 0)
+          EXPECT_EQ(d, 0.0) << "off-pattern (" << r << ", " << c << ") at sample " << k;
+        else
+          EXPECT_EQ(values[static_cast<std::size_t>(at)], d) << "(" << r << ", " << c << ") at sample " << k;
+      }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4);
 }

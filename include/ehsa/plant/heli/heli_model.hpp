@@ -6,7 +6,8 @@
 //
 // First assembly (what is not here yet is listed in the plant README): the line lumps' volumes
 // sit in the supply and return galleries but their resistances are not modelled, the Jacobian
-// is CVODE's difference quotient on the dense matrix, the inputs (currents, rotor load) are
+// is a coloured difference quotient on the structural pattern (factored by KLU,
+// heli_cvode_options), not yet per-component duals, the inputs (currents, rotor load) are
 // ramped over a sample and the frame motion is continuous (FrameSegment), and the slow
 // states (wear, debris, clogging, temperature) enter as per-sample constants through
 // HeliModel::set_condition.
@@ -60,6 +61,14 @@ struct HeliCondition {
   std::array<std::array<double, 2>, kHeliActuators> null_bias_a{};   ///< valve a, valve b
 };
 
+// Algebraic quantities of one evaluation (for truth and tests), on the evaluation's scalar.
+template <class T>
+struct HeliAux {
+  std::array<HydraulicSystemFlows<T>, kHeliSystems> sys;
+  std::array<TandemOutputs<T>, kHeliActuators> act;
+  std::array<T, kHeliSystems> users_supply{}, users_return{};
+};
+
 class HeliModel : public OdeSystem {
  public:
   static constexpr int kStateCount = HeliLayout::kCount;
@@ -67,11 +76,24 @@ class HeliModel : public OdeSystem {
 
   int size() const override { return kStateCount; }
   bool rhs(double t, const double* x, double* dx) override;
-  // Forward difference quotients, column by column, on preallocated buffers (CVODE's own DQ
-  // Jacobian allocates a vector per call): increment sqrt(eps) max(|x_j|, scale_j) as CVODE's.
-  // The sparse component Jacobian on duals is the next step (plant README).
-  bool jacobian(double t, const double* x, double* jac) override;
+  // Jacobian by forward difference quotients on the structural pattern, coloured (Curtis,
+  // Powell and Reid 1974): columns that share no row are perturbed together, so one RHS
+  // evaluation gives a whole colour group (jacobian_colours() groups, against 112 columns).
+  // Increment sqrt(eps) max(|x_j|, scale_j) as CVODE's; preallocated buffers. Each value is
+  // bit-identical to the column-by-column quotient (dq_jacobian_dense): a row that depends on
+  // one column of a group is computed from the same inputs as with that column alone.
+  bool jacobian(double t, const double* x, double* jac) override;  // dense, column-major
   bool has_jacobian() const override { return true; }
+  bool has_sparse_jacobian() const override { return true; }
+  // The union of the RHS's dependencies on Structural<112> at the rest state and in each value
+  // branch (every rod on either end stop, every flapper on either nozzle).
+  SparsityPattern jacobian_pattern() const override { return pattern_; }
+  bool sparse_jacobian(double t, const double* x, double* values) override;
+  // The reference: one RHS per column, every entry of the dense matrix (column-major).
+  bool dq_jacobian_dense(double t, const double* x, double* jac);
+  int jacobian_colours() const { return static_cast<int>(colour_start_.size()) - 1; }
+  // Right-hand-side evaluations since construction, CVODE's and the difference quotients'.
+  long rhs_evaluations() const { return rhs_evals_; }
 
   void set_inputs(const HeliOdeInputs& in) { in_ = in; }
   void set_condition(const HeliCondition& c);
@@ -85,12 +107,7 @@ class HeliModel : public OdeSystem {
   const TandemConst& actuator(int j) const { return act_[static_cast<std::size_t>(j)]; }
   const SwashPlateParams& swash() const { return swash_; }
 
-  // Algebraic quantities of one evaluation (for truth and tests).
-  struct Aux {
-    std::array<HydraulicSystemFlows<double>, kHeliSystems> sys;
-    std::array<TandemOutputs<double>, kHeliActuators> act;
-    std::array<double, kHeliSystems> users_supply{}, users_return{};
-  };
+  using Aux = HeliAux<double>;
   void evaluate(double t, const double* x, double* dx, Aux& aux) const;
 
  private:
@@ -101,12 +118,23 @@ class HeliModel : public OdeSystem {
   std::array<TandemConst, kHeliActuators> act_;
   std::array<FluidState, kHeliSystems> fluid_;
   SwashPlateParams swash_;
-  std::vector<double> scale_, xp_, f0_, f1_;  // Jacobian scratch, sized at construction
+  template <class T>
+  void eval(double t, const T* x, T* dx, HeliAux<T>& aux) const;
+  SparsityPattern structural_pattern() const;
+  void colour_columns();
+
+  std::vector<double> scale_, xp_, f0_, f1_, values_;  // Jacobian scratch, sized at construction
+  SparsityPattern pattern_;
+  std::vector<int> colour_start_, colour_cols_;  // column groups (CSR)
+  long rhs_evals_ = 0;
 };
 
 // The helicopter's integrator configuration, in one place for every driver of HeliModel
 // (HeliSimulation, the generic SampledPlant): tolerances from p.integrator scaled by the model's
-// state scales, order and step limits, and the linear solver the model's Jacobian is built for.
+// state scales, order and step limits, stability-limit detection and the LU-setup gamma
+// threshold, and the linear solver: KLU on the model's pattern (jacobian_pattern,
+// sparse_jacobian) when the build has sunlinsol_klu, else Eigen's dynamic dense LU on the same
+// coloured difference quotients scattered into the dense matrix.
 CvodeOptions heli_cvode_options(const HeliParams& p, const HeliModel& m);
 
 }  // namespace ehsa::plant
