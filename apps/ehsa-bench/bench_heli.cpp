@@ -38,12 +38,14 @@
 // Loosening only the speed tolerances (x30, x100) lost both supplies (to 2 MPa, rods on their
 // stops) in forward flight: not a usable lever.
 // BM_PlantHelicopter, first figure: 339 us per sample (2.9x real time), 23.8 steps, 117 RHS (79
-// of them difference quotients), 2.6 Jacobians, 7.1 KLU setups per sample. Variants measured
+// of them difference quotients), 2.6 Jacobians, 7.1 KLU setups per sample; with the compiled
+// sparse-matrix kernels (integrator.cpp; perf: 14 % -> 4 %) 288-318 us (3.1-3.5x), the same
+// counts. BM_PlantHelicopterWideFriction at that point: 57 us, 8.8 steps (17x). Variants measured
 // the same minutes (forward flight, 0.5 s each; not kept as benchmarks): BDF order 5 / 3 with
 // stability-limit detection 40 / 33 steps; LU-setup gamma threshold 0.6 / 1.0: 24.8 / 26.0
 // steps; seal friction smooth-sign width 10 mm/s instead of 1 mm/s: 8.8 steps, 0.03 Newton
 // failures (from 2.6), 76 us per sample (13x), at 3-5 bar rms in chamber dP against the 1 mm/s
-// model (plant README: a physics decision, not adopted).
+// model (plant README: a physics decision, not adopted; BM_PlantHelicopterWideFriction).
 #include <benchmark/benchmark.h>
 
 #include "bench_counters.hpp"
@@ -74,8 +76,7 @@ void BM_HeliFirstAssembly(benchmark::State& state) {
 }
 BENCHMARK(BM_HeliFirstAssembly)->Arg(1)->Arg(0)->MinTime(2.0)->Unit(benchmark::kMicrosecond);
 
-void BM_PlantHelicopter(benchmark::State& state) {
-  const ehsa::plant::HeliParams p;
+void plant_helicopter(benchmark::State& state, const ehsa::plant::HeliParams& p) {
   const ehsa::plant::HeliScenario sc = ehsa::plant::heli_scenario("forward-flight");
   ehsa::plant::HeliSimulation sim(p, sc.condition, 42, true);
   const double dt = p.controller.sample_period_s;
@@ -87,6 +88,16 @@ void BM_PlantHelicopter(benchmark::State& state) {
   state.counters["rhs_per_sample"] =
       static_cast<double>(sim.model().rhs_evaluations() - rhs0) / static_cast<double>(state.iterations());
 }
+void BM_PlantHelicopter(benchmark::State& state) { plant_helicopter(state, ehsa::plant::HeliParams{}); }
 BENCHMARK(BM_PlantHelicopter)->MinTime(2.0)->Unit(benchmark::kMicrosecond);
+
+// The same with the seal friction's smooth-sign width at 10 mm/s instead of the reference 1 mm/s
+// (the measured lever of the plant README, not the reference model).
+void BM_PlantHelicopterWideFriction(benchmark::State& state) {
+  ehsa::plant::HeliParams p;
+  p.friction.seal_velocity_m_s = 1.0e-2;
+  plant_helicopter(state, p);
+}
+BENCHMARK(BM_PlantHelicopterWideFriction)->MinTime(2.0)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -50,6 +50,75 @@ struct LinSolDeleter {
   void operator()(SUNLinearSolver ls) const { SUNLinSolFree(ls); }
 };
 
+#ifdef EHSA_PLANT_HAVE_KLU
+// Compiled replacements for the three sparse-matrix kernels CVODE's linear-solver interface
+// calls per setup (zero, copy to and from the saved Jacobian, I - gamma J), installed on the
+// KLU path's matrix and its clones like the dense ones (Debian's SUNDIALS is built at -O0: they
+// were 14 % of BM_PlantHelicopter, perf). The same IEEE operations in the same order as
+// sunmatrix_sparse.c of SUNDIALS 6.4, so every value is bit-identical; a copy into a smaller
+// matrix and a scale-add on a pattern without its full diagonal fall back to the library's
+// (which reallocate).
+int sparse_zero(SUNMatrix a) {
+  const sunindextype nnz = SM_NNZ_S(a), np = SM_NP_S(a);
+  realtype* x = SM_DATA_S(a);
+  sunindextype* iv = SM_INDEXVALS_S(a);
+  sunindextype* ip = SM_INDEXPTRS_S(a);
+  for (sunindextype i = 0; i < nnz; ++i) {
+    x[i] = 0.0;
+    iv[i] = 0;
+  }
+  for (sunindextype i = 0; i <= np; ++i) ip[i] = 0;
+  return SUNMAT_SUCCESS;
+}
+int sparse_copy(SUNMatrix a, SUNMatrix b) {
+  const sunindextype np = SM_NP_S(a), nz = SM_INDEXPTRS_S(a)[np];
+  if (SM_NNZ_S(b) < nz || SM_NP_S(b) != np || SM_SPARSETYPE_S(a) != SM_SPARSETYPE_S(b)) return SUNMatCopy_Sparse(a, b);
+  sparse_zero(b);
+  const realtype* ax = SM_DATA_S(a);
+  const sunindextype* ai = SM_INDEXVALS_S(a);
+  const sunindextype* ap = SM_INDEXPTRS_S(a);
+  realtype* bx = SM_DATA_S(b);
+  sunindextype* bi = SM_INDEXVALS_S(b);
+  sunindextype* bp = SM_INDEXPTRS_S(b);
+  for (sunindextype i = 0; i < nz; ++i) {
+    bx[i] = ax[i];
+    bi[i] = ai[i];
+  }
+  for (sunindextype i = 0; i <= np; ++i) bp[i] = ap[i];
+  return SUNMAT_SUCCESS;
+}
+int sparse_scale_add_i(realtype c, SUNMatrix a) {
+  const sunindextype np = SM_NP_S(a);
+  const sunindextype* ai = SM_INDEXVALS_S(a);
+  const sunindextype* ap = SM_INDEXPTRS_S(a);
+  realtype* ax = SM_DATA_S(a);
+  const sunindextype diag = std::min(SM_ROWS_S(a), SM_COLUMNS_S(a));
+  for (sunindextype j = 0; j < diag; ++j) {
+    bool found = false;
+    for (sunindextype i = ap[j]; i < ap[j + 1] && !found; ++i) found = ai[i] == j;
+    if (!found) return SUNMatScaleAddI_Sparse(c, a);
+  }
+  for (sunindextype j = 0; j < np; ++j)
+    for (sunindextype i = ap[j]; i < ap[j + 1]; ++i) {
+      ax[i] *= c;
+      if (ai[i] == j) ax[i] += 1.0;
+    }
+  return SUNMAT_SUCCESS;
+}
+void install_sparse(SUNMatrix a);
+SUNMatrix sparse_clone(SUNMatrix a) {
+  SUNMatrix b = SUNSparseMatrix(SM_ROWS_S(a), SM_COLUMNS_S(a), SM_NNZ_S(a), SM_SPARSETYPE_S(a), a->sunctx);
+  if (b) install_sparse(b);
+  return b;
+}
+void install_sparse(SUNMatrix a) {
+  a->ops->zero = &sparse_zero;
+  a->ops->copy = &sparse_copy;
+  a->ops->scaleaddi = &sparse_scale_add_i;
+  a->ops->clone = &sparse_clone;
+}
+#endif
+
 SUNLinearSolver make_linear_solver(LinearSolverKind kind, N_Vector y, SUNMatrix a, SUNContext ctx,
                                    int n, bool compiled, const FixedSizeKernels& k) {
   if (kind == LinearSolverKind::kSundialsDense) return SUNLinSol_Dense(y, a, ctx);
@@ -229,6 +298,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, const std::vector<double>& x0, 
                         "CV_ILL_INPUT (Jacobian pattern: n x n CSC, sorted rows, full diagonal)", t0, x0);
     impl_->mat.reset(SUNSparseMatrix(n, n, p.nonzeros(), CSC_MAT, ctx));
     if (!impl_->mat) throw SolverError("SUNSparseMatrix", -20, "CV_MEM_FAIL", t0, x0);
+    if (opt.compiled_kernels) install_sparse(impl_->mat.get());
 #else
     throw SolverError("SUNLinSol_KLU", -22, "CV_ILL_INPUT (built without sunlinsol_klu)", t0, x0);
 #endif

@@ -246,6 +246,22 @@ TEST(CvodeIntegratorTest, KluOnTheSparsePatternFollowsTheClosedFormLikeTheDenseL
   EXPECT_GT(klu.stats.jac_evals, 0);
 }
 
+// The compiled sparse-matrix kernels of the KLU path (zero, copy, I - gamma J, clone) with the
+// compiled vector kernels reproduce SUNDIALS' own to the bit: same trajectory, same counts.
+TEST(CvodeIntegratorTest, KluCompiledKernelsMatchTheLibraryBitForBit) {
+  if (!klu_available()) GTEST_SKIP() << "built without sunlinsol_klu";
+  LinearFive sys;
+  const double t_end = 0.4;
+  const Outcome compiled = integrate(sys, tight(LinearSolverKind::kKlu, true), &fixed_size_kernels<5>(), t_end);
+  const Outcome library = integrate(sys, tight(LinearSolverKind::kKlu, false), &fixed_size_kernels<5>(), t_end);
+  for (int i = 0; i < 5; ++i)
+    EXPECT_TRUE(same_bits(compiled.x[static_cast<std::size_t>(i)], library.x[static_cast<std::size_t>(i)])) << "state " << i;
+  EXPECT_GT(compiled.stats.lin_setups, 10);
+  EXPECT_EQ(compiled.stats.steps, library.stats.steps);
+  EXPECT_EQ(compiled.stats.lin_setups, library.stats.lin_setups);
+  EXPECT_EQ(compiled.stats.jac_evals, library.stats.jac_evals);
+}
+
 // The EHSA model's sparse form is its dense Jacobian restricted to the pattern: at states in
 // the free stroke, on both end stops and with the flapper on both nozzles (every value branch)
 // and for several parameter sets, every non-zero of the dense dual Jacobian lies in the

@@ -216,3 +216,27 @@ TEST(HeliModelTest, ColouredSparseJacobianEqualsDenseDifferenceQuotients) {
   }
   EXPECT_EQ(checked, 4);
 }
+
+// The helicopter on KLU with the compiled kernels (vector and sparse matrix) follows the
+// library's kernels to the bit over 100 samples from the pressurised rest under fixed currents.
+TEST(HeliModelTest, KluCompiledKernelsMatchTheLibraryBitForBit) {
+  if (!klu_available()) GTEST_SKIP() << "built without sunlinsol_klu";
+  const HeliParams p;
+  auto run = [&](bool compiled) {
+    HeliModel m(p);
+    HeliOdeInputs u;
+    u.current_a = {1e-3, -1e-3, 5e-4, 2e-3};
+    u.current_b = u.current_a;
+    m.set_inputs(u);
+    CvodeOptions o = heli_cvode_options(p, m);
+    o.compiled_kernels = compiled;
+    CvodeIntegrator in(m, m.rest_state(), 0.0, o);
+    for (int k = 1; k <= 100; ++k) in.advance_to(k * 1e-3);
+    return std::pair{in.state(), in.stats()};
+  };
+  const auto a = run(true), b = run(false);
+  for (std::size_t i = 0; i < a.first.size(); ++i) EXPECT_EQ(a.first[i], b.first[i]) << i;
+  EXPECT_EQ(a.second.steps, b.second.steps);
+  EXPECT_EQ(a.second.lin_setups, b.second.lin_setups);
+  EXPECT_GT(a.second.lin_setups, 5);
+}
