@@ -99,15 +99,7 @@ void ChannelMeanExtractor::add(const core::SensorFrame& frame) noexcept {
 }
 
 FeatureResult ChannelMeanExtractor::finish() const noexcept {
-  FeatureResult r;
-  if (used_ < config_.min_samples || used_ == 0) {
-    r.reason = NoFeature::kTooFewSamples;
-    return r;
-  }
-  r.status = Status::kOk;
-  r.reason = NoFeature::kNone;
-  r.value = sum_ / static_cast<double>(used_);
-  return r;
+  return mean_feature(sum_, used_, config_.min_samples);
 }
 
 }  // namespace ehsa::features

@@ -43,4 +43,17 @@ struct FeatureResult {
   double dp_zero_pa = 0.0;     ///< (Pa), valid when dp_zero_valid
 };
 
+// A window mean as a feature: sum / used, or kTooFewSamples below min_samples (or none at all).
+inline FeatureResult mean_feature(double sum, std::uint32_t used, std::uint32_t min_samples) noexcept {
+  FeatureResult r;
+  if (used < min_samples || used == 0) {
+    r.reason = NoFeature::kTooFewSamples;
+    return r;
+  }
+  r.status = core::Status::kOk;
+  r.reason = NoFeature::kNone;
+  r.value = sum / static_cast<double>(used);
+  return r;
+}
+
 }  // namespace ehsa::features

@@ -1,0 +1,79 @@
+#pragma once
+// The helicopter's filter-clogging features (seed 001 eq. 19 and 21; HELICOPTER.md 4.1): the HP
+// filter's hydraulic resistance over a window, referred to 40 C,
+//
+//   F_fo = mean over gated samples of |dP_f / Q| nu_40 / nu(T)      (Pa s/m^3)
+//
+// dP_f the filter's differential transducer, T the tank temperature, and Q the flow through the
+// filter from one of three sources:
+//   kFlowChannel       F_fo1: the virtual flow sensor (calibrated orifice, its offline map);
+//   kRodSpeeds         F_fo2 as HELICOPTER.md fixes it: sum_i A_i |x_dot_i| + Q_tare, the rod
+//                      speeds from filtered derivatives of the rod LVDTs (a double-acting
+//                      actuator draws from the supply whichever way it moves), Q_tare the
+//                      valves' null flows and leaks;
+//   kRodSpeedsSigned   the printed eq. 21: |sum_i A_i x_dot_i| + Q_tare, beside it for the
+//                      ranking (opposite motions cancel).
+// dP_f and Q are low-passed (2nd order, cutoff_hz: the seed's 0.5 Hz) before the ratio; the
+// samples of the first settle_s are the filters' settling; a sample counts only with the
+// conditioned Q at or above min_flow_m3_s (at low flow the orifice's dP is in the noise) and T
+// at or above min_temp_k (the cold-oil lockout of the filter indicator). The viscosity law is
+// the fluid's own (kVogelMil83282 for the helicopter's oil). Allocation-free, no exceptions.
+#include <cstdint>
+
+#include "ehsa/core/sensor_frame.hpp"
+#include "ehsa/core/status.hpp"
+#include "ehsa/features/extractor.hpp"
+#include "ehsa/features/viscosity.hpp"
+#include "ehsa/signal/derivative.hpp"
+#include "ehsa/signal/low_pass.hpp"
+
+namespace ehsa::features {
+
+inline constexpr std::uint32_t kMaxFlowRods = 4;
+
+enum class FlowSource : std::uint8_t { kFlowChannel = 0, kRodSpeeds = 1, kRodSpeedsSigned = 2 };
+
+struct FilterResistanceConfig {
+  std::uint8_t dp_channel = 0;     ///< filter differential pressure (Pa)
+  std::uint8_t temp_channel = 0;   ///< oil temperature (K)
+  FlowSource flow_source = FlowSource::kFlowChannel;
+  std::uint8_t flow_channel = 0;   ///< kFlowChannel: the flow (m^3/s)
+  std::uint32_t rod_count = 0;     ///< kRodSpeeds*: rod LVDT channels used (1 .. kMaxFlowRods)
+  std::uint8_t rod_channel[kMaxFlowRods] = {};  ///< rod positions (m)
+  double rod_area_m2[kMaxFlowRods] = {};        ///< piston area each rod's supply side feeds (m^2, > 0)
+  double tare_flow_m3_s = 0.0;     ///< kRodSpeeds*: flow drawn at rest, added to the estimate (>= 0)
+  double cutoff_hz = 0.5;          ///< low-pass of dP_f and Q (Hz) [S sec. 6.3]
+  double speed_bandwidth_hz = 5.0; ///< rod-speed derivative bandwidth (Hz)
+  double settle_s = 3.0;           ///< samples ignored at the start of the window (s): a flow
+                                   ///< step through the 0.5 Hz low-pass is within 0.2 % by then
+  double min_flow_m3_s = 5.0e-5;   ///< gate: conditioned Q >= 3 l/min [E]
+  double min_temp_k = 253.15;      ///< gate: T >= this (K)
+  std::uint32_t min_samples = 100; ///< fewer gated samples: no feature
+  VogelFit viscosity = kVogelMil83282;
+};
+
+class FilterResistanceExtractor {
+ public:
+  core::Status configure(const FilterResistanceConfig& config, double sample_hz) noexcept;
+  void begin(const core::SensorFrame& first) noexcept;
+  // Precondition: configured, and the channels it reads finite and bounded (the engine's
+  // screen checks them).
+  void add(const core::SensorFrame& frame) noexcept;
+  FeatureResult finish() const noexcept;
+
+  std::uint32_t gated_samples() const noexcept { return used_; }
+
+ private:
+  double raw_flow(const core::SensorFrame& frame) noexcept;
+
+  FilterResistanceConfig config_{};
+  std::uint32_t settle_samples_ = 0;
+  std::uint32_t samples_ = 0;
+  std::uint32_t used_ = 0;
+  double sum_ = 0.0;
+  signal::LowPass2 lp_dp_{};
+  signal::LowPass2 lp_q_{};
+  signal::Derivative speed_[kMaxFlowRods]{};
+};
+
+}  // namespace ehsa::features
