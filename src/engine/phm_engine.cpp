@@ -41,6 +41,16 @@ bool features_input_screened(const FrameChecks& checks, const ChainConfig& cc) n
     }
     case features::FeatureKind::kChannelMean:
       return screened_and_bounded(checks, cc.channel_mean.channel);
+    case features::FeatureKind::kFilterResistance: {
+      const features::FilterResistanceConfig& f = cc.filter_resistance;
+      if (!screened_and_bounded(checks, f.dp_channel) || !screened_and_bounded(checks, f.temp_channel))
+        return false;
+      if (f.flow_source == features::FlowSource::kFlowChannel)
+        return screened_and_bounded(checks, f.flow_channel);
+      for (std::uint32_t i = 0; i < f.rod_count && i < features::kMaxFlowRods; ++i)
+        if (!screened_and_bounded(checks, f.rod_channel[i])) return false;
+      return true;
+    }
   }
   return false;
 }
@@ -73,7 +83,7 @@ Status PhmEngineT<N>::init(const EngineConfig& c) noexcept {
   FeatureSlot probe;
   for (std::uint32_t k = 0; k < c.chain_count; ++k) {
     const ChainConfig& cc = c.chains[k];
-    s = probe.configure(cc.feature_kind, cc.pressure_gain, cc.channel_mean, c.sample_hz);
+    s = probe.configure(cc.feature_kind, cc.pressure_gain, cc.channel_mean, cc.filter_resistance, c.sample_hz);
     if (s != Status::kOk) return s;
     s = Chain::validate(cc);
     if (s != Status::kOk) return s;
@@ -92,7 +102,7 @@ Status PhmEngineT<N>::init(const EngineConfig& c) noexcept {
   bool need_temperature = false;
   for (std::uint32_t k = 0; k < c.chain_count; ++k) {
     const ChainConfig& cc = c.chains[k];
-    (void)features_[k].configure(cc.feature_kind, cc.pressure_gain, cc.channel_mean, c.sample_hz);
+    (void)features_[k].configure(cc.feature_kind, cc.pressure_gain, cc.channel_mean, cc.filter_resistance, c.sample_hz);
     (void)chains_[k].configure(cc);
     phases = static_cast<std::uint8_t>(phases | phase_bit(cc.window_phase));
     need_temperature =

@@ -1,5 +1,6 @@
 ehsa_add_gtest(test_engine SOURCES test_engine.cpp LIBS ehsa::core ehsa::eval LABELS core)
 ehsa_add_gtest(test_call_budget SOURCES test_call_budget.cpp LIBS ehsa::core ehsa::eval LABELS core)
+ehsa_add_gtest(test_engine_filter_feature SOURCES test_engine_filter_feature.cpp LIBS ehsa::core ehsa::eval LABELS core)
 ehsa_add_gtest(test_fault_chain_model SOURCES test_fault_chain_model.cpp LIBS ehsa::core
   LABELS core)
 ehsa_add_gtest(test_frame_screen_segmenter SOURCES test_frame_screen_segmenter.cpp

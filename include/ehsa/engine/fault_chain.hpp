@@ -29,7 +29,9 @@
 #include "ehsa/engine/health_report.hpp"
 #include "ehsa/engine/sensor_check.hpp"
 #include "ehsa/features/extractor.hpp"
+#include "ehsa/features/filter_resistance.hpp"
 #include "ehsa/features/viscosity.hpp"
+#include "ehsa/features/filter_resistance.hpp"
 #include "ehsa/features/window_extractors.hpp"
 #include "ehsa/prognosis/growth_model.hpp"
 #include "ehsa/prognosis/particle_filter.hpp"
@@ -66,6 +68,7 @@ struct ChainConfig {
   features::FeatureKind feature_kind = features::FeatureKind::kPressureGain;
   features::PressureGainExtractorConfig pressure_gain{};  ///< for kPressureGain
   features::ChannelMeanConfig channel_mean{};             ///< for kChannelMean
+  features::FilterResistanceConfig filter_resistance{};   ///< for kFilterResistance
   // dP transducer zero check (sensor_check.hpp; kPressureGain windows only). Off by default.
   SensorCheckConfig sensor_check{};
 

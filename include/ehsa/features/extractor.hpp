@@ -23,6 +23,7 @@ namespace ehsa::features {
 enum class FeatureKind : std::uint8_t {
   kPressureGain = 0,  ///< blocked-load pressure gain of a BIT run (pressure_gain.hpp)
   kChannelMean = 1,   ///< mean of one channel over the window's settled samples
+  kFilterResistance = 2,  ///< seed 001's F_fo1 / F_fo2 (filter_resistance.hpp)
 };
 
 // Why a window gave no feature (FeatureResult::reason).
