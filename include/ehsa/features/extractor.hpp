@@ -23,6 +23,7 @@ namespace ehsa::features {
 enum class FeatureKind : std::uint8_t {
   kPressureGain = 0,  ///< blocked-load pressure gain of a BIT run (pressure_gain.hpp)
   kChannelMean = 1,   ///< mean of one channel over the window's settled samples
+  kFilterResistance = 2,  ///< seed 001's F_fo1 / F_fo2 (filter_resistance.hpp)
 };
 
 // Why a window gave no feature (FeatureResult::reason).
@@ -42,5 +43,18 @@ struct FeatureResult {
   bool dp_zero_valid = false;  ///< enough moving samples in both directions
   double dp_zero_pa = 0.0;     ///< (Pa), valid when dp_zero_valid
 };
+
+// A window mean as a feature: sum / used, or kTooFewSamples below min_samples (or none at all).
+inline FeatureResult mean_feature(double sum, std::uint32_t used, std::uint32_t min_samples) noexcept {
+  FeatureResult r;
+  if (used < min_samples || used == 0) {
+    r.reason = NoFeature::kTooFewSamples;
+    return r;
+  }
+  r.status = core::Status::kOk;
+  r.reason = NoFeature::kNone;
+  r.value = sum / static_cast<double>(used);
+  return r;
+}
 
 }  // namespace ehsa::features
