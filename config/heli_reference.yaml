@@ -276,6 +276,7 @@ controller:
   current_limit_a: 0.01                    # [E]; valid [1e-4, 0.2]
   equalisation_a_pa: 3e-10                 # K_eq, 0.03 mA per bar (A/Pa) [E]; HELICOPTER.md 1.4 has 1e-9, which makes the TRA's equalisation loop (valve pressure gain x K_eq ~ 200) a 20 MPa limit cycle, seen at rel_tol 1e-5 and hidden by BDF2 at 1e-3; valid [0, 1e-6]
   null_bias_spread_a: 1e-4                 # +/- 1 % of rated per valve, drawn [E]; valid [0, 0.01]
+  loop_feedback: true-stroke               # one of rod-lvdt, true-stroke [E]; a real FCC closes on its demodulated rod LVDTs; true-stroke for checks that need the noise-free loop
 
 sensors:
   rod_lvdt:
@@ -335,3 +336,39 @@ integrator:
   max_order: 2                             # [E]; valid [1, 5]
   max_steps_per_sample: 500                # [E]; valid [1, 1e6]
   max_step_s: 0                            # [E] (s); valid [0, 1e300]
+
+condition:
+  hs1:
+    oil_temp_k: 313.15                     # 40 C [E] HELICOPTER.md 1.4 reference (K); valid [200, 450]
+    hp_clogging: 0                         # clean element [E]; valid [0, 0.99]
+    lp_clogging: 0                         # clean element [E]; valid [0, 0.99]
+    pump_wear_depth_m: 0                   # leak-path depth from wear, 3.4 [E] (m); valid [0, 1e-4]
+  hs2:
+    oil_temp_k: 313.15                     # 40 C [E] HELICOPTER.md 1.4 reference (K); valid [200, 450]
+    hp_clogging: 0                         # clean element [E]; valid [0, 0.99]
+    lp_clogging: 0                         # clean element [E]; valid [0, 0.99]
+    pump_wear_depth_m: 0                   # leak-path depth from wear, 3.4 [E] (m); valid [0, 1e-4]
+  mra1:
+    piston_a_worn_m3: 0                    # piston seal, chambers 1-2, eq. (11) [E] (m^3); valid [0, 1e-7]
+    gland_worn_m3: 0                       # gland seal between the halves [E] (m^3); valid [0, 1e-7]
+    piston_b_worn_m3: 0                    # piston seal, chambers 3-4 [E] (m^3); valid [0, 1e-7]
+    null_bias_a_a: 0                       # valve a null bias [E] (A); valid [-0.01, 0.01]
+    null_bias_b_a: 0                       # valve b null bias [E] (A); valid [-0.01, 0.01]
+  mra2:
+    piston_a_worn_m3: 0                    # piston seal, chambers 1-2, eq. (11) [E] (m^3); valid [0, 1e-7]
+    gland_worn_m3: 0                       # gland seal between the halves [E] (m^3); valid [0, 1e-7]
+    piston_b_worn_m3: 0                    # piston seal, chambers 3-4 [E] (m^3); valid [0, 1e-7]
+    null_bias_a_a: 0                       # valve a null bias [E] (A); valid [-0.01, 0.01]
+    null_bias_b_a: 0                       # valve b null bias [E] (A); valid [-0.01, 0.01]
+  mra3:
+    piston_a_worn_m3: 0                    # piston seal, chambers 1-2, eq. (11) [E] (m^3); valid [0, 1e-7]
+    gland_worn_m3: 0                       # gland seal between the halves [E] (m^3); valid [0, 1e-7]
+    piston_b_worn_m3: 0                    # piston seal, chambers 3-4 [E] (m^3); valid [0, 1e-7]
+    null_bias_a_a: 0                       # valve a null bias [E] (A); valid [-0.01, 0.01]
+    null_bias_b_a: 0                       # valve b null bias [E] (A); valid [-0.01, 0.01]
+  tra:
+    piston_a_worn_m3: 0                    # piston seal, chambers 1-2, eq. (11) [E] (m^3); valid [0, 1e-7]
+    gland_worn_m3: 0                       # gland seal between the halves [E] (m^3); valid [0, 1e-7]
+    piston_b_worn_m3: 0                    # piston seal, chambers 3-4 [E] (m^3); valid [0, 1e-7]
+    null_bias_a_a: 0                       # valve a null bias [E] (A); valid [-0.01, 0.01]
+    null_bias_b_a: 0                       # valve b null bias [E] (A); valid [-0.01, 0.01]

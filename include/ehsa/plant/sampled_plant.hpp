@@ -9,7 +9,7 @@
 //   - the seeded random generator (one stream per plant; the model draws from it in a fixed
 //     order, so the same seed gives the same bits);
 //   - the CVODE integrator, built once for the model's state count (compiled kernels and
-//     DenseLu<Model::kStateCount>), reinitialised (CVodeReInit) when new parameters are applied
+//     DenseLu<Model::kStateCount>, unless the model's hooks below choose otherwise), reinitialised (CVodeReInit) when new parameters are applied
 //     and rebuilt only when the linear solver or the Jacobian source changes;
 //   - parameter profiles (degradation.hpp), resolved to a field pointer once, written every
 //     sample with only the changed value's range and the model's cross-field rules checked;
@@ -30,6 +30,16 @@
 //   void fill_truth_states(const double* x, double t, const HeldInputs<kHeldCount>&, Truth&) const;
 //   void complete_truth(const double* x, double t, Truth&) const;
 //   Frame sample(const Inputs&, const Truth&, core::Rng&).
+// Optional hooks (detected at compile time; without them the driver does what it always did):
+//   CvodeOptions cvode_options() const: the model's own integrator configuration (tolerances,
+//     linear solver: a large sparse model chooses KLU here) in place of
+//     make_cvode_options(integrator_params(), state_scale());
+//   static constexpr bool kFixedSizeKernels: false builds the integrator with the run-time-length
+//     kernels and Eigen's blocked dynamic LU instead of fixed_size_kernels<N>() and DenseLu<N>
+//     (at ~100 states the unrolled fixed-size code is the slower);
+//   static constexpr bool kHoldStartsAtFirstTarget: true starts every held value of the first
+//     sample at its own target (no ramp from zero: a 30 kN rotor load is not applied as a ramp
+//     over the first millisecond).
 // Include this header only where cvode_kernels.hpp may be (it needs SUNDIALS' headers): the
 // plant library's sources and tests. Public plant classes hold it behind a pimpl (EhsaPlant).
 #include <array>
@@ -39,6 +49,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -49,6 +60,22 @@
 #include "ehsa/plant/sample_hold.hpp"
 
 namespace ehsa::plant {
+
+namespace detail {
+template <class M, class = void>
+struct HasCvodeOptions : std::false_type {};
+template <class M>
+struct HasCvodeOptions<M, std::void_t<decltype(std::declval<const M&>().cvode_options())>> : std::true_type {};
+template <class M, class = void>
+struct FixedSizeKernelsOf : std::true_type {};
+template <class M>
+struct FixedSizeKernelsOf<M, std::void_t<decltype(M::kFixedSizeKernels)>> : std::bool_constant<M::kFixedSizeKernels> {};
+template <class M, class = void>
+struct HoldStartsAtFirstTarget : std::false_type {};
+template <class M>
+struct HoldStartsAtFirstTarget<M, std::void_t<decltype(M::kHoldStartsAtFirstTarget)>>
+    : std::bool_constant<M::kHoldStartsAtFirstTarget> {};
+}  // namespace detail
 
 template <class M>
 class SampledPlant {
@@ -82,6 +109,10 @@ class SampledPlant {
     hold_.window = SampleWindow{t0, dt};
     const std::array<double, kHeldCount> targets = m_.begin_sample(in, hold_.window, rng_);
     for (int j = 0; j < kHeldCount; ++j) hold_.value[static_cast<std::size_t>(j)].next(targets[static_cast<std::size_t>(j)]);
+    if constexpr (detail::HoldStartsAtFirstTarget<M>::value) {
+      if (k_ == 0)
+        for (HeldValue& h : hold_.value) h.prev = h.cur;
+    }
     m_.load_inputs(in, hold_);
     integrator_->advance_to(t0 + dt);
     ++k_;
@@ -118,6 +149,8 @@ class SampledPlant {
     return truth_;
   }
   double time_s() const { return integrator_->time_s(); }
+  // The integrator's state at the end of the last step (the model's layout).
+  const std::vector<double>& state() const { return integrator_->state(); }
   double sample_period_s() const { return m_.sample_period_s(); }
   long samples() const { return k_; }
 
@@ -150,13 +183,21 @@ class SampledPlant {
   double t_of(long sample) const { return static_cast<double>(sample) * m_.sample_period_s(); }
 
   CvodeOptions options() const {
-    const auto scale = m_.state_scale();
-    return make_cvode_options(m_.integrator_params(), scale.data(), kStateCount);
+    if constexpr (detail::HasCvodeOptions<M>::value) {
+      return m_.cvode_options();
+    } else {
+      const auto scale = m_.state_scale();
+      return make_cvode_options(m_.integrator_params(), scale.data(), kStateCount);
+    }
   }
 
   std::unique_ptr<CvodeIntegrator> build(const std::vector<double>& x, double t) {
-    return std::make_unique<CvodeIntegrator>(m_.ode(), x, t, options(),
-                                             &fixed_size_kernels<kStateCount>());
+    if constexpr (detail::FixedSizeKernelsOf<M>::value) {
+      return std::make_unique<CvodeIntegrator>(m_.ode(), x, t, options(),
+                                               &fixed_size_kernels<kStateCount>());
+    } else {
+      return std::make_unique<CvodeIntegrator>(m_.ode(), x, t, options(), nullptr);
+    }
   }
 
   // CVODE's counters restart at a reinit or rebuild: carry them over.

@@ -113,8 +113,8 @@ void HeliModel::set_condition(const HeliCondition& c) {
 void HeliModel::evaluate(double t, const double* x, double* dx, Aux& aux) const {
   using L = HeliLayout;
   using H = HydraulicSystemState;
-  const double dt = t - in_.t0_s;
-  const double r = std::clamp(dt / in_.dt_s, 0.0, 1.0);  // first-order hold across the sample
+  using I = HeliOdeInputs;
+  const double r = in_.held.window.fraction(t);  // first-order hold across the sample
   const FrameMotion y = in_.frame.at(t);
   const MovingFrame<double> frame{y.pos_m, y.vel_m_s, -kGravity};
   const double* sw = x + L::kSwash;
@@ -136,8 +136,8 @@ void HeliModel::evaluate(double t, const double* x, double* dx, Aux& aux) const 
       port = x[L::kLinkage];
       port_v = x[L::kLinkage + 1];
     }
-    const double ia = in_.current_a_prev[js] + r * (in_.current_a[js] - in_.current_a_prev[js]);
-    const double ib = in_.current_b_prev[js] + r * (in_.current_b[js] - in_.current_b_prev[js]);
+    const double ia = in_.held.value[static_cast<std::size_t>(I::kHeldCurrentA + j)].at(r);
+    const double ib = in_.held.value[static_cast<std::size_t>(I::kHeldCurrentB + j)].at(r);
     tandem_actuator_rhs(act_[js], fluid_[0], ia, ib, x + L::actuator(j), hs1, hs2, frame,
                         port, port_v, dx + L::actuator(j), aux.act[js]);
     aux.users_supply[0] += aux.act[js].valve_a.q_supply;
@@ -150,10 +150,8 @@ void HeliModel::evaluate(double t, const double* x, double* dx, Aux& aux) const 
     const auto ks = static_cast<std::size_t>(k);
     hydraulic_system_rhs(sys_[ks], x + L::system(k), aux.users_supply[ks], aux.users_return[ks], dx + L::system(k), aux.sys[ks]);
   }
-  const PlateLoad& a = in_.plate_prev;
-  const PlateLoad& b = in_.plate;
-  swash_plate_rhs(swash_, sw, rod_force.data(), a.force_n + r * (b.force_n - a.force_n), a.lon_n_m + r * (b.lon_n_m - a.lon_n_m),
-                  a.lat_n_m + r * (b.lat_n_m - a.lat_n_m), dx + L::kSwash);
+  swash_plate_rhs(swash_, sw, rod_force.data(), in_.held.value[I::kHeldPlateForce].at(r),
+                  in_.held.value[I::kHeldPlateLon].at(r), in_.held.value[I::kHeldPlateLat].at(r), dx + L::kSwash);
   const TailLinkageParams& tl = p_.tail_linkage;
   dx[L::kLinkage] = x[L::kLinkage + 1];
   dx[L::kLinkage + 1] = (aux.act[kHeliTra].mech.rod_end - in_.tra_force_n - tl.stiffness_n_m * x[L::kLinkage] -

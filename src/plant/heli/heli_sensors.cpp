@@ -25,21 +25,33 @@ double virtual_flow_m3_s(double cd_area_m2, double dp_pa, double density_kg_m3) 
   return cd_area_m2 * std::sqrt(2.0 * std::max(dp_pa, 0.0) / density_kg_m3);
 }
 
-HeliSensors::HeliSensors(const HeliParams& p) : p_(p) {
-  const double dt = p.controller.sample_period_s;
-  for (auto& f : rod_) f.configure(p.sensors.rod_lvdt.bandwidth_hz, p.sensors.rod_lvdt.damping, dt);
-  for (auto& pair : spool_)
-    for (auto& f : pair) f.configure(p.sensors.spool_lvdt.bandwidth_hz, p.sensors.spool_lvdt.damping, dt);
-}
+HeliSensors::HeliSensors(const HeliParams& p) : p_(p) { configure(); }
 
 HeliSensorFrame HeliSensors::sample(const HeliModel& model, const double* x, double t, const HeliOdeInputs& in,
                                     const HeliCondition& cond, ehsa::core::Rng& rng) {
-  using L = HeliLayout;
-  using H = HydraulicSystemState;
-  const HeliSensorParams& n = p_.sensors;
   HeliModel::Aux aux;
   std::array<double, HeliModel::kStateCount> dx{};
   model.evaluate(t, x, dx.data(), aux);
+  return sample(model, x, aux, t, in, cond, rng);
+}
+
+void HeliSensors::set_params(const HeliParams& p) {
+  p_ = p;
+  configure();
+}
+
+void HeliSensors::configure() {
+  const double dt = p_.controller.sample_period_s;
+  for (auto& f : rod_) f.configure(p_.sensors.rod_lvdt.bandwidth_hz, p_.sensors.rod_lvdt.damping, dt);
+  for (auto& pair : spool_)
+    for (auto& f : pair) f.configure(p_.sensors.spool_lvdt.bandwidth_hz, p_.sensors.spool_lvdt.damping, dt);
+}
+
+HeliSensorFrame HeliSensors::sample(const HeliModel& model, const double* x, const HeliModel::Aux& aux, double t,
+                                    const HeliOdeInputs& in, const HeliCondition& cond, ehsa::core::Rng& rng) {
+  using L = HeliLayout;
+  using H = HydraulicSystemState;
+  const HeliSensorParams& n = p_.sensors;
   HeliSensorFrame f;
   f.t_s = t;
   for (int j = 0; j < kHeliActuators; ++j) {
@@ -56,8 +68,8 @@ HeliSensorFrame HeliSensors::sample(const HeliModel& model, const double* x, dou
     ChannelReader read{rng};
     r.rod_m = read(n.rod_lvdt.ch, rod_[js].update(stroke));
     for (int s = 0; s < 2; ++s) r.spool_m[static_cast<std::size_t>(s)] = read(n.spool_lvdt.ch, spool_[js][static_cast<std::size_t>(s)].update(spool[s]));
-    r.current_a[0] = read(n.current, in.current_a[js]);
-    r.current_a[1] = read(n.current, in.current_b[js]);
+    r.current_a[0] = read(n.current, in.current_a(j));
+    r.current_a[1] = read(n.current, in.current_b(j));
     for (int c = 0; c < 4; ++c) r.chamber_pa[static_cast<std::size_t>(c)] = read(n.chamber_pressure, a[TandemState::kP1 + c]);
     r.chamber_dp_pa[0] = read(n.chamber_dp, a[TandemState::kP1] - a[TandemState::kP2]);
     r.chamber_dp_pa[1] = read(n.chamber_dp, a[TandemState::kP3] - a[TandemState::kP4]);

@@ -1,7 +1,7 @@
 #include "ehsa/plant/heli/slow_states.hpp"
 
 #include <cmath>
-#include <vector>
+#include <array>
 
 namespace ehsa::plant {
 
@@ -12,11 +12,22 @@ HeliSlowStates::HeliSlowStates(const HeliParams& p, double initial_temp_k)
 
 void HeliSlowStates::advance(const HeliModel& model, const double* x, double t, double dt_s, double fuel_temp_k,
                              double acceleration) {
+  HeliModel::Aux aux;
+  std::array<double, HeliModel::kStateCount> dx{};
+  model.evaluate(t, x, dx.data(), aux);
+  advance(x, aux, dt_s, fuel_temp_k, acceleration);
+}
+
+void HeliSlowStates::replace_hp_filter(int system) {
+  const auto ks = static_cast<std::size_t>(system);
+  ledger_[ks].replace_hp();  // the element and its cake leave (counted as removed); pump wear stays
+  cond_.hp_clogging[ks] = clogging_ratio(p_.hp_filter, ledger_[ks].hp_m3);
+}
+
+void HeliSlowStates::advance(const double* x, const HeliModel::Aux& aux, double dt_s, double fuel_temp_k,
+                             double acceleration) {
   using L = HeliLayout;
   using H = HydraulicSystemState;
-  HeliModel::Aux aux;
-  std::vector<double> dx(static_cast<std::size_t>(HeliModel::kStateCount));
-  model.evaluate(t, x, dx.data(), aux);
   std::array<double, kHeliSystems> seal_debris{0.0, 0.0};
   for (int j = 0; j < kHeliActuators; ++j) {
     const double* a = x + L::actuator(j);

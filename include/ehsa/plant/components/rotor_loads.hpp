@@ -61,6 +61,8 @@ class RotorLoadGenerator {
   // (heave h, tilts) and the frame motion.
   void step(double t_s, double dt_s, ehsa::core::Rng& rng);
   PlateLoad plate_load(double heave_m, double lon_rad, double lat_rad) const;
+  // New amplitudes and gains from the next step (the phases and the Markov states are kept).
+  void set_params(const RotorLoadParams& p) { p_ = p; }
   FrameMotion frame() const { return frame_; }
   const FrameSegment& frame_segment() const { return segment_; }
   double nbrev_hz() const { return p_.blade_count * p_.rotor_speed_hz; }

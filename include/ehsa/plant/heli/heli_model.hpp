@@ -17,6 +17,7 @@
 #include "ehsa/plant/heli/hydraulic_system.hpp"
 #include "ehsa/plant/heli/params.hpp"
 #include "ehsa/plant/integrator.hpp"
+#include "ehsa/plant/sample_hold.hpp"
 
 namespace ehsa::plant {
 
@@ -37,17 +38,25 @@ struct HeliLayout {
 // Per-sample inputs of the ODE.
 // Currents and the plate load are ramped from their previous sample's values to these over
 // the sample (first-order hold, as the EHSA's command and gust: a step every 1 ms would kick
-// the lightly damped joint and rod-end modes and cost CVODE 40 steps per sample).
+// the lightly damped joint and rod-end modes and cost CVODE 40 steps per sample). The hold is
+// SampledPlant's HeldInputs (sample_hold.hpp): held.value[i].prev at the sample start, .cur at
+// its end, held.window the sample.
 struct HeliOdeInputs {
-  std::array<double, kHeliActuators> current_a{};  ///< valve a (HS01) drive current (A) at the sample end
-  std::array<double, kHeliActuators> current_b{};  ///< valve b (HS02)
-  std::array<double, kHeliActuators> current_a_prev{}, current_b_prev{};  ///< at the sample start
-  PlateLoad plate{30.0e3, 0.0, 0.0};               ///< rotor load on the plate at the sample end
-  PlateLoad plate_prev{30.0e3, 0.0, 0.0};          ///< at the sample start
-  double dt_s = 1.0e-3;                            ///< sample period of the ramps
+  static constexpr int kHeldCurrentA = 0;                        ///< + j: valve a (HS01) of actuator j (A)
+  static constexpr int kHeldCurrentB = kHeliActuators;           ///< + j: valve b (HS02) (A)
+  static constexpr int kHeldPlateForce = 2 * kHeliActuators;     ///< rotor load on the plate (N)
+  static constexpr int kHeldPlateLon = kHeldPlateForce + 1;      ///< (N m)
+  static constexpr int kHeldPlateLat = kHeldPlateForce + 2;      ///< (N m)
+  static constexpr int kHeldCount = kHeldPlateForce + 3;
+  HeldInputs<kHeldCount> held = [] {
+    HeldInputs<kHeldCount> h;
+    h.value[kHeldPlateForce] = {30.0e3, 30.0e3};
+    return h;
+  }();
   double tra_force_n = 3.0e3;                      ///< steady tail-rotor pitch-link load
   FrameSegment frame;                              ///< airframe motion over the sample (at rest by default)
-  double t0_s = 0.0;                               ///< sample start (for the ramps)
+  double current_a(int j) const { return held.value[static_cast<std::size_t>(kHeldCurrentA + j)].cur; }
+  double current_b(int j) const { return held.value[static_cast<std::size_t>(kHeldCurrentB + j)].cur; }
 };
 
 // Degradation and temperature per sample (the slow states), per system / seal.

@@ -55,8 +55,14 @@ class HeliSensors {
   // the loops commanded and the condition (temperatures). Draws from rng in a fixed order.
   HeliSensorFrame sample(const HeliModel& model, const double* x, double t, const HeliOdeInputs& in,
                          const HeliCondition& cond, ehsa::core::Rng& rng);
+  // The same with the model's algebraic quantities at x already evaluated (the plant's truth).
+  HeliSensorFrame sample(const HeliModel& model, const double* x, const HeliModel::Aux& aux, double t,
+                         const HeliOdeInputs& in, const HeliCondition& cond, ehsa::core::Rng& rng);
+  // New parameters (ranges, noise, LVDT filters); the filters keep their states.
+  void set_params(const HeliParams& p);
 
  private:
+  void configure();
   HeliParams p_;
   std::array<SecondOrderLowPass, kHeliActuators> rod_;
   std::array<std::array<SecondOrderLowPass, 2>, kHeliActuators> spool_;

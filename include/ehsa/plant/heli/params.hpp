@@ -11,6 +11,8 @@
 // validation, YAML loading (config/heli_reference.yaml) and overrides walk it. The fluid,
 // servo-valve and friction groups are visited under the same keys as the EHSA's
 // (param_groups.hpp).
+#include <array>
+#include <cstddef>
 #include <vector>
 
 #include "ehsa/plant/components/component_params.hpp"
@@ -85,6 +87,37 @@ struct DebrisParams {
   double valve_plate_area_m2 = 1.0e-3;         ///< A_vp, 10 cm^2 [E]
 };
 
+// The slow-state condition of the plant (HELICOPTER.md 2.3, 3): per system the oil temperature,
+// the HP and LP clogging ratios and the pump's leak-path wear depth; per actuator the worn
+// volume of each internal seal and the null bias of each valve. HeliPlant starts from it and
+// holds it while its slow states are not advanced, so a profile on one of these fields is a
+// degradation or temperature ramp (seed 000's "degradations are simulated by modifying those
+// parameters"). When the plant advances its slow states, the evolved wear, deposits and
+// clogging add to these values and the temperature is the thermal lump's, started here.
+struct HeliSystemCondition {
+  double oil_temp_k = 313.15;        ///< 40 C [E] HELICOPTER.md 1.4 reference
+  double hp_clogging = 0.0;          ///< clean element (-)
+  double lp_clogging = 0.0;          ///< (-)
+  double pump_wear_depth_m = 0.0;    ///< leak-path depth added by wear (m), 3.4
+};
+struct HeliActuatorCondition {
+  double piston_a_worn_m3 = 0.0;     ///< piston seal of chambers 1-2 (HS01), eq. (11)
+  double gland_worn_m3 = 0.0;        ///< gland seal between the halves
+  double piston_b_worn_m3 = 0.0;     ///< piston seal of chambers 3-4 (HS02)
+  double null_bias_a_a = 0.0;        ///< valve a null bias (A)
+  double null_bias_b_a = 0.0;        ///< valve b
+};
+struct HeliConditionParams {
+  std::array<HeliSystemCondition, 2> system{};      ///< HS01, HS02
+  std::array<HeliActuatorCondition, 4> actuator{};  ///< MRA1, MRA2, MRA3, TRA
+};
+
+// What the four position loops close on: the demodulated rod LVDT reading of the last sample
+// (noise, ADC, demodulation low-pass; a real FCC) or the true stroke (checks that need the
+// noise-free loop).
+enum LoopFeedback : int { kLoopSensed = 0, kLoopTrueStroke = 1 };
+inline constexpr const char* kLoopFeedbackNames[] = {"rod-lvdt", "true-stroke"};
+
 struct HeliControllerParams {
   double sample_period_s = 1.0e-3;             ///< loops, sensors, plant step [E]
   double kv_1_s = 25.0;                        ///< [E] PHYSICS.md
@@ -92,6 +125,7 @@ struct HeliControllerParams {
   double current_limit_a = 0.010;              ///< [E]
   double equalisation_a_pa = 3.0e-10;          ///< K_eq, 0.03 mA per bar [E]: HELICOPTER.md's 1e-9 makes the TRA's equalisation loop a 20 MPa limit cycle
   double null_bias_spread_a = 1.0e-4;          ///< +/- 1 % of rated per valve, drawn [E]
+  int loop_feedback = kLoopTrueStroke;         ///< LoopFeedback [E]
 };
 
 struct HeliSensorParams {
@@ -158,6 +192,7 @@ struct HeliParams {
   HeliControllerParams controller;
   HeliSensorParams sensors;
   IntegratorParams integrator;
+  HeliConditionParams condition;
 };
 
 namespace detail {
@@ -374,6 +409,8 @@ void visit_heli_params_impl(P& p, V& v) {
   v("controller.current_limit_a", c.current_limit_a, ParamInfo{1.0e-4, 0.2, "A", "E"});
   v("controller.equalisation_a_pa", c.equalisation_a_pa, ParamInfo{0.0, 1.0e-6, "A/Pa", "E"});
   v("controller.null_bias_spread_a", c.null_bias_spread_a, ParamInfo{0.0, 0.01, "A", "E"});
+  E feedback{c.loop_feedback, kLoopFeedbackNames, 2};
+  v("controller.loop_feedback", feedback, ParamInfo{0, 1, "-", "E"});
   // sensors
   auto& n = p.sensors;
   visit_lvdts(n, v);
@@ -396,6 +433,31 @@ void visit_heli_params_impl(P& p, V& v) {
   // integrator
   auto& g = p.integrator;
   visit_integrator_tolerances(g, v);
+  // condition (profile targets)
+  static constexpr const char* kSys[2][4] = {
+      {"condition.hs1.oil_temp_k", "condition.hs1.hp_clogging", "condition.hs1.lp_clogging", "condition.hs1.pump_wear_depth_m"},
+      {"condition.hs2.oil_temp_k", "condition.hs2.hp_clogging", "condition.hs2.lp_clogging", "condition.hs2.pump_wear_depth_m"}};
+  for (std::size_t k = 0; k < 2; ++k) {
+    auto& sc = p.condition.system[k];
+    v(kSys[k][0], sc.oil_temp_k, ParamInfo{200.0, 450.0, "K", "E"});
+    v(kSys[k][1], sc.hp_clogging, ParamInfo{0.0, 0.99, "-", "E"});
+    v(kSys[k][2], sc.lp_clogging, ParamInfo{0.0, 0.99, "-", "E"});
+    v(kSys[k][3], sc.pump_wear_depth_m, ParamInfo{0.0, 1.0e-4, "m", "E"});
+  }
+#define EHSA_ACT_KEYS(g)                                                                          \
+  {"condition." g ".piston_a_worn_m3", "condition." g ".gland_worn_m3", "condition." g ".piston_b_worn_m3", \
+   "condition." g ".null_bias_a_a", "condition." g ".null_bias_b_a"}
+  static constexpr const char* kAct[4][5] = {EHSA_ACT_KEYS("mra1"), EHSA_ACT_KEYS("mra2"), EHSA_ACT_KEYS("mra3"),
+                                             EHSA_ACT_KEYS("tra")};
+#undef EHSA_ACT_KEYS
+  for (std::size_t j = 0; j < 4; ++j) {
+    auto& ac = p.condition.actuator[j];
+    v(kAct[j][0], ac.piston_a_worn_m3, ParamInfo{0.0, 1.0e-7, "m^3", "E"});
+    v(kAct[j][1], ac.gland_worn_m3, ParamInfo{0.0, 1.0e-7, "m^3", "E"});
+    v(kAct[j][2], ac.piston_b_worn_m3, ParamInfo{0.0, 1.0e-7, "m^3", "E"});
+    v(kAct[j][3], ac.null_bias_a_a, ParamInfo{-0.01, 0.01, "A", "E"});
+    v(kAct[j][4], ac.null_bias_b_a, ParamInfo{-0.01, 0.01, "A", "E"});
+  }
 }
 
 #undef EHSA_POPPET_KEYS

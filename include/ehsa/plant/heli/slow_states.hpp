@@ -26,7 +26,14 @@ class HeliSlowStates {
   // `acceleration` (accelerated histories, HELICOPTER.md 3.7).
   void advance(const HeliModel& model, const double* x, double t, double dt_s, double fuel_temp_k,
                double acceleration = 1.0);
+  // The same from the model's algebraic quantities at x, already evaluated (no allocation).
+  void advance(const double* x, const HeliModel::Aux& aux, double dt_s, double fuel_temp_k, double acceleration = 1.0);
+  // HP element of `system` replaced (HELICOPTER.md 3.7 step 5): its deposit leaves the ledger as
+  // removed, the clogging restarts at the clean element; the pump's worn volume is kept.
+  void replace_hp_filter(int system);
   HeliCondition condition() const { return cond_; }
+  // The thermal lump of `system` set to t_k (a start temperature other than the common one).
+  void set_temperature_k(int system, double t_k) { cond_.temp_k[static_cast<std::size_t>(system)] = t_k; }
   const DebrisLedger& ledger(int system) const { return ledger_[static_cast<std::size_t>(system)]; }
   const DebrisTable& table() const { return table_; }
   double pump_worn_m3(int system) const { return pump_worn_[static_cast<std::size_t>(system)]; }
