@@ -276,7 +276,7 @@ controller:
   current_limit_a: 0.01                    # [E]; valid [1e-4, 0.2]
   equalisation_a_pa: 3e-10                 # K_eq, 0.03 mA per bar (A/Pa) [E]; HELICOPTER.md 1.4 has 1e-9, which makes the TRA's equalisation loop (valve pressure gain x K_eq ~ 200) a 20 MPa limit cycle, seen at rel_tol 1e-5 and hidden by BDF2 at 1e-3; valid [0, 1e-6]
   null_bias_spread_a: 1e-4                 # +/- 1 % of rated per valve, drawn [E]; valid [0, 0.01]
-  loop_feedback: true-stroke               # one of rod-lvdt, true-stroke [E]; a real FCC closes on its demodulated rod LVDTs; true-stroke for checks that need the noise-free loop
+  loop_feedback: rod-lvdt                  # one of rod-lvdt, true-stroke [E]; a real FCC closes on its demodulated rod LVDTs; true-stroke for checks that need the noise-free loop
 
 sensors:
   rod_lvdt:

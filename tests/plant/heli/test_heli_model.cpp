@@ -24,8 +24,12 @@ using L = HeliLayout;
 
 namespace {
 
-// Tight tolerances for the checks (the reference integrator settings are tuned for speed).
+// Tight tolerances for the checks (the reference integrator settings are tuned for speed), and
+// the loops on the true strokes: these checks are of the symmetry and the equalisation, which
+// the rod LVDTs' independent noise would blur by a few um (a real FCC's loop is tested in
+// test_heli_plant.cpp).
 HeliParams tight(HeliParams p) {
+  p.controller.loop_feedback = kLoopTrueStroke;
   p.integrator.rel_tol = 1e-6;
   p.integrator.abs_tol_fraction = 1e-6;
   p.integrator.max_steps_per_sample = 100000;

@@ -6,6 +6,7 @@
 // through the driver as their own closed forms say.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -14,6 +15,7 @@
 #include "ehsa/plant/components/fluid.hpp"
 #include "ehsa/plant/errors.hpp"
 #include "ehsa/plant/heli/heli_plant.hpp"
+#include "ehsa/plant/heli/mission.hpp"
 #include "ehsa/plant/heli/slow_states.hpp"
 
 // tests/support
@@ -274,3 +276,73 @@ TEST(HeliPlantTest, HeldConditionCommitsAndFilterReplacementKeepsPumpWear) {
   EXPECT_LE(std::abs(l.balance_m3()), 1e-13 * (l.produced_actuator_m3 + l.produced_pump_m3));
 }
 
+// The four position loops on the sensed strokes (controller.loop_feedback = rod-lvdt, a real
+// FCC) against the same plant closing on the true strokes, same seed (the same loads,
+// vibration and noise draws: the feedback changes no draw order), cruise of the forward-flight
+// scenario with loads on, 0.3 s settling then 1 s of statistics per actuator: the error the
+// sensed loop sees, its tracking of the target, and how far its strokes move from the
+// true-stroke loop's.
+TEST(HeliPlantTest, LoopsOnTheSensedStrokesTrackWithinTheSensorError) {
+  const HeliScenario sc = heli_scenario("forward-flight");
+  auto run = [&](int feedback) {
+    HeliParams p;
+    p.controller.loop_feedback = feedback;
+    HeliPlant plant(p, 21);
+    const double dt = p.controller.sample_period_s;
+    struct Stats {
+      std::array<double, kHeliActuators> meas_rms{}, track_rms{};
+      std::vector<double> strokes;
+    } st;
+    const long settle = 300, n = 1000;
+    for (long k = 0; k < settle + n; ++k) {
+      HeliInputs in;
+      in.command = sc.mission.command(static_cast<double>(k) * dt);
+      const HeliSensorFrame f = plant.step(in);
+      if (k < settle) continue;
+      const HeliTruth& t = plant.truth();
+      const std::array<double, 3> z = swash_mix(plant.model().swash(), {in.command.heave_m, in.command.lon_rad, in.command.lat_rad});
+      for (int j = 0; j < kHeliActuators; ++j) {
+        const auto js = static_cast<std::size_t>(j);
+        const double target = j < 3 ? z[js] : in.command.tra_m;
+        const double e_meas = f.actuator[js].rod_m - t.actuator[js].stroke_m;
+        const double e_track = target - t.actuator[js].stroke_m;
+        st.meas_rms[js] += e_meas * e_meas / static_cast<double>(n);
+        st.track_rms[js] += e_track * e_track / static_cast<double>(n);
+        st.strokes.push_back(t.actuator[js].stroke_m);
+      }
+    }
+    for (auto& v : st.meas_rms) v = std::sqrt(v);
+    for (auto& v : st.track_rms) v = std::sqrt(v);
+    return st;
+  };
+  const auto sensed = run(kLoopSensed), truth = run(kLoopTrueStroke);
+  const HeliSensorParams& n = HeliParams{}.sensors;
+  const double lsb = (n.rod_lvdt.ch.range_max - n.rod_lvdt.ch.range_min) / std::ldexp(1.0, n.rod_lvdt.ch.adc_bits);
+  const double sensor_rms = std::sqrt(n.rod_lvdt.ch.noise_sd * n.rod_lvdt.ch.noise_sd + lsb * lsb / 12.0);
+  for (int j = 0; j < kHeliActuators; ++j) {
+    const auto js = static_cast<std::size_t>(j);
+    double d = 0.0;
+    for (std::size_t i = js; i < sensed.strokes.size(); i += kHeliActuators) {
+      const double e = sensed.strokes[i] - truth.strokes[i];
+      d += e * e;
+    }
+    d = std::sqrt(d / (static_cast<double>(sensed.strokes.size()) / kHeliActuators));
+    RecordProperty("meas_rms_um_" + std::to_string(j), std::to_string(sensed.meas_rms[js] * 1e6));
+    RecordProperty("track_rms_sensed_um_" + std::to_string(j), std::to_string(sensed.track_rms[js] * 1e6));
+    RecordProperty("track_rms_true_um_" + std::to_string(j), std::to_string(truth.track_rms[js] * 1e6));
+    RecordProperty("stroke_diff_rms_um_" + std::to_string(j), std::to_string(d * 1e6));
+    // What the loop sees: noise (10 um sd) and quantisation (LSB^2 / 12, 2.1 um rms) in
+    // quadrature, 10.2 um; the 300 Hz demodulation filter's 0.74 ms lag on the strokes' rates
+    // and vibration adds the rest (10.3-10.6 um measured). Bound 10 %.
+    EXPECT_NEAR(sensed.meas_rms[js] / sensor_rms, 1.0, 0.10) << j;
+    // The closed loop passes the measurement error to the stroke through its complementary
+    // low-pass Kv / (s + Kv) (gain <= 1): the strokes of the two runs differ by less than the
+    // sensor error (3-7 um measured against 10.4).
+    EXPECT_LT(d, sensed.meas_rms[js]) << j;
+    // Tracking (target - true stroke, 77-185 um rms, the loop's velocity lag and the loads):
+    // the white part of the sensor error reaches the stroke as sigma sqrt(Kv dt / 2) = 1.1 um
+    // rms, uncorrelated, in quadrature; the filter lag is 2 % of the loop's 40 ms time
+    // constant, so the sensed loop tracks within 3 % of the true-stroke loop (< 1 % measured).
+    EXPECT_NEAR(sensed.track_rms[js], truth.track_rms[js], 0.03 * truth.track_rms[js]) << j;
+  }
+}

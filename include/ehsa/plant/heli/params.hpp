@@ -125,7 +125,7 @@ struct HeliControllerParams {
   double current_limit_a = 0.010;              ///< [E]
   double equalisation_a_pa = 3.0e-10;          ///< K_eq, 0.03 mA per bar [E]: HELICOPTER.md's 1e-9 makes the TRA's equalisation loop a 20 MPa limit cycle
   double null_bias_spread_a = 1.0e-4;          ///< +/- 1 % of rated per valve, drawn [E]
-  int loop_feedback = kLoopTrueStroke;         ///< LoopFeedback [E]
+  int loop_feedback = kLoopSensed;             ///< LoopFeedback [E]: a real FCC closes on its LVDTs
 };
 
 struct HeliSensorParams {
