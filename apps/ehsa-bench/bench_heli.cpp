@@ -5,7 +5,8 @@
 // collective sine, at the reference integrator settings (BDF2, 1e-3). It is not yet the issue's
 // BM_PlantHelicopter: no mission profile, and the model forms the Jacobian by difference quotients
 // on the dense 112 x 112 matrix (the sparse component Jacobian and KLU are the next step);
-// the sensors (with noise) are read every sample, but the loops close on the true strokes.
+// the sensors (with noise) are read every sample and, since the loops moved onto the rod LVDT
+// readings (controller.loop_feedback), close the loops; the figures below predate that.
 // Counters: rt_factor (simulated s per CPU s), CVODE steps, RHS evaluations (incl. the
 // difference quotients), Jacobians and LU setups per sample.
 //
