@@ -1,4 +1,4 @@
-// ehsa-heli-sim: one scenario of seed 001's helicopter hydraulic system (HeliSimulation: two
+// ehsa-heli-sim: one scenario of seed 001's helicopter hydraulic system (HeliPlant: two
 // pumps/PCMs, four tandem actuators, swash plate, loops, rotor loads, sensors, slow states) to
 // CSV, the sibling of ehsa-sim for the second plant (issue 10). Parameters from the built-in
 // config/heli_reference.yaml, a --config file and --param overrides, with the same
@@ -17,11 +17,12 @@
 #include <vector>
 
 #include "ehsa/plant/errors.hpp"
+#include "ehsa/plant/heli/heli_plant.hpp"
 #include "ehsa/plant/heli/life.hpp"
 #include "ehsa/plant/heli/mission.hpp"
-#include "ehsa/plant/heli/slow_states.hpp"
 #include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/heli_params_config.hpp"
+#include "ehsa/sim/heli_run.hpp"
 
 namespace {
 
@@ -33,17 +34,6 @@ constexpr int kExitOutput = 4;
 int fail(int code, const std::string& message) {
   std::fprintf(stderr, "ehsa-heli-sim: %s\n", message.c_str());
   return code;
-}
-
-void header(std::ostream& o) {
-  o << "t_s,cmd_heave_m,cmd_lon_rad,cmd_lat_rad,heave_m,lon_rad,lat_rad";
-  for (int j = 1; j <= 4; ++j) o << ",stroke" << j << "_m,rod" << j << "_meas_m";
-  for (int k = 1; k <= 2; ++k) {
-    o << ",hs" << k << "_supply_pa,hs" << k << "_supply_meas_pa,hs" << k << "_pump_outlet_pa,hs" << k
-      << "_hp_flow_m3_s,hs" << k << "_flow_meas_m3_s,hs" << k << "_filter_dp_pa,hs" << k << "_filter_dp_meas_pa,hs" << k
-      << "_return_pa,hs" << k << "_reservoir_m3,hs" << k << "_temp_k,hs" << k << "_hp_clogging";
-  }
-  o << "\n";
 }
 
 }  // namespace
@@ -62,6 +52,8 @@ int main(int argc, char** argv) {
   double life_fh = 0.0;
   double window_s = 0.5;
   double acceleration = 1.0;
+  std::uint64_t history = 0;
+  bool fixed_flights = false;
   app.add_option("--scenario", scenario_name, "scenario name (see --list); default forward-flight");
   app.add_option("--duration", duration_s, "simulated time (s); default: the mission's length");
   app.add_option("--out", out_path, "output CSV file, '-' for stdout (default)");
@@ -73,9 +65,11 @@ int main(int argc, char** argv) {
   app.add_option("--life", life_fh, "run a life of this many flight hours through flight windows (HELICOPTER.md 3.7) "
                                     "and write one row per flight instead of a scenario")
       ->check(CLI::PositiveNumber);
-  app.add_option("--window", window_s, "fast-plant window per 1.5 FH flight (s), with --life; default 0.5")
+  app.add_option("--window", window_s, "fast-plant window per flight (s), with --life; default 0.5")
       ->check(CLI::PositiveNumber);
   app.add_option("--acceleration", acceleration, "wear multiplier, with --life; default 1")->check(CLI::PositiveNumber);
+  app.add_option("--history", history, "history index, with --life: its own flight and plant streams (default 0)");
+  app.add_flag("--fixed-flights", fixed_flights, "with --life: fixed 1.5 FH forward-flight windows instead of drawn flights");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -97,6 +91,8 @@ int main(int argc, char** argv) {
       ls.window_s = window_s;
       ls.acceleration = acceleration;
       ls.seed = seed;
+      ls.history = history;
+      ls.drawn_flights = !fixed_flights;
       const auto t0 = std::chrono::steady_clock::now();
       const std::vector<ehsa::plant::FlightRecord> life = ehsa::plant::run_life(p, ls);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -107,64 +103,34 @@ int main(int argc, char** argv) {
       }
       std::ostream& o = out_path == "-" ? std::cout : lf;
       o.precision(9);
-      o << "fh,hs1_hp_clogging,hs1_hp_deposit_m3,pump1_worn_m3,mra1_seal_a_worn_m3,hs1_ledger_balance_m3,hs1_temp_k\n";
+      o << "fh,duration_h,ground_temp_k,ambient_temp_k,vibration_scale,segment,hs1_hp_clogging,hs1_hp_deposit_m3,"
+           "pump1_worn_m3,mra1_seal_a_worn_m3,hs1_ledger_balance_m3,hs1_ledger_produced_m3,hs1_temp_k,hs1_hp_replaced\n";
+      int replaced = 0;
       for (const auto& r : life) {
-        o << r.fh << ',' << r.hp_clogging << ',' << r.hp_deposit_m3 << ',' << r.pump_worn_m3 << ',' << r.seal_worn_m3 << ','
-          << r.ledger_balance_m3 << ',' << r.oil_temp_k << '\n';
+        o << r.fh << ',' << r.duration_h << ',' << r.ground_temp_k << ',' << r.ambient_temp_k << ',' << r.vibration_scale
+          << ',' << r.segment << ',' << r.hp_clogging << ',' << r.hp_deposit_m3 << ',' << r.pump_worn_m3 << ','
+          << r.seal_worn_m3 << ',' << r.ledger_balance_m3 << ',' << r.ledger_produced_m3 << ',' << r.oil_temp_k << ','
+          << (r.hp_replaced ? 1 : 0) << '\n';
+        replaced += r.hp_replaced ? 1 : 0;
       }
-      std::fprintf(stderr, "ehsa-heli-sim: %zu flights, %.0f FH, window %.3g s: wall %.1f s; HS01 HP clogging %.3f, "
-                   "ledger balance %.3g m^3 of %.3g m^3 produced\n",
-                   life.size(), life.back().fh, window_s, wall, life.back().hp_clogging, life.back().ledger_balance_m3,
-                   life.back().pump_worn_m3);
+      std::fprintf(stderr, "ehsa-heli-sim: %zu %s flights, %.0f FH, window %.3g s: wall %.1f s; HS01 HP clogging %.3f "
+                   "(%d replacements), ledger balance %.3g m^3 of %.3g m^3 produced\n",
+                   life.size(), fixed_flights ? "fixed" : "drawn", life.back().fh, window_s, wall, life.back().hp_clogging,
+                   replaced, life.back().ledger_balance_m3, life.back().ledger_produced_m3);
       if (!o) return fail(kExitOutput, "write failed");
       return kExitOk;
     }
-    const ehsa::plant::HeliScenario sc = ehsa::plant::heli_scenario(scenario_name);
-    const double t_end = duration_s > 0.0 ? duration_s : sc.mission.duration_s();
     std::ofstream file;
     if (out_path != "-") {
       file.open(out_path, std::ios::binary | std::ios::trunc);
       if (!file) return fail(kExitOutput, "cannot open '" + out_path + "'");
     }
     std::ostream& o = out_path == "-" ? std::cout : file;
-    o.precision(9);
-    header(o);
-    ehsa::plant::HeliSimulation sim(p, sc.condition, seed, sc.loads_on);
-    ehsa::plant::HeliSlowStates slow(p, sc.condition.temp_k[0]);
-    const double dt = p.controller.sample_period_s;
-    const long n = std::lround(t_end / dt);
-    using L = ehsa::plant::HeliLayout;
-    using H = ehsa::plant::HydraulicSystemState;
-    for (long k = 0; k < n; ++k) {
-      const ehsa::plant::HeliCommand cmd = sc.mission.command(static_cast<double>(k) * dt);
-      const ehsa::plant::HeliSensorFrame f = sim.step(cmd);
-      const std::vector<double>& x = sim.state();
-      // Slow states: the scenario's clogging held (filter-eol), wear, debris and heat advanced.
-      slow.advance(sim.model(), x.data(), sim.time_s(), dt, sc.fuel_temp_k);
-      ehsa::plant::HeliCondition c = slow.condition();
-      for (int s = 0; s < 2; ++s) {
-        c.hp_clogging[static_cast<std::size_t>(s)] += sc.condition.hp_clogging[static_cast<std::size_t>(s)];
-      }
-      sim.set_condition(c);
-      if ((k + 1) % decimate != 0) continue;
-      ehsa::plant::HeliModel::Aux aux;
-      std::vector<double> dx(x.size());
-      sim.model().evaluate(sim.time_s(), x.data(), dx.data(), aux);
-      const double* sw = x.data() + L::kSwash;
-      o << sim.time_s() << ',' << cmd.heave_m << ',' << cmd.lon_rad << ',' << cmd.lat_rad << ',' << sw[0] << ','
-        << std::atan(sw[1]) << ',' << std::atan(sw[2]);
-      for (int j = 0; j < 4; ++j) o << ',' << sim.stroke_m(j) << ',' << f.actuator[static_cast<std::size_t>(j)].rod_m;
-      for (int s = 0; s < 2; ++s) {
-        const auto ss = static_cast<std::size_t>(s);
-        const double* xs = x.data() + L::system(s);
-        const double q = aux.sys[ss].hp_filter;
-        o << ',' << xs[H::kSupply] << ',' << f.system[ss].supply_pa << ',' << xs[H::kOutlet] << ',' << q << ','
-          << f.system[ss].flow_m3_s << ',' << ehsa::plant::filter_drop_pa(sim.model().system(s).hp, q) << ','
-          << f.system[ss].filter_dp_pa << ',' << xs[H::kReturn] << ',' << xs[H::kReservoir] << ',' << c.temp_k[ss] << ','
-          << c.hp_clogging[ss];
-      }
-      o << '\n';
-    }
+    ehsa::sim::HeliRunOptions ro;
+    ro.duration_s = duration_s;
+    ro.seed = seed;
+    ro.every = decimate;
+    (void)ehsa::sim::run_heli_scenario(p, scenario_name, ro, o);
     if (!o) return fail(kExitOutput, "write failed");
     return kExitOk;
   } catch (const ehsa::sim::ConfigError& e) {

@@ -16,12 +16,16 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "ehsa/plant/errors.hpp"
+#include "ehsa/plant/heli/mission.hpp"
 #include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/embedded.hpp"
+#include "ehsa/sim/heli_params_config.hpp"
+#include "ehsa/sim/heli_run.hpp"
 #include "ehsa/sim/params_config.hpp"
 #include "ehsa/sim/run.hpp"
 #include "ehsa/sim/scenario_config.hpp"
@@ -62,6 +66,80 @@ struct OutputGuard {
   }
 };
 
+// Opens the output (a failed run leaves no partial file), runs `run(out)` timed, closes it and
+// logs the real-time factor and CVODE's work. Summary: samples, sim_time_s, stats.
+template <class Run>
+int write_csv_run(const std::string& out_path, const std::string& label, Run run) {
+  std::ofstream file;
+  OutputGuard guard{out_path};
+  if (out_path != "-") {
+    file.open(out_path, std::ios::binary | std::ios::trunc);
+    if (!file) return fail(kExitOutput, "cannot open '" + out_path + "' for writing");
+  }
+  std::ostream& out = out_path == "-" ? std::cout : file;
+  // The one place that reads a clock: the real-time factor of the run.
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto summary = run(out);
+  const auto t1 = std::chrono::steady_clock::now();
+  out.flush();
+  if (!out) return fail(kExitOutput, "writing '" + out_path + "' failed");
+  if (file.is_open()) {
+    file.close();
+    if (!file) return fail(kExitOutput, "closing '" + out_path + "' failed");
+  }
+  guard.keep = true;
+  const double wall_s = std::chrono::duration<double>(t1 - t0).count();
+  const auto& st = summary.stats;
+  auto log = spdlog::stderr_logger_st("ehsa-sim");
+  log->set_pattern("ehsa-sim: %v");
+  log->info("{}: {} samples, {:.3f} s simulated in {:.3f} s wall, real-time factor {:.2f}", label, summary.samples,
+            summary.sim_time_s, wall_s, wall_s > 0.0 ? summary.sim_time_s / wall_s : 0.0);
+  log->info("CVODE: {} steps, {} RHS evaluations, {} Jacobians, {} LU setups, {} error-test "
+            "and {} nonlinear failures",
+            st.steps, st.rhs_evals, st.jac_evals, st.lin_setups, st.error_test_failures, st.nonlinear_failures);
+  return kExitOk;
+}
+
+// --system heli: the helicopter's named scenarios (heli/mission.hpp) through the shared writer
+// (sim/heli_run.hpp), every sample as the EHSA's CSV; the EHSA-only options are refused.
+int run_heli(const CLI::App& app, const std::string& scenario_name, double duration_s, const std::string& out_path,
+             const std::string& config_path, const std::vector<std::string>& params, std::uint64_t seed, int csv_digits,
+             bool list, bool print_params) {
+  for (const char* ehsa_only : {"--scenarios", "--set", "--defaults", "--write-params"}) {
+    if (app.count(ehsa_only) != 0) return fail(kExitUsage, std::string(ehsa_only) + " is not available with --system heli");
+  }
+  if (list) {
+    for (const std::string& n : ehsa::plant::heli_scenario_names()) std::printf("%s\n", n.c_str());
+    return kExitOk;
+  }
+  try {
+    ehsa::plant::HeliParams p = config_path.empty() ? ehsa::sim::load_builtin_heli_params()
+                                                    : ehsa::sim::load_heli_params_file(config_path);
+    for (const std::string& a : params) ehsa::sim::apply_heli_param_override(p, a);
+    if (print_params) {
+      for (const auto& [path, value] : ehsa::sim::heli_param_values(p)) std::printf("%s=%s\n", path.c_str(), value.c_str());
+      return kExitOk;
+    }
+    if (scenario_name.empty()) return fail(kExitUsage, "--scenario is required (see --system heli --list)");
+    if (out_path.empty()) return fail(kExitUsage, "--out is required ('-' for stdout)");
+    (void)ehsa::plant::heli_scenario(scenario_name);  // an unknown name is a usage error before any output
+    ehsa::sim::HeliRunOptions options;
+    options.duration_s = duration_s;
+    options.seed = seed;
+    options.csv_digits = csv_digits;
+    return write_csv_run(out_path, "heli " + scenario_name,
+                         [&](std::ostream& out) { return ehsa::sim::run_heli_scenario(p, scenario_name, options, out); });
+  } catch (const ehsa::sim::ConfigError& e) {
+    return fail(kExitUsage, e.what());
+  } catch (const ehsa::plant::ParameterError& e) {
+    return fail(kExitUsage, e.what());
+  } catch (const std::invalid_argument& e) {
+    return fail(kExitUsage, e.what());
+  } catch (const ehsa::plant::SolverError& e) {
+    return fail(kExitSolver, e.what());
+  }
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"Run one scenario of the reference EHSA plant and write the sensor streams as CSV.",
                "ehsa-sim"};
@@ -79,6 +157,11 @@ int run(int argc, char** argv) {
   bool print_params = false;
   bool defaults = false;
   std::string write_params_path;
+  std::string system = "ehsa";
+  app.add_option("--system", system,
+                 "plant: ehsa (seed 000's reference EHSA, default) or heli (seed 001's helicopter system: "
+                 "its named scenarios, config/heli_reference.yaml for --config and --param)")
+      ->check(CLI::IsMember({"ehsa", "heli"}));
   app.add_option("--scenario", scenario_name, "scenario name (see --list)");
   app.add_option("--duration", duration_s, "simulated time (s); default: the scenario's duration_s");
   app.add_option("--out", out_path, "output CSV file, '-' for stdout");
@@ -109,6 +192,8 @@ int run(int argc, char** argv) {
   }
 
   using ehsa::sim::ConfigError;
+  if (system == "heli") return run_heli(app, scenario_name, duration_s, out_path, config_path, params, seed, csv_digits, list,
+                                        print_params);
   try {
     const ehsa::sim::ScenarioSet scenarios = scenarios_path.empty()
                                                  ? ehsa::sim::load_builtin_scenarios()
@@ -158,38 +243,9 @@ int run(int argc, char** argv) {
       (void)ehsa::sim::sample_count(duration_s, p.controller.sample_period_s);
     }
 
-    std::ofstream file;
-    OutputGuard guard{out_path};
-    if (out_path != "-") {
-      file.open(out_path, std::ios::binary | std::ios::trunc);
-      if (!file) return fail(kExitOutput, "cannot open '" + out_path + "' for writing");
-    }
-    std::ostream& out = out_path == "-" ? std::cout : file;
-
-    // The one place that reads a clock: the real-time factor of the run.
-    const auto t0 = std::chrono::steady_clock::now();
-    const ehsa::sim::RunSummary summary = ehsa::sim::run_scenario(p, scenario, options, out);
-    const auto t1 = std::chrono::steady_clock::now();
-    out.flush();
-    if (!out) return fail(kExitOutput, "writing '" + out_path + "' failed");
-    if (file.is_open()) {
-      file.close();
-      if (!file) return fail(kExitOutput, "closing '" + out_path + "' failed");
-    }
-    guard.keep = true;
-
-    const double wall_s = std::chrono::duration<double>(t1 - t0).count();
-    const auto& st = summary.stats;
-    auto log = spdlog::stderr_logger_st("ehsa-sim");
-    log->set_pattern("ehsa-sim: %v");
-    log->info("{}: {} samples, {:.3f} s simulated in {:.3f} s wall, real-time factor {:.2f}",
-              scenario.name, summary.samples, summary.sim_time_s, wall_s,
-              wall_s > 0.0 ? summary.sim_time_s / wall_s : 0.0);
-    log->info("CVODE: {} steps, {} RHS evaluations, {} Jacobians, {} LU setups, {} error-test "
-              "and {} nonlinear failures",
-              st.steps, st.rhs_evals, st.jac_evals, st.lin_setups, st.error_test_failures,
-              st.nonlinear_failures);
-    return kExitOk;
+    return write_csv_run(out_path, scenario.name, [&](std::ostream& out) {
+      return ehsa::sim::run_scenario(p, scenario, options, out);
+    });
   } catch (const ConfigError& e) {
     return fail(kExitUsage, e.what());
   } catch (const ehsa::plant::ParameterError& e) {

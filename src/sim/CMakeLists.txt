@@ -19,7 +19,7 @@ target_include_directories(ehsa_sim PUBLIC
 # SensorFrame (core, plain data) is how the plant's output reaches the CSV.
 target_link_libraries(ehsa_sim PUBLIC ehsa::core PRIVATE yaml-cpp)
 if(TARGET ehsa_plant)
-  target_sources(ehsa_sim PRIVATE params_config.cpp heli_params_config.cpp run.cpp plant_inputs.cpp bit.cpp bit_config.cpp
+  target_sources(ehsa_sim PRIVATE params_config.cpp heli_params_config.cpp heli_run.cpp run.cpp plant_inputs.cpp bit.cpp bit_config.cpp
     engine_config.cpp settings_yaml.cpp)
   target_link_libraries(ehsa_sim PUBLIC ehsa::plant)
 endif()

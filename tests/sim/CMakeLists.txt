@@ -318,6 +318,30 @@ endif()
 ehsa_add_gtest(test_sim_heli_params_config SOURCES test_heli_params_config.cpp LIBS ehsa::sim LABELS sim)
 target_compile_definitions(test_sim_heli_params_config PRIVATE EHSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+ehsa_add_gtest(test_sim_heli_run SOURCES test_heli_run.cpp LIBS ehsa::sim LABELS sim)
+
+# ehsa-sim --system heli: the helicopter scenarios through the shared writer (sim/heli_run.hpp),
+# every sample; the EHSA-only options are refused and a bad heli parameter names its key.
+if(TARGET ehsa-sim)
+  add_test(NAME ehsa-sim_e2e.HeliSystemWritesTheHelicopterCsv
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-sim>
+                   "-DARGS=--system|heli|--scenario|hover|--duration|0.003|--out|-" -DEXPECT_CODE=0
+                   "-DEXPECT_STDOUT=^t_s,cmd_heave_m,[^\n]*,hs2_hp_clogging\n0\\.001,[^\n]*\n0\\.002,[^\n]*\n0\\.003,"
+                   -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+  add_test(NAME ehsa-sim_e2e.HeliSystemRefusesTheEhsaOnlyOptions
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-sim>
+                   "-DARGS=--system|heli|--scenario|hover|--set|duration_s=1|--out|-" -DEXPECT_CODE=2
+                   "-DEXPECT_STDERR=--set is not available with --system heli"
+                   -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+  add_test(NAME ehsa-sim_e2e.HeliSystemBadParamNamesTheKey
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-sim>
+                   "-DARGS=--system|heli|--scenario|hover|--param|condition.hs1.hp_clogging=2|--out|-"
+                   -DEXPECT_CODE=2 "-DEXPECT_STDERR=condition.hs1.hp_clogging"
+                   -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+  set_tests_properties(ehsa-sim_e2e.HeliSystemWritesTheHelicopterCsv ehsa-sim_e2e.HeliSystemRefusesTheEhsaOnlyOptions
+                       ehsa-sim_e2e.HeliSystemBadParamNamesTheKey PROPERTIES LABELS "sim;e2e")
+endif()
+
 # ehsa-heli-sim end to end: a short forward-flight run writes the CSV header and rows; a bad
 # parameter file value and an unknown scenario exit 2 naming the key / the known scenarios.
 if(TARGET ehsa-heli-sim)
