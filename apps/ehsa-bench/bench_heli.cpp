@@ -18,6 +18,10 @@
 //   force equalisation K_eq 1e-9 -> 3e-10 A/Pa (1e-9 made the TRA's equalisation loop a 20 MPa
 //     limit cycle at tight tolerances, which BDF2 at 1e-3 damped into 28 steps per sample):
 //     1.31 ms / 0.21 ms, 25 / 3.9 steps, 7.1 / 1.3 LU per sample (0.77x / 4.7x)
+//   on HeliPlant (SampledPlant<HeliSampledModel> through the HeliSimulation wrapper), loops on
+//     the rod LVDT readings, A/B against main's binary in the same minutes at load 7 on 2
+//     cores: 1.38-1.43 / 0.23-0.26 ms, 25.1 / 3.7 steps, 7.3 / 1.5 LU per sample (main:
+//     1.48-1.52 / 0.27-0.29 ms, 24.6 / 4.4 steps, 7.2 / 1.5 LU)
 // With loads on, the N_b/rev load and the frame vibration drive the lightly damped joint and
 // rod-end modes (zeta ~0.04 at 400-800 Hz on 6-14 kg); with joint and rod-end damping x30 the
 // stepped-input case had fallen from 40 to 2.3 steps per sample. The 100x target needs fewer
