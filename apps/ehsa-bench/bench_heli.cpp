@@ -1,5 +1,7 @@
-// Helicopter benchmarks (seed 001's system: HeliSimulation, 2 pumps/PCMs, 4 tandem actuators,
-// swash plate, 112 CVODE states, four position loops, sensors with noise read every sample).
+// Helicopter benchmarks (seed 001's system: HeliSimulation, now a thin wrapper over HeliPlant =
+// SampledPlant<HeliSampledModel>; 2 pumps/PCMs, 4 tandem actuators, swash plate, 112 CVODE
+// states, four position loops closed on the rod LVDT readings, sensors with noise read every
+// sample).
 //
 // BM_PlantHelicopter (the benchmark) times one 1 kHz sample of HeliSimulation::step()
 // in the "forward-flight" scenario of plant/heli/mission.hpp (cruise trim with 0.5 Hz control
