@@ -113,7 +113,7 @@ SparsityPattern HeliModel::structural_pattern() const {
     std::vector<S> xs(n), dd(n);
     for (std::size_t i = 0; i < n; ++i) xs[i] = S::variable(x[i], static_cast<int>(i));
     HeliAux<S> a;
-    eval(in_.t0_s, xs.data(), dd.data(), a);
+    eval(in_.held.window.t0_s, xs.data(), dd.data(), a);  // any t: the pattern does not depend on it
     for (std::size_t row = 0; row < n; ++row)
       for (std::size_t col = 0; col < n; ++col)
         if (dd[row].deps.test(col)) mask[col * n + row] = 1;

@@ -191,20 +191,21 @@ TEST(HeliModelTest, ForwardFlightSupplyMatchesTightReference) {
 TEST(HeliModelTest, ColouredSparseJacobianEqualsDenseDifferenceQuotients) {
   const HeliScenario sc = heli_scenario("manoeuvre");
   HeliSimulation s(HeliParams{}, sc.condition, 5, true);
-  HeliModel& m = s.model();
-  const SparsityPattern pat = m.jacobian_pattern();
+  HeliModel m0 = s.model();  // a copy: the plant's model is the driver's (const here)
+  const SparsityPattern pat = m0.jacobian_pattern();
   ASSERT_TRUE(pat.well_formed());
   ASSERT_TRUE(pat.has_diagonal());
   constexpr int n = HeliModel::kStateCount;
-  EXPECT_LT(m.jacobian_colours(), n / 3);  // the point of colouring (29 measured; 682 non-zeros)
+  EXPECT_LT(m0.jacobian_colours(), n / 3);  // the point of colouring (29 measured; 682 non-zeros)
   RecordProperty("nonzeros", std::to_string(pat.nonzeros()));
-  RecordProperty("colours", std::to_string(m.jacobian_colours()));
+  RecordProperty("colours", std::to_string(m0.jacobian_colours()));
   std::vector<double> dense(static_cast<std::size_t>(n) * n), values(static_cast<std::size_t>(pat.nonzeros()));
   int checked = 0;
   for (int k = 0; k <= 6000; ++k) {
     s.step(sc.mission.command(s.time_s()));
     if (k != 10 && k != 2000 && k != 4500 && k != 6000) continue;
     const std::vector<double> x = s.state();
+    HeliModel m = s.model();  // with the sample's inputs and condition
     ASSERT_TRUE(m.dq_jacobian_dense(s.time_s(), x.data(), dense.data()));
     ASSERT_TRUE(m.sparse_jacobian(s.time_s(), x.data(), values.data()));
     for (int c = 0; c < n; ++c)
@@ -229,8 +230,12 @@ TEST(HeliModelTest, KluCompiledKernelsMatchTheLibraryBitForBit) {
   auto run = [&](bool compiled) {
     HeliModel m(p);
     HeliOdeInputs u;
-    u.current_a = {1e-3, -1e-3, 5e-4, 2e-3};
-    u.current_b = u.current_a;
+    const double currents[kHeliActuators] = {1e-3, -1e-3, 5e-4, 2e-3};
+    for (int j = 0; j < kHeliActuators; ++j) {
+      const double i = currents[j];
+      u.held.value[static_cast<std::size_t>(HeliOdeInputs::kHeldCurrentA + j)] = {i, i};
+      u.held.value[static_cast<std::size_t>(HeliOdeInputs::kHeldCurrentB + j)] = {i, i};
+    }
     m.set_inputs(u);
     CvodeOptions o = heli_cvode_options(p, m);
     o.compiled_kernels = compiled;
