@@ -33,10 +33,10 @@ class CumulativeWalk {
 
 // Systematic resampling without a data-dependent inner loop: particle i owns the points
 // k with C_{i-1} <= (k + u0) step < C_i, i.e. k in [m(C_{i-1}), m(C_i)) with
-// m(c) = clamp(ceil(c / step - u0), 0, n). Each particle with at least one point writes its
-// index at its first point; a running maximum fills the rest (indices are non-decreasing in
-// k). A zero-weight particle has m(C_i) = m(C_{i-1}) exactly and writes nothing; points left
-// over by rounding at the end take the last particle that owns a point.
+// m(c) = clamp(ceil(c / step - u0), 0, n), so its copy count is m(C_i) - m(C_{i-1}): one
+// subtraction a particle, no branch. A zero-weight particle has m(C_i) = m(C_{i-1}) exactly
+// and gets none; points left over by rounding at the end go to the last particle that owns a
+// point.
 //
 // The cumulative sums C_i are formed in four contiguous blocks, each from its own offset,
 // so four add chains run side by side instead of one: C_i = O_b + P_i with P_i the running
@@ -60,13 +60,11 @@ class SystematicOwner {
     const std::size_t mu = static_cast<std::size_t>(m);
     return mu < n_ ? mu : n_;
   }
-  // Particle i with cumulative weight c, the previous particle's m in prev (updated).
-  void own(std::size_t i, double c, std::size_t& prev, std::size_t* out) const noexcept {
+  // Particle i with cumulative weight c owns the points [prev, m(c)): its count, prev updated.
+  template <typename Count>
+  void own(std::size_t i, double c, std::size_t& prev, Count* counts) const noexcept {
     const std::size_t m = points_below(c);
-    const std::size_t slot = prev < n_ ? prev : n_ - 1;
-    // Written as a mask so the compiler cannot turn it into a (badly predicted) branch.
-    const std::size_t keep_new = static_cast<std::size_t>(0) - static_cast<std::size_t>(m > prev);
-    out[slot] = (i & keep_new) | (out[slot] & ~keep_new);
+    counts[i] = static_cast<Count>(m - prev);  // m >= prev: C is non-decreasing
     prev = m;
   }
 
@@ -76,10 +74,9 @@ class SystematicOwner {
   std::size_t n_;
 };
 
-void systematic(const double* w, std::size_t n, double total, double u0,
-                std::size_t* out) noexcept {
+template <typename Count>
+void systematic(const double* w, std::size_t n, double total, double u0, Count* out) noexcept {
   const SystematicOwner owner(static_cast<double>(n) / total, u0, n);
-  for (std::size_t k = 0; k < n; ++k) out[k] = 0;
   constexpr std::size_t kBlocks = 4;
   const std::size_t len = n / kBlocks;  // blocks 0..2; block 3 also takes the n % 4 rest
   if (len == 0) {
@@ -119,82 +116,143 @@ void systematic(const double* w, std::size_t n, double total, double u0,
       owner.own(i, offset[kBlocks - 1] + run[kBlocks - 1], prev[kBlocks - 1], out);
     }
   }
-  std::size_t run_max = out[0];
-  for (std::size_t k = 1; k < n; ++k) {
-    run_max = out[k] > run_max ? out[k] : run_max;
-    out[k] = run_max;
+  // Rounding can leave the last points (u_k at the very end of the sum) unowned.
+  std::size_t owned = 0, last = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    owned += out[i];
+    if (out[i] > 0) last = i;
   }
+  if (owned == 0) {  // cannot happen with a positive sum; keep the count total n regardless
+    while (last + 1 < n && !(w[last] > 0.0)) ++last;
+  }
+  out[last] = static_cast<Count>(out[last] + (n - owned));
 }
 
 // m sorted uniforms on [0, total) from exponential spacings: u_(k) = (E_1 + ... + E_k) / S with
 // S = E_1 + ... + E_{m+1} (Devroye 1986, ch. V.2). The total S is found on a copy of the
 // generator, then the same draws are replayed, so no buffer is needed.
+template <typename Count>
 void multinomial_walk(const double* w, std::size_t n, std::size_t m, double total, core::Rng& rng,
-                      std::size_t* out) noexcept {
+                      Count* counts) noexcept {
   core::Rng probe = rng;
   double s = 0.0;
-  for (std::size_t k = 0; k <= m; ++k) s -= std::log(probe.uniform_open());
+  for (std::size_t k = 0; k <= m; ++k) s -= log_positive(probe.uniform_open());
   CumulativeWalk walk(w, n);
   double cum = 0.0;
   const double scale = total / s;
   for (std::size_t k = 0; k < m; ++k) {
-    cum -= std::log(rng.uniform_open());
-    out[k] = walk.select(cum * scale);
+    cum -= log_positive(rng.uniform_open());
+    ++counts[walk.select(cum * scale)];
   }
   rng = probe;  // consume E_{m+1} as well, exactly as the probe did
 }
 
-}  // namespace
-
-core::Status resample(ResamplingScheme scheme, const double* weights, std::size_t n,
-                      core::Rng& rng, std::size_t* out, double* scratch) noexcept {
-  if (n == 0 || weights == nullptr || out == nullptr) return core::Status::kInvalidArgument;
+template <typename Count>
+core::Status resample_counts_t(ResamplingScheme scheme, const double* weights, std::size_t n,
+                               std::size_t max_n, core::Rng& rng, Count* counts,
+                               double* scratch) noexcept {
+  if (n == 0 || n > max_n || weights == nullptr || counts == nullptr)
+    return core::Status::kInvalidArgument;
+  if (scheme == ResamplingScheme::kResidual && scratch == nullptr)
+    return core::Status::kInvalidArgument;
   const double total = sum_ordered(weights, n);
   if (!(total > 0.0) || !std::isfinite(total)) return core::Status::kInvalidArgument;
   const double step = total / static_cast<double>(n);
   switch (scheme) {
-    case ResamplingScheme::kSystematic: {
+    case ResamplingScheme::kSystematic:
       // u0 in [0, 1): the first point can be 0, so particle 0 is reachable.
-      systematic(weights, n, total, rng.uniform(), out);
+      systematic(weights, n, total, rng.uniform(), counts);
       return core::Status::kOk;
-    }
     case ResamplingScheme::kStratified: {
+      for (std::size_t i = 0; i < n; ++i) counts[i] = 0;
       CumulativeWalk walk(weights, n);
       for (std::size_t k = 0; k < n; ++k)
-        out[k] = walk.select((static_cast<double>(k) + rng.uniform()) * step);
+        ++counts[walk.select((static_cast<double>(k) + rng.uniform()) * step)];
       return core::Status::kOk;
     }
     case ResamplingScheme::kMultinomial:
-      multinomial_walk(weights, n, n, total, rng, out);
+      for (std::size_t i = 0; i < n; ++i) counts[i] = 0;
+      multinomial_walk(weights, n, n, total, rng, counts);
       return core::Status::kOk;
     case ResamplingScheme::kResidual: {
-      if (scratch == nullptr) return core::Status::kInvalidArgument;
+      // floor(n w_i) copies, then the rest multinomial on the residuals n w_i - floor(n w_i),
+      // so E[copies_i] = n w_i exactly (filterpy#290 draws the rest on w_i - floor(n w_i),
+      // which over-draws the heavy particles; test_resampling.cpp checks the expectation).
       const double nd = static_cast<double>(n);
       std::size_t filled = 0;
       for (std::size_t i = 0; i < n; ++i) {
-        const double expected = weights[i] / total * nd;
+        const double expected = weights[i] / total * nd;  // read before scratch[i] is written
         double copies = std::floor(expected);
         // Rounding can only push the total of floors above n by accumulation: clamp.
         const double room = static_cast<double>(n - filled);
         if (copies > room) copies = room;
         const std::size_t c = static_cast<std::size_t>(copies);
-        for (std::size_t j = 0; j < c; ++j) out[filled++] = i;
-        scratch[i] = expected - copies;
-        if (scratch[i] < 0.0) scratch[i] = 0.0;
+        counts[i] = static_cast<Count>(c);
+        filled += c;
+        const double r = expected - copies;
+        scratch[i] = r > 0.0 ? r : 0.0;
       }
       const std::size_t rest = n - filled;
       if (rest == 0) return core::Status::kOk;
       const double residual_total = sum_ordered(scratch, n);
-      if (!(residual_total > 0.0)) {
-        // Only by rounding: fill with the walk over the original weights.
-        multinomial_walk(weights, n, rest, total, rng, out + filled);
+      if (residual_total > 0.0) {
+        multinomial_walk(scratch, n, rest, residual_total, rng, counts);
       } else {
-        multinomial_walk(scratch, n, rest, residual_total, rng, out + filled);
+        // Only by rounding (the residuals sum to rest > 0 in exact arithmetic): the particle
+        // with the most copies takes the rest.
+        std::size_t top = 0;
+        for (std::size_t i = 1; i < n; ++i) top = counts[i] > counts[top] ? i : top;
+        counts[top] = static_cast<Count>(counts[top] + rest);
       }
       return core::Status::kOk;
     }
   }
   return core::Status::kInvalidArgument;
+}
+
+template <typename Count>
+void apply_counts_t(const Count* counts, std::size_t n, double* v) noexcept {
+  // Block i is [s_i, s_i + c_i), s_i = c_0 + ... + c_{i-1}. A block with s_i > i lies right
+  // of its source; written from the last such particle down, it covers only positions above
+  // its own source, which belong to discarded particles or to right-moving sources already
+  // read. Then the blocks with s_i <= i, from the first up: each covers positions below the
+  // next such source.
+  std::size_t pos = n;
+  for (std::size_t i = n; i-- > 0;) {
+    const std::size_t c = counts[i];
+    pos -= c;
+    if (c > 0 && pos > i) {
+      const double x = v[i];
+      for (std::size_t k = 0; k < c; ++k) v[pos + k] = x;
+    }
+  }
+  pos = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t c = counts[i];
+    if (c > 0 && pos <= i) {
+      const double x = v[i];
+      for (std::size_t k = 0; k < c; ++k) v[pos + k] = x;
+    }
+    pos += c;
+  }
+}
+
+}  // namespace
+
+core::Status resample_counts(ResamplingScheme scheme, const double* weights, std::size_t n,
+                             core::Rng& rng, ParticleCount* counts, double* scratch) noexcept {
+  return resample_counts_t(scheme, weights, n, kMaxResampleParticles, rng, counts, scratch);
+}
+core::Status resample_counts(ResamplingScheme scheme, const double* weights, std::size_t n,
+                             core::Rng& rng, WideParticleCount* counts,
+                             double* scratch) noexcept {
+  return resample_counts_t(scheme, weights, n, kMaxWideResampleParticles, rng, counts, scratch);
+}
+void apply_counts(const ParticleCount* counts, std::size_t n, double* v) noexcept {
+  apply_counts_t(counts, n, v);
+}
+void apply_counts(const WideParticleCount* counts, std::size_t n, double* v) noexcept {
+  apply_counts_t(counts, n, v);
 }
 
 double effective_sample_size(const double* weights, std::size_t n) noexcept {

@@ -90,10 +90,12 @@ double ziggurat_slow_path(core::Rng& rng, int layer, double u) noexcept {
   // a row have probability below 1e-120; the loop cannot run unbounded.
   for (int attempt = 0; attempt < 64; ++attempt) {
     if (layer == 0) {
-      // Tail beyond R (Marsaglia 1964): x = -ln(U1) / R, accept when -2 ln(U2) > x^2.
+      // Tail beyond R (Marsaglia 1964): x = -ln(U1) / R, accept when -2 ln(U2) > x^2. The
+      // logarithm is ours (det_math.hpp), not libm's: glibc and newlib may differ in the last
+      // bit, and the accept decision and the value must not.
       for (int tail = 0; tail < 64; ++tail) {
-        const double x = std::log(rng.uniform_open()) / ZigguratTable::kR;
-        const double y = std::log(rng.uniform_open());
+        const double x = log_positive(rng.uniform_open()) / ZigguratTable::kR;
+        const double y = log_positive(rng.uniform_open());
         if (-2.0 * y >= x * x) return u < 0.0 ? x - ZigguratTable::kR : ZigguratTable::kR - x;
       }
       return u < 0.0 ? -ZigguratTable::kR : ZigguratTable::kR;

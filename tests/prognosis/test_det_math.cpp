@@ -1,9 +1,12 @@
-// The platform-independent exponentials against glibc's exp (correctly rounded since glibc
-// 2.28 for double: within 0.5 ulp), so a bound of 4 ulp on ours is a bound of 4.5 ulp on the
-// true value; the weights and growth factors need far less.
+// The platform-independent exponentials and logarithm against glibc's exp and log (correctly
+// rounded since glibc 2.28 for double: within 0.5 ulp), so a bound of 4 ulp on ours is a bound
+// of 4.5 ulp on the true value; the weights, growth factors and the ziggurat's tail need far
+// less. The two-lane forms (lanes.hpp) must give each lane the scalar function's bits.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "ehsa/core/rng.hpp"
@@ -77,6 +80,63 @@ TEST(DetMathTest, OrderedSumsFollowTheDocumentedLaneOrder) {
     double lane[4] = {0.0, 0.0, 0.0, 0.0};
     for (std::size_t i = 0; i < n; ++i) lane[i % 4] += v[i];
     EXPECT_EQ(sum_ordered(v, n), (lane[0] + lane[1]) + (lane[2] + lane[3])) << n;
+  }
+}
+
+// log_positive (the ziggurat's tail and the multinomial walk's spacings): relative error
+// within 4 ulp of glibc's log, over mantissas in every binade from 2^-60 to 2^40, next to 1
+// (where ln v -> 0 and only a relative bound means anything) and on the generator's open
+// uniforms (0, 1), its actual inputs. 4 ulp: what the measured maximum (3.x on a
+// million draws) rounds up to; the atanh series' truncation is below 1e-20.
+TEST(DetMathTest, LogPositiveIsWithinFourUlpOfLibm) {
+  core::Rng rng(29);
+  const auto check = [](double v) {
+    const double ref = std::log(v);
+    return std::fabs(log_positive(v) - ref) <= 4.0 * kUlp * std::fabs(ref);
+  };
+  for (int e = -60; e <= 40; ++e)
+    for (int i = 0; i < 4000; ++i) {
+      const double v = std::ldexp(1.0 + rng.uniform(), e);
+      ASSERT_TRUE(check(v)) << v;
+    }
+  for (int i = 1; i <= 20000; ++i) {
+    const double d = i * 1e-8;
+    ASSERT_TRUE(check(1.0 + d)) << 1.0 + d;
+    ASSERT_TRUE(check(1.0 - d)) << 1.0 - d;
+  }
+  for (int i = 0; i < 200000; ++i) {
+    const double u = rng.uniform_open();
+    ASSERT_TRUE(check(u)) << u;
+  }
+  EXPECT_EQ(log_positive(1.0), 0.0);
+  EXPECT_EQ(log_positive(2.0), std::log(2.0));
+}
+
+std::uint64_t bits(double x) {
+  std::uint64_t u;
+  std::memcpy(&u, &x, sizeof u);
+  return u;
+}
+
+// The particle loops call the two-lane forms; the tests above check the scalar ones. Each lane
+// must be the scalar function to the bit (the same operations in the same order), on random
+// arguments over the ranges the loops use.
+TEST(DetMathTest, TwoLaneFormsGiveEachLaneTheScalarBits) {
+  core::Rng rng(31);
+  for (int i = 0; i < 100000; ++i) {
+    const double t0 = rng.uniform(-708.0, 708.0), t1 = rng.uniform(-708.0, 708.0);
+    const lanes::V2d e = exp_in_range_t(lanes::V2d{t0, t1});
+    ASSERT_EQ(bits(e[0]), bits(exp_in_range(t0))) << t0;
+    ASSERT_EQ(bits(e[1]), bits(exp_in_range(t1))) << t1;
+    const double r0 = rng.uniform(-0.35, 0.35), r1 = rng.uniform(-0.35, 0.35);
+    const lanes::V2d p = exp_reduced_t(lanes::V2d{r0, r1});
+    ASSERT_EQ(bits(p[0]), bits(exp_reduced(r0))) << r0;
+    ASSERT_EQ(bits(p[1]), bits(exp_reduced(r1))) << r1;
+    const double v0 = std::ldexp(1.0 + rng.uniform(), static_cast<int>(rng.below(120)) - 60);
+    const double v1 = rng.uniform_open();
+    const lanes::V2d l = log_positive_t<lanes::V2d, lanes::V2u>(lanes::V2d{v0, v1});
+    ASSERT_EQ(bits(l[0]), bits(log_positive(v0))) << v0;
+    ASSERT_EQ(bits(l[1]), bits(log_positive(v1))) << v1;
   }
 }
 

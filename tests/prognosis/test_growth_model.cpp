@@ -157,22 +157,30 @@ TEST(GrowthModelTest, BatchedPropagateIsBitIdenticalToOneTransitionPerParticle) 
     GrowthModel m;
     ASSERT_EQ(m.configure(c), Status::kOk);
     ASSERT_EQ(m.set_noise_scale(1.75), Status::kOk);
-    constexpr std::size_t kN = 203;  // odd: no vector-width multiple
-    std::vector<State> src(kN), batched(kN), single(kN);
-    std::vector<double> scratch(kN);
+    constexpr std::size_t kN = 203;  // odd, over three blocks of 64: no lane or block multiple
+    std::vector<State> src(kN), single(kN);
     Rng init(11);
     for (std::size_t i = 0; i < kN; ++i)
       src[i] = State{init.normal(0.5, 0.3), init.normal(0.0, i % 17 == 0 ? 2.0 : 0.05)};
     src[7][GrowthModel::kA] = std::numeric_limits<double>::quiet_NaN();
     const double dt = 0.5;
     Rng a(5), b(5);
-    m.propagate(src.data(), batched.data(), kN, dt, a, scratch.data());
+    // Structure of arrays, in place (the filter's and the predictor's layout).
+    std::vector<double> xs(kN), as(kN);
+    for (std::size_t i = 0; i < kN; ++i) {
+      xs[i] = src[i][GrowthModel::kX];
+      as[i] = src[i][GrowthModel::kA];
+    }
+    double* const comp[2] = {xs.data(), as.data()};
+    m.propagate(comp, kN, dt, a);
     for (std::size_t i = 0; i < kN; ++i) single[i] = m.transition(src[i], dt, b);
-    for (std::size_t i = 0; i < kN; ++i)
+    for (std::size_t i = 0; i < kN; ++i) {
+      const double batched[2] = {xs[i], as[i]};
       for (std::size_t d = 0; d < 2; ++d)
-        ASSERT_EQ(std::memcmp(&batched[i][d], &single[i][d], sizeof(double)), 0)
+        ASSERT_EQ(std::memcmp(&batched[d], &single[i][d], sizeof(double)), 0)
             << "form " << static_cast<int>(form) << " particle " << i << " state " << d << ": "
-            << batched[i][d] << " vs " << single[i][d];
+            << batched[d] << " vs " << single[i][d];
+    }
     EXPECT_EQ(a.next_u64(), b.next_u64());  // the same number of draws
   }
 }

@@ -251,7 +251,8 @@ TEST_F(ParticleFilterTest, RejectsBadInputAndLeavesStateUnchanged) {
   EXPECT_EQ(pf_->init(make_model(mc), zero), Status::kInvalidArgument);
   ASSERT_EQ(pf_->size(), 50u);
   for (std::size_t i = 0; i < 50; ++i) {
-    EXPECT_EQ(std::memcmp(&before[i], &pf_->particle(i), sizeof(State)), 0);
+    const State now = pf_->particle(i);
+    EXPECT_EQ(std::memcmp(&before[i], &now, sizeof(State)), 0);
     EXPECT_EQ(wb[i], pf_->weight(i));
   }
   EXPECT_EQ(pf_->update_count(), 1u);
@@ -288,7 +289,8 @@ TEST_F(ParticleFilterTest, SameSeedIsBitIdenticalAndDifferentSeedDiffers) {
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
   for (std::size_t i = 0; i < pf_->size(); ++i) {
-    ASSERT_EQ(std::memcmp(&pf_->particle(i), &other->particle(i), sizeof(State)), 0);
+    const State p = pf_->particle(i), q = other->particle(i);
+    ASSERT_EQ(std::memcmp(&p, &q, sizeof(State)), 0);
     ASSERT_EQ(std::memcmp(&pred_->rul().mean, &other_pred->rul().mean, sizeof(double)), 0);
   }
   const std::vector<double> c = run_synthetic(*other, *other_pred, 8, 60);
@@ -481,8 +483,12 @@ TEST(ParticleFilterMemoryTest, ReportsItsSize) {
   ::testing::Test::RecordProperty("sizeof_ParticleFilter_GrowthModel_1000",
                                   std::to_string(kBytes));
   std::printf("sizeof(ParticleFilter<GrowthModel, 1000>) = %zu bytes\n", kBytes);
-  // Two particle buffers, log-weights, weights, scratch and indices.
-  EXPECT_GE(kBytes, 1000 * (2 * sizeof(State) + 3 * sizeof(double) + sizeof(std::size_t)));
+  // One particle buffer (structure of arrays), log-weights, weights and 16-bit copy counts
+  // (issue 15), and under 1 KiB of configuration and run state besides: no hidden buffer.
+  constexpr std::size_t kArrays =
+      1000 * (sizeof(State) + 2 * sizeof(double) + sizeof(ParticleCount));
+  EXPECT_GE(kBytes, kArrays);
+  EXPECT_LT(kBytes, kArrays + 1024);
 }
 
 struct TrackingError {

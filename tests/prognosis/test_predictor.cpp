@@ -129,12 +129,14 @@ TEST(PredictorTest, SplitPredictionIsBitIdenticalToUnsplitAndReportsTheWorkDone)
   std::size_t whole_used = 0;
   ASSERT_EQ(whole->continue_prediction(std::numeric_limits<std::size_t>::max(), &whole_used),
             Status::kOk);
-  // Every step visits every particle (dead ones included) until all have failed or the
-  // horizon is reached.
+  // Step 0 visits every particle with weight; later steps only the live ones (failed
+  // particles are compacted out), until all have failed or the horizon is reached.
   const std::size_t n = pf->size();
-  ASSERT_GT(whole_used, 0u);
-  EXPECT_EQ(whole_used % n, 0u);
-  EXPECT_LE(whole_used, n * (pc.horizon_steps + 1));
+  std::size_t weighted = 0;
+  for (std::size_t i = 0; i < n; ++i) weighted += pf->weight(i) > 0.0 ? 1 : 0;
+  ASSERT_GT(weighted, 0u);
+  EXPECT_GT(whole_used, weighted);
+  EXPECT_LT(whole_used, weighted * (pc.horizon_steps + 1));  // some fail within the horizon
   auto via_predict = std::make_unique<GrowthPredictor>();
   ASSERT_EQ(via_predict->predict(*pf, pc), Status::kOk);
   expect_same_prediction(*via_predict, *whole, "predict() vs start() + one slice");
@@ -195,7 +197,9 @@ TEST(PredictorTest, SplitPredictionWhereEveryParticleFailsEarlyStopsAndCountsOnl
   ASSERT_EQ(whole->start(*pf, pc), Status::kOk);
   std::size_t whole_used = 0;
   ASSERT_EQ(whole->continue_prediction(1000000, &whole_used), Status::kOk);
-  EXPECT_EQ(whole_used, 3u * 7u);  // steps 0..6, three particles each
+  // Live (particle, step) pairs: three particles at steps 0..2, two at 3..4 (the first
+  // failed at step 2), one at 5..6.
+  EXPECT_EQ(whole_used, 3u * 3u + 2u * 2u + 1u * 2u);
   EXPECT_NEAR(whole->pmf(2), 0.2, 1e-15);
   EXPECT_NEAR(whole->pmf(4), 0.3, 1e-15);
   EXPECT_NEAR(whole->pmf(6), 0.5, 1e-15);
@@ -253,7 +257,8 @@ TEST(PredictorTest, PredictionStartedLaterFromAnUnchangedFilterIsBitIdentical) {
   }
   ASSERT_EQ(twin->update_count(), pf->update_count());
   for (std::size_t i = 0; i < pf->size(); ++i) {
-    ASSERT_EQ(std::memcmp(&twin->particle(i), &pf->particle(i), sizeof(State)), 0) << i;
+    const State p = twin->particle(i), q = pf->particle(i);
+    ASSERT_EQ(std::memcmp(&p, &q, sizeof(State)), 0) << i;
     ASSERT_EQ(twin->weight(i), pf->weight(i)) << i;
   }
   ASSERT_EQ(scratch->predict(*twin, pc), Status::kOk);
@@ -441,6 +446,10 @@ TEST(PredictorTest, ReportsItsSize) {
   std::printf("sizeof(ParticleFilter<GrowthModel, 1000>) = %zu bytes\n", kFilterBytes);
   // The particle copy, the alive masses and the pmf are the bulk of it.
   EXPECT_GE(kPredictorBytes, 1000 * (sizeof(State) + sizeof(double)) + 513 * sizeof(double));
+  // Issue 15: one chain's filter and the (shared) predictor within 64 KiB at N = 1000 and a
+  // 512-step horizon (95,360 B before: two particle buffers, a scratch array, 8-byte indices).
+  std::printf("filter + predictor = %zu bytes (limit 65536)\n", kPredictorBytes + kFilterBytes);
+  EXPECT_LE(kPredictorBytes + kFilterBytes, 65536u);
 }
 
 }  // namespace

@@ -19,6 +19,19 @@ const ResamplingScheme kAllSchemes[] = {ResamplingScheme::kSystematic,
                                         ResamplingScheme::kStratified, ResamplingScheme::kResidual,
                                         ResamplingScheme::kMultinomial};
 
+// The index list of copy counts (i repeated counts[i] times, non-decreasing): the layout
+// apply_counts() gives the particle arrays.
+Status resample(ResamplingScheme s, const double* w, std::size_t n, Rng& rng, std::size_t* idx,
+                double* scratch) {
+  std::vector<ParticleCount> c(n + 1);  // n = 0 is a refused call: keep a valid pointer
+  const Status st = resample_counts(s, w, n, rng, c.data(), scratch);
+  if (st != Status::kOk) return st;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < c[i]; ++j) idx[k++] = i;
+  return k == n ? Status::kOk : Status::kDegenerate;  // counts must total n
+}
+
 std::vector<std::size_t> counts_of(const std::vector<std::size_t>& idx, std::size_t n) {
   std::vector<std::size_t> c(n, 0);
   for (std::size_t i : idx) c[i]++;
@@ -147,6 +160,103 @@ TEST(ResamplingTest, ResidualKeepsAtLeastTheIntegerPartOfEveryShare) {
   const std::vector<std::size_t> c = counts_of(idx, n);
   for (std::size_t i = 0; i < n; ++i)
     EXPECT_GE(static_cast<double>(c[i]), std::floor(w[i] * static_cast<double>(n))) << i;
+}
+
+// filterpy#290 (ProgPy inherits it): the residual scheme's rest must be drawn on the residuals
+// n w_i - floor(n w_i), which makes E[copies_i] = n w_i exactly; drawn on w_i - floor(n w_i)
+// the heavy particles are over-drawn (48.2 copies of a particle that should get 42.0, in the
+// issue). Weights: one particle with n w = 42.37, four with 7.5 .. 9.1, the rest small
+// (n = 100, 1.5e4 seeded draws). Only the rest (the number of points left after the floors)
+// is random: copies_i = floor(n w_i) + B_i, B_i ~ Binomial(rest, r_i / sum r), whose
+// standard deviation bounds the sampling error of the mean: within 5 standard errors for
+// every particle (for 100 particles a false failure has probability below 1e-4).
+TEST(ResamplingTest, ResidualCopiesHaveTheExpectationOfTheWeights) {
+  const std::size_t n = 100;
+  const double nd = static_cast<double>(n);
+  std::vector<double> w(n);
+  w[0] = 42.37;
+  const double mid[4] = {9.1, 8.6, 8.05, 7.5};
+  for (std::size_t i = 1; i <= 4; ++i) w[i] = mid[i - 1];
+  double rest_mass = nd - 42.37 - (9.1 + 8.6 + 8.05 + 7.5);  // 24.38 over 95 particles
+  Rng gen(41);
+  std::vector<double> raw(n - 5);
+  double raw_total = 0.0;
+  for (double& r : raw) raw_total += (r = 0.2 + gen.uniform());
+  for (std::size_t i = 5; i < n; ++i) w[i] = raw[i - 5] / raw_total * rest_mass;
+  for (double& v : w) v /= nd;  // normalised weights; n w_i as above
+  std::vector<double> residual(n);
+  double residual_total = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    residual_total += (residual[i] = w[i] * nd - std::floor(w[i] * nd));
+  const double rest = std::round(residual_total);  // points left after the floors
+  ASSERT_GT(rest, 1.0);
+
+  constexpr int kDraws = 15000;
+  std::vector<ParticleCount> c(n);
+  std::vector<double> scratch(n), sum(n, 0.0);
+  Rng rng(43);
+  for (int d = 0; d < kDraws; ++d) {
+    ASSERT_EQ(resample_counts(ResamplingScheme::kResidual, w.data(), n, rng, c.data(),
+                              scratch.data()),
+              Status::kOk);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      sum[i] += c[i];
+      total += c[i];
+      ASSERT_GE(static_cast<double>(c[i]), std::floor(w[i] * nd)) << i;
+    }
+    ASSERT_EQ(total, n);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double mean = sum[i] / kDraws;
+    const double p = residual[i] / residual_total;
+    const double se = std::sqrt(rest * p * (1.0 - p) / kDraws);
+    EXPECT_NEAR(mean, w[i] * nd, 5.0 * se + 1e-12) << "particle " << i;
+  }
+  // The heaviest particle, the issue's case: 42.37 expected. filterpy's rule on these weights
+  // gives 56.8 (numpy, 5000 draws); 0.05 is about 10 standard errors of this mean (0.005).
+  EXPECT_NEAR(sum[0] / kDraws, 42.37, 0.05);
+}
+
+// apply_counts rearranges a state component in place into the layout of a gather through the
+// non-decreasing index list (the old two-buffer copy), for counts from every scheme and for
+// hand-made patterns (everything to the first, to the last, alternating zeros).
+TEST(ResamplingTest, ApplyCountsInPlaceEqualsTheGatherLayout) {
+  const auto check = [](const std::vector<ParticleCount>& c) {
+    const std::size_t n = c.size();
+    std::vector<double> v(n), want;
+    for (std::size_t i = 0; i < n; ++i) v[i] = 100.0 + static_cast<double>(i);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < c[i]; ++j) want.push_back(v[i]);
+    apply_counts(c.data(), n, v.data());
+    return want.size() == n && v == want;
+  };
+  for (std::size_t n : {1u, 2u, 3u, 7u, 64u, 257u}) {
+    Rng gen(n);
+    std::vector<double> w(n), scratch(n);
+    for (double& x : w) x = gen.uniform() < 0.3 ? 0.0 : std::exp(3.0 * gen.normal());
+    w[n - 1] += 0.5;
+    for (ResamplingScheme s : kAllSchemes) {
+      for (std::uint64_t seed = 0; seed < 20; ++seed) {
+        Rng rng(seed);
+        std::vector<ParticleCount> c(n);
+        ASSERT_EQ(resample_counts(s, w.data(), n, rng, c.data(), scratch.data()), Status::kOk);
+        ASSERT_TRUE(check(c)) << n << " " << static_cast<int>(s) << " " << seed;
+      }
+    }
+    // Built by push_back: GCC 12 reports a false -Wnull-dereference on indexed stores here.
+    std::vector<ParticleCount> first, last, alt;
+    const auto all = static_cast<ParticleCount>(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      first.push_back(i == 0 ? all : 0);
+      last.push_back(i + 1 == n ? all : 0);
+      // 2, 0, 2, 0, ...; an odd n ends with a 1.
+      alt.push_back(i % 2 == 1 ? 0 : (i + 1 == n ? 1 : 2));
+    }
+    EXPECT_TRUE(check(first)) << n;
+    EXPECT_TRUE(check(last)) << n;
+    EXPECT_TRUE(check(alt)) << n;
+  }
 }
 
 TEST(ResamplingTest, NoSchemeEverSelectsAZeroWeightParticle) {

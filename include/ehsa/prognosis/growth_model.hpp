@@ -24,6 +24,7 @@
 #include "ehsa/core/rng.hpp"
 #include "ehsa/core/status.hpp"
 #include "ehsa/prognosis/det_math.hpp"
+#include "ehsa/prognosis/lanes.hpp"
 #include "ehsa/prognosis/ziggurat.hpp"
 
 namespace ehsa::prognosis {
@@ -89,57 +90,68 @@ class GrowthModel {
     return State{clamp_indicator(x_next), a_next};
   }
 
-  // n transitions at once (the particle filter's update): the same draws in the same order
-  // and the same arithmetic as n calls of transition(), so the states are bit-identical, but
-  // arranged so the arithmetic vectorises. Pass 1 draws the 2n normals (serial: the generator)
-  // and parks them in dst; pass 2 computes the deterministic growth into scratch (n doubles);
-  // pass 3 adds the noise. dst must not overlap src or scratch.
-  void propagate(const State* src, State* dst, std::size_t n, double dt, core::Rng& rng,
-                 double* scratch) const noexcept {
+  // n transitions at once, in place on structure-of-arrays state (comp[kX][i], comp[kA][i]:
+  // the particle filter's and the predictor's layout): the same draws in the same order and
+  // the same arithmetic as n calls of transition(), so the states are bit-identical, but
+  // arranged so the arithmetic runs two lanes at a time (lanes.hpp). In blocks of kBlock
+  // particles: pass 1 draws the block's 2 kBlock normals (serial: the generator) into stack
+  // buffers, pass 2 computes the growth and adds the noise.
+  void propagate(double* const* comp, std::size_t n, double dt, core::Rng& rng) const noexcept {
     // A local copy of the generator: through the reference its state would go to memory and
-    // back on every draw (the stores to dst may alias it), lengthening the serial chain.
-    // Pass 1 also finds the particles whose |a dt| is beyond exp_small's polynomial (NaN
-    // included): it is serial anyway, and the compare hides under the generator's latency.
+    // back on every draw (the stores to the arrays may alias it).
     core::Rng local = rng;
-    unsigned large = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      large |= static_cast<unsigned>(!(std::fabs(src[i][kA] * dt) <= kExpSmallLimit));
-      dst[i][kX] = ziggurat_normal(local);
-      dst[i][kA] = ziggurat_normal(local);
-    }
-    rng = local;
-    switch (config_.form) {
-      case GrowthForm::kExponential: {
-        // exp_small without its branch: the polynomial for every particle (a garbage value,
-        // never a trap, beyond its range), then exp_small itself for the ones pass 1 found.
-        for (std::size_t i = 0; i < n; ++i)
-          scratch[i] = src[i][kX] * exp_reduced(src[i][kA] * dt);
-        if (large != 0) {
-          for (std::size_t i = 0; i < n; ++i) {
-            const double z = src[i][kA] * dt;
-            if (!(std::fabs(z) <= kExpSmallLimit)) scratch[i] = src[i][kX] * exp_small(z);
-          }
-        }
-        break;
-      }
-      case GrowthForm::kLinear:
-        for (std::size_t i = 0; i < n; ++i) scratch[i] = src[i][kX] + src[i][kA] * dt;
-        break;
-      case GrowthForm::kPowerLaw:
-        for (std::size_t i = 0; i < n; ++i)
-          scratch[i] = power_law_step(src[i][kX], src[i][kA], dt);
-        break;
-    }
+    double* const xs = comp[kX];
+    double* const as = comp[kA];
     const double sqrt_dt = std::sqrt(dt);
     // Grouped as in transition(): (q_x sqrt(dt)) n_1 and ((s q_a) sqrt(dt)) n_2.
     const double x_gain = x_noise_ * sqrt_dt;
     const double a_gain = noise_scale_ * a_noise_ * sqrt_dt;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double x_next = scratch[i] + x_gain * dst[i][kX];
-      const double a_next = src[i][kA] + a_gain * dst[i][kA];
-      dst[i][kX] = clamp_indicator(x_next);
-      dst[i][kA] = a_next;
+    constexpr std::size_t kBlock = 64;
+    double nx[kBlock];
+    double na[kBlock];
+    for (std::size_t b = 0; b < n; b += kBlock) {
+      const std::size_t len = n - b < kBlock ? n - b : kBlock;
+      double* const x = xs + b;
+      double* const a = as + b;
+      // Pass 1 also finds the particles whose |a dt| is beyond exp_small's polynomial (NaN
+      // included): it is serial anyway, and the compare hides under the generator's latency.
+      unsigned large = 0;
+      for (std::size_t i = 0; i < len; ++i) {
+        large |= static_cast<unsigned>(!(std::fabs(a[i] * dt) <= kExpSmallLimit));
+        nx[i] = ziggurat_normal(local);
+        na[i] = ziggurat_normal(local);
+      }
+      switch (config_.form) {
+        case GrowthForm::kExponential:
+          // exp_small without its branch: the polynomial for every particle (a garbage value,
+          // never a trap, beyond its range), then exp_small itself for the ones pass 1 found.
+          if (large == 0) {
+            std::size_t i = 0;
+            for (; i + 2 <= len; i += 2) {
+              const lanes::V2d av = lanes::load(a + i);
+              const lanes::V2d g = lanes::load(x + i) * exp_reduced_t(av * dt);
+              const lanes::V2d xn = g + x_gain * lanes::load(nx + i);
+              lanes::store(x + i, clamp_lanes(xn));
+              lanes::store(a + i, av + a_gain * lanes::load(na + i));
+            }
+            if (i < len) finish(x[i], a[i], x[i] * exp_reduced(a[i] * dt), nx[i], na[i],
+                                x_gain, a_gain);
+          } else {
+            for (std::size_t i = 0; i < len; ++i)
+              finish(x[i], a[i], x[i] * exp_small(a[i] * dt), nx[i], na[i], x_gain, a_gain);
+          }
+          break;
+        case GrowthForm::kLinear:
+          for (std::size_t i = 0; i < len; ++i)
+            finish(x[i], a[i], x[i] + a[i] * dt, nx[i], na[i], x_gain, a_gain);
+          break;
+        case GrowthForm::kPowerLaw:
+          for (std::size_t i = 0; i < len; ++i)
+            finish(x[i], a[i], power_law_step(x[i], a[i], dt), nx[i], na[i], x_gain, a_gain);
+          break;
+      }
     }
+    rng = local;
   }
 
   // log p(y | x) up to a constant (the constant cancels in the weight normalisation).
@@ -179,6 +191,18 @@ class GrowthModel {
     if (x > kXLimit) return kXLimit;
     if (x < -kXLimit) return -kXLimit;
     return x;
+  }
+  // clamp_indicator lane by lane (NaN passes through, as there).
+  static lanes::V2d clamp_lanes(lanes::V2d x) noexcept {
+    const lanes::V2d hi = lanes::broadcast(kXLimit);
+    const lanes::V2d lo = lanes::broadcast(-kXLimit);
+    return lanes::select(x > kXLimit, hi, lanes::select(x < -kXLimit, lo, x));
+  }
+  // One particle's noise after its deterministic growth g (transition()'s arithmetic).
+  static void finish(double& x, double& a, double g, double nx, double na, double x_gain,
+                     double a_gain) noexcept {
+    x = clamp_indicator(g + x_gain * nx);
+    a = a + a_gain * na;
   }
 
   double power_law_step(double x, double a, double dt) const noexcept {

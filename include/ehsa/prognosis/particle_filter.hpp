@@ -11,8 +11,9 @@
 //   bool configured() const;
 //   State sample_initial(core::Rng&) const;
 //   State transition(const State&, double dt, core::Rng&) const;   // with process noise
-//   optional: void propagate(const State* src, State* dst, size_t n, double dt, core::Rng&,
-//             double* scratch) const;  // n transitions at once, bit-identical to them
+//   optional: void propagate(double* const* comp, size_t n, double dt, core::Rng&) const;
+//             // n transitions at once on structure-of-arrays state (comp[d][i]: component d
+//             // of particle i), in place, bit-identical to n transition() calls in order
 //   double log_likelihood(const State&, double measurement) const; // up to a constant
 //   double predicted_measurement(const State&) const;
 //   double measurement_variance(double predicted) const;  // r^2 at a predicted measurement
@@ -22,14 +23,20 @@
 // Weights: log-domain, normalised by log-sum-exp after every update (eq. (18) in logs:
 // log w_t = log w_{t-1} + log p(y_t | x_t) - log sum), so likelihoods far below the double
 // range (e.g. all about exp(-1e4)) still give a proper weight set. Only when every log-weight
-// is -inf does update() report kDegenerate (and keep the previous particle set). Linear
-// weights below exp(-708) of the largest are 0 (log_weight() keeps the exact value).
+// is -inf does update() report kDegenerate: the measurement is discarded, the weights are kept
+// bit for bit, and the particles stay propagated by dt (a prediction step without the update:
+// the set stays at the time of the measurement, which the caller's clock has reached; the
+// engine's next update propagates only by the time since this one). Linear weights below
+// exp(-708) of the largest are 0 (log_weight() keeps the exact value).
 //
-// Speed: the update runs in passes over the particle arrays so that the arithmetic vectorises
-// (the model's optional batched propagate(), a branch-free exponential, sums in
-// sum_ordered's fixed four-lane order); the order of every floating-point operation is fixed
-// in the source, so the bits are the same on every IEEE-754 target (x86-64 with SSE2 lanes,
-// aarch64, the Cortex-M7's scalar FPU: tests/golden/determinism_*.txt).
+// Speed (issue 15): the particles are a structure of arrays, updated in place (one buffer);
+// the update runs in passes over them: the model's optional batched propagate(), the
+// log-likelihood and its maximum, then one pass that stores the log-weights and their
+// exponentials two lanes at a time (lanes.hpp; exp_in_range is branch-free), sums in
+// sum_ordered's fixed four-lane order, and resampling as copy counts (resampling.hpp) applied
+// in place. The order of every floating-point operation is fixed in the source, so the bits
+// are the same on every IEEE-754 target (x86-64 with SSE2 lanes, aarch64 with NEON, the
+// Cortex-M7's scalar FPU: tests/golden/determinism_*.txt).
 //
 // Innovation-based adaptation (outer loop, optional): nu^2 = (y - E[y])^2 / (Var[x] + r^2)
 // from the prior (propagated, not yet re-weighted) particle set; its exponential moving
@@ -45,9 +52,11 @@
 // draws from Rng(seed, kPredictionStreamBase + u) (Predictor), so running predictions or not
 // never changes the filter's own sequence. Same seed and inputs -> bit-identical outputs.
 //
-// Memory: ParticleFilter<GrowthModel, 1000> holds two particle buffers, log-weights, weights,
-// scratch and indices (sizeof, tests/prognosis/test_particle_filter.cpp prints it); the
-// prediction's buffers are in Predictor.
+// Memory: ParticleFilter<GrowthModel, 1000> holds one particle buffer (kStateDim arrays of
+// doubles), the log-weights, the weights and 16-bit copy counts: 34,1xx B on x86-64, with
+// Predictor<GrowthModel, 1000, 512> under 64 KiB for a chain (sizeof,
+// tests/prognosis/test_predictor.cpp checks the sum). The weights double as the residual
+// resampler's scratch; no other scratch is kept.
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -59,23 +68,39 @@
 #include "ehsa/core/rng.hpp"
 #include "ehsa/core/status.hpp"
 #include "ehsa/prognosis/det_math.hpp"
+#include "ehsa/prognosis/lanes.hpp"
 #include "ehsa/prognosis/resampling.hpp"
 
 namespace ehsa::prognosis {
 
 namespace detail {
 // Optional batched transition of the model concept:
-//   void propagate(const State* src, State* dst, std::size_t n, double dt, core::Rng&,
-//                  double* scratch /* n doubles */) const;
-// bit-identical to n calls of transition() in order (GrowthModel has one).
+//   void propagate(double* const* comp, std::size_t n, double dt, core::Rng&) const;
+// in place on structure-of-arrays state, bit-identical to n calls of transition() in order
+// (GrowthModel has one).
 template <typename M, typename = void>
 struct HasPropagate : std::false_type {};
 template <typename M>
 struct HasPropagate<M, std::void_t<decltype(std::declval<const M&>().propagate(
-                           static_cast<const typename M::State*>(nullptr),
-                           static_cast<typename M::State*>(nullptr), std::size_t{0}, 0.0,
-                           std::declval<core::Rng&>(), static_cast<double*>(nullptr)))>>
-    : std::true_type {};
+                           static_cast<double* const*>(nullptr), std::size_t{0}, 0.0,
+                           std::declval<core::Rng&>()))>> : std::true_type {};
+
+// n particles of a structure-of-arrays state (comp[d][i]) advanced by dt: the model's batched
+// propagate() when it has one, otherwise one transition() per particle, in order.
+template <typename Model>
+inline void propagate_soa(const Model& model, double* const* comp, std::size_t n, double dt,
+                          core::Rng& rng) noexcept {
+  if constexpr (HasPropagate<Model>::value) {
+    model.propagate(comp, n, dt, rng);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      typename Model::State s{};
+      for (std::size_t d = 0; d < Model::kStateDim; ++d) s[d] = comp[d][i];
+      s = model.transition(s, dt, rng);
+      for (std::size_t d = 0; d < Model::kStateDim; ++d) comp[d][i] = s[d];
+    }
+  }
+}
 }  // namespace detail
 
 enum class ResamplingPolicy : std::uint8_t {
@@ -106,9 +131,11 @@ struct FilterConfig {
 template <typename Model, std::size_t kMaxParticles>
 class ParticleFilter {
   static_assert(kMaxParticles >= 1, "capacity must be at least one particle");
+  static_assert(kMaxParticles <= kMaxWideResampleParticles, "capacity above the copy counts'");
 
  public:
   using State = typename Model::State;
+  static constexpr std::size_t kDim = Model::kStateDim;
   static constexpr std::size_t kCapacity = kMaxParticles;
   // Random streams: the filter's draws and each prediction's draws (Predictor) are separate
   // sequences of the same seed, so predictions do not change the filter's future.
@@ -123,11 +150,10 @@ class ParticleFilter {
     config_ = config;
     n_ = config.particle_count;
     rng_.reseed(config.seed, kFilterStream);
-    cur_ = 0;
     const double log_w = -std::log(static_cast<double>(n_));
     const double w = 1.0 / static_cast<double>(n_);
     for (std::size_t i = 0; i < n_; ++i) {
-      particles_[0][i] = model_.sample_initial(rng_);
+      put(i, model_.sample_initial(rng_));
       log_w_[i] = log_w;
       w_[i] = w;
     }
@@ -149,18 +175,17 @@ class ParticleFilter {
     for (std::size_t i = 0; i < n; ++i) {
       if (std::isnan(log_weights[i]) || log_weights[i] == std::numeric_limits<double>::infinity())
         return core::Status::kNotFinite;
-      for (std::size_t d = 0; d < Model::kStateDim; ++d)
+      for (std::size_t d = 0; d < kDim; ++d)
         if (!std::isfinite(states[i][d])) return core::Status::kNotFinite;
       if (log_weights[i] > m) m = log_weights[i];
     }
     if (m == -std::numeric_limits<double>::infinity()) return core::Status::kDegenerate;
     n_ = n;
-    cur_ = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      particles_[0][i] = states[i];
-      tmp_[i] = log_weights[i];
+      put(i, states[i]);
+      log_w_[i] = log_weights[i];
     }
-    normalise_from_tmp(m);
+    normalise_log_weights(m);
     return core::Status::kOk;
   }
 
@@ -170,44 +195,45 @@ class ParticleFilter {
     if (!std::isfinite(measurement) || !std::isfinite(dt)) return core::Status::kNotFinite;
     if (!(dt > 0.0)) return core::Status::kInvalidArgument;
 
-    const std::size_t nxt = 1 - cur_;
-    State* src = particles_[cur_].data();
-    State* dst = particles_[nxt].data();
     const double neg_inf = -std::numeric_limits<double>::infinity();
-    const double pos_inf = std::numeric_limits<double>::infinity();
     // Local copies: the stores into the particle arrays could alias the members, which
     // would force the generator state and model parameters through memory every particle.
     core::Rng rng = rng_;
     const Model model = model_;
-    if constexpr (detail::HasPropagate<Model>::value) {
-      model.propagate(src, dst, n_, dt, rng, tmp_.data());
-    } else {
-      for (std::size_t i = 0; i < n_; ++i) dst[i] = model.transition(src[i], dt, rng);
-    }
-    for (std::size_t i = 0; i < n_; ++i) {
-      double lw = log_w_[i] + model.log_likelihood(dst[i], measurement);
-      // NaN (and a model's +inf) likelihoods count as impossible.
-      if (!(lw > neg_inf && lw < pos_inf)) lw = neg_inf;
-      tmp_[i] = lw;
-    }
-    const double m = max_of(tmp_.data(), n_);
+    double* comp[kDim];
+    for (std::size_t d = 0; d < kDim; ++d) comp[d] = comp_[d].data();
+    detail::propagate_soa(model, comp, n_, dt, rng);
     rng_ = rng;
+    // The largest log-weight; nothing is stored yet, so a degenerate update keeps the weights.
+    double m0 = neg_inf, m1 = neg_inf;  // two compare chains: the maximum has no order
+    std::size_t i = 0;
+    for (; i + 2 <= n_; i += 2) {
+      const double l0 = log_weight_after(model, i, measurement);
+      const double l1 = log_weight_after(model, i + 1, measurement);
+      m0 = l0 > m0 ? l0 : m0;
+      m1 = l1 > m1 ? l1 : m1;
+    }
+    if (i < n_) {
+      const double l0 = log_weight_after(model, i, measurement);
+      m0 = l0 > m0 ? l0 : m0;
+    }
+    const double m = m0 > m1 ? m0 : m1;
     if (m == neg_inf) {
       ++degenerate_count_;
-      return core::Status::kDegenerate;  // particles_[cur_] and the weights are untouched
+      return core::Status::kDegenerate;  // the weights are untouched (see the header)
     }
     // Prior predictive moments (propagated particles, previous weights) for the innovation.
     double mean_y = 0.0, mean_y2 = 0.0;
     if (config_.adaptation.enabled) {
-      for (std::size_t i = 0; i < n_; ++i) {
-        const double yi = model_.predicted_measurement(dst[i]);
-        mean_y += w_[i] * yi;
-        mean_y2 += w_[i] * yi * yi;
+      for (std::size_t k = 0; k < n_; ++k) {
+        const double yk = model_.predicted_measurement(particle(k));
+        mean_y += w_[k] * yk;
+        mean_y2 += w_[k] * yk * yk;
       }
     }
-    cur_ = nxt;
+    for (std::size_t k = 0; k < n_; ++k) log_w_[k] = log_weight_after(model, k, measurement);
     const bool always = config_.policy == ResamplingPolicy::kEveryStep;
-    normalise_from_tmp(m, !always);  // resample_now() resets the log-weights and the ESS
+    normalise_log_weights(m, !always);  // resample_now() resets the log-weights and the ESS
 
     resampled_last_ = always || ess_ < config_.ess_threshold * static_cast<double>(n_);
     if (resampled_last_) resample_now();
@@ -220,7 +246,14 @@ class ParticleFilter {
   // --- observers --------------------------------------------------------------------------
   bool initialized() const noexcept { return initialized_; }
   std::size_t size() const noexcept { return n_; }
-  const State& particle(std::size_t i) const noexcept { return particles_[cur_][i]; }
+  // Particle i (a copy: the set is stored as a structure of arrays).
+  State particle(std::size_t i) const noexcept {
+    State st{};
+    for (std::size_t d = 0; d < kDim; ++d) st[d] = comp_[d][i];
+    return st;
+  }
+  // Component d of every particle (size() values).
+  const double* component(std::size_t d) const noexcept { return comp_[d].data(); }
   double weight(std::size_t i) const noexcept { return w_[i]; }
   double log_weight(std::size_t i) const noexcept { return log_w_[i]; }
   double ess() const noexcept { return ess_; }
@@ -235,14 +268,16 @@ class ParticleFilter {
   // Weighted mean of state component d.
   double mean(std::size_t d) const noexcept {
     double s = 0.0;
-    for (std::size_t i = 0; i < n_; ++i) s += w_[i] * particles_[cur_][i][d];
+    const double* c = comp_[d].data();
+    for (std::size_t i = 0; i < n_; ++i) s += w_[i] * c[i];
     return s;
   }
   double variance(std::size_t d) const noexcept {
     const double mu = mean(d);
     double s = 0.0;
+    const double* c = comp_[d].data();
     for (std::size_t i = 0; i < n_; ++i) {
-      const double e = particles_[cur_][i][d] - mu;
+      const double e = c[i] - mu;
       s += w_[i] * e * e;
     }
     return s;
@@ -276,59 +311,63 @@ class ParticleFilter {
     innovation_ewma_ = 1.0;
   }
 
-  // tmp_ holds unnormalised log-weights with maximum m (finite): log-sum-exp normalisation.
-  // One exp per particle (exp_in_range: no libm call, platform-independent bits) in a
-  // branch-free loop that vectorises; the log of the sum once; sums in sum_ordered's fixed
-  // order. A weight below exp(-708) of the largest one (-inf included) is set to 0 in w_
-  // (it could not be drawn by any resampler at n <= 1e300 anyway); log_w_ keeps its exact
-  // value. The clamp is at a run-time value (m - 708): at a literal the compiler would fold
-  // the clamped lanes' exponential into a constant and a branch, and not vectorise.
+  void put(std::size_t i, const State& st) noexcept {
+    for (std::size_t d = 0; d < kDim; ++d) comp_[d][i] = st[d];
+  }
+
+  // Unnormalised log-weight of propagated particle i: NaN (and a model's +inf) likelihoods
+  // count as impossible.
+  double log_weight_after(const Model& model, std::size_t i, double y) const noexcept {
+    const double lw = log_w_[i] + model.log_likelihood(particle(i), y);
+    return lw > -std::numeric_limits<double>::infinity() &&
+                   lw < std::numeric_limits<double>::infinity()
+               ? lw
+               : -std::numeric_limits<double>::infinity();
+  }
+
+  // log_w_ holds unnormalised log-weights with maximum m (finite): log-sum-exp normalisation.
+  // One exp per particle (exp_in_range: no libm call, platform-independent bits), two lanes at
+  // a time (lanes.hpp: each lane the same bits as the scalar expression); the log of the sum
+  // once; sums in sum_ordered's fixed order. A weight below exp(-708) of the largest one (-inf
+  // included) is set to 0 in w_ (it could not be drawn by any resampler at n <= 1e300 anyway);
+  // log_w_ keeps its exact value.
   // with_log_weights = false (a resampling follows, which resets log_w_, w_ and ess_): w_ is
   // left unnormalised (the resamplers scale by the sum) and the log-weights and ESS skipped.
-  void normalise_from_tmp(double m, bool with_log_weights = true) noexcept {
+  void normalise_log_weights(double m, bool with_log_weights = true) noexcept {
     const double floor = m - 708.0;
-    for (std::size_t i = 0; i < n_; ++i) {
-      const double c = tmp_[i] >= floor ? tmp_[i] : floor;
-      const double keep = tmp_[i] >= floor ? 1.0 : 0.0;
-      w_[i] = exp_in_range(c - m) * keep;
+    std::size_t i = 0;
+    for (; i + 2 <= n_; i += 2) {
+      const lanes::V2d t = lanes::load(&log_w_[i]);
+      const auto in = t >= floor;
+      const lanes::V2d c = lanes::select(in, t, lanes::broadcast(floor));
+      const lanes::V2d keep = lanes::select(in, lanes::broadcast(1.0), lanes::broadcast(0.0));
+      lanes::store(&w_[i], exp_in_range_t(c - m) * keep);
+    }
+    if (i < n_) {
+      const double t = log_w_[i];
+      w_[i] = exp_in_range((t >= floor ? t : floor) - m) * (t >= floor ? 1.0 : 0.0);
     }
     if (!with_log_weights) return;
     const double s = sum_ordered(w_.data(), n_);  // >= 1: the maximum contributes exp(0)
     const double log_s = std::log(s);
     const double inv_s = 1.0 / s;
-    for (std::size_t i = 0; i < n_; ++i) {
-      w_[i] *= inv_s;
-      log_w_[i] = tmp_[i] - m - log_s;
+    for (std::size_t k = 0; k < n_; ++k) {
+      w_[k] *= inv_s;
+      log_w_[k] = log_w_[k] - m - log_s;
     }
     ess_ = 1.0 / sum_squares_ordered(w_.data(), n_);
   }
 
-  // Largest of v[0..n) (no NaN there), by two interleaved compare chains: the maximum does not
-  // depend on the order.
-  static double max_of(const double* v, std::size_t n) noexcept {
-    double m0 = -std::numeric_limits<double>::infinity(), m1 = m0;
-    std::size_t i = 0;
-    for (; i + 2 <= n; i += 2) {
-      m0 = v[i] > m0 ? v[i] : m0;
-      m1 = v[i + 1] > m1 ? v[i + 1] : m1;
-    }
-    if (i < n) m0 = v[i] > m0 ? v[i] : m0;
-    return m0 > m1 ? m0 : m1;
-  }
-
   void resample_now() noexcept {
-    // Cannot fail: n_ >= 1 and the weights are normalised with a positive sum.
-    (void)resample(config_.scheme, w_.data(), n_, rng_, idx_.data(), tmp_.data());
-    const std::size_t nxt = 1 - cur_;
-    const State* src = particles_[cur_].data();
-    State* dst = particles_[nxt].data();
-    for (std::size_t k = 0; k < n_; ++k) dst[k] = src[idx_[k]];
-    cur_ = nxt;
+    // Cannot fail: n_ >= 1 and the weights have a positive sum. w_ is the residual scheme's
+    // scratch (overwritten; reset below).
+    (void)resample_counts(config_.scheme, w_.data(), n_, rng_, counts_.data(), w_.data());
+    for (std::size_t d = 0; d < kDim; ++d) apply_counts(counts_.data(), n_, comp_[d].data());
     const double log_w = -std::log(static_cast<double>(n_));
     const double w = 1.0 / static_cast<double>(n_);
-    for (std::size_t i = 0; i < n_; ++i) {
-      log_w_[i] = log_w;
-      w_[i] = w;
+    for (std::size_t k = 0; k < n_; ++k) {
+      log_w_[k] = log_w;
+      w_[k] = w;
     }
     ess_ = static_cast<double>(n_);
   }
@@ -353,12 +392,13 @@ class ParticleFilter {
   FilterConfig config_{};
   core::Rng rng_{};
   std::size_t n_ = 0;
-  std::size_t cur_ = 0;
-  std::array<std::array<State, kMaxParticles>, 2> particles_{};
+  std::array<std::array<double, kMaxParticles>, kDim> comp_{};  // comp_[d][i]
   std::array<double, kMaxParticles> log_w_{};
   std::array<double, kMaxParticles> w_{};
-  std::array<double, kMaxParticles> tmp_{};
-  std::array<std::size_t, kMaxParticles> idx_{};
+  // 16-bit copy counts up to 65535 particles (resampling.hpp), 32-bit above.
+  using Count = std::conditional_t<(kMaxParticles <= kMaxResampleParticles), ParticleCount,
+                                   WideParticleCount>;
+  std::array<Count, kMaxParticles> counts_{};
   double ess_ = 0.0;
   bool initialized_ = false;
   bool resampled_last_ = false;

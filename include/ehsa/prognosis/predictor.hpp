@@ -9,9 +9,13 @@
 //   P(T = k) = sum_i m_i(k) h(x_i(k)),  m_i(k+1) = m_i(k) (1 - h(x_i(k)))
 // which is sum_i w_i h_i(k) prod_{j<k} (1 - h_i(j)); k = 0 is the hazard at the current time.
 // sum_i m_i(K + 1) is the mass beyond the horizon. Particles with m_i = 0 are no longer
-// propagated. continue_prediction(budget) visits at most `budget` (particle, step) pairs and
-// returns kBudgetExhausted until done; the order of operations and random draws does not depend
-// on the split, so the result is bit-identical to an unsplit run.
+// propagated: at the end of every step the live ones are moved to the front, in their order
+// (a stable compaction), so each step is one pass over a contiguous structure of arrays
+// through the model's batched propagate() (issue 15), and the pmf sums and random draws run
+// over the live particles in the filter's order, exactly as a loop that skips dead ones.
+// continue_prediction(budget) visits at most `budget` (live particle, step) pairs and returns
+// kBudgetExhausted until done; the order of operations and random draws does not depend on
+// the split, so the result is bit-identical to an unsplit run.
 //
 // Randomness: a prediction started after the filter's u-th update draws from
 // Rng(filter seed, ParticleFilter::kPredictionStreamBase + u), so the result depends only on
@@ -19,8 +23,8 @@
 // engine with several filters share one Predictor: a queued prediction started later from an
 // unchanged filter gives the same bits.
 //
-// Memory: Predictor<GrowthModel, 1000, 512> holds the particle copy, the alive masses and the
-// pmf (sizeof, tests/prognosis/test_predictor.cpp).
+// Memory: Predictor<GrowthModel, 1000, 512> holds the particle copy (kStateDim arrays), the
+// alive masses and the pmf: 28,3xx B on x86-64 (sizeof, tests/prognosis/test_predictor.cpp).
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -30,6 +34,7 @@
 #include "ehsa/core/rng.hpp"
 #include "ehsa/core/status.hpp"
 #include "ehsa/prognosis/hazard_zone.hpp"
+#include "ehsa/prognosis/particle_filter.hpp"
 #include "ehsa/prognosis/rul_summary.hpp"
 
 namespace ehsa::prognosis {
@@ -48,6 +53,7 @@ class Predictor {
 
  public:
   using State = typename Model::State;
+  static constexpr std::size_t kDim = Model::kStateDim;
   static constexpr std::size_t kCapacity = kMaxParticles;
   static constexpr std::size_t kHorizonCapacity = kMaxHorizon;
 
@@ -68,15 +74,19 @@ class Predictor {
     config_ = config;
     model_ = filter.model();
     rng_.reseed(filter.config().seed, Filter::kPredictionStreamBase + filter.update_count());
-    n_ = filter.size();
-    for (std::size_t i = 0; i < n_; ++i) {
-      particles_[i] = filter.particle(i);
-      alive_mass_[i] = filter.weight(i);
+    // Only particles with mass enter (a zero-weight one would never be propagated).
+    live_ = 0;
+    for (std::size_t i = 0; i < filter.size(); ++i) {
+      const double w = filter.weight(i);
+      if (!(w > 0.0)) continue;
+      const State st = filter.particle(i);
+      for (std::size_t d = 0; d < kDim; ++d) comp_[d][live_] = st[d];
+      alive_mass_[live_] = w;
+      ++live_;
     }
     for (std::size_t k = 0; k <= config.horizon_steps; ++k) pmf_[k] = 0.0;
     step_ = 0;
     index_ = 0;
-    alive_ = 0;
     active_ = true;
     done_ = false;
     return core::Status::kOk;
@@ -92,37 +102,37 @@ class Predictor {
     const HazardZone& hz = config_.hazard;
     const double dt = config_.dt;
     const std::size_t horizon = config_.horizon_steps;
-    // Local copies for the inner loop: the stores into the particle array could alias the
+    // Local copies for the inner loop: the stores into the particle arrays could alias the
     // members, which would force the generator state through memory every particle.
     core::Rng rng = rng_;
     const Model model = model_;
-    while (step_ <= horizon) {
+    while (step_ <= horizon && live_ > 0) {
+      const std::size_t i0 = index_;
+      const std::size_t i1 = live_ - i0 < budget ? live_ : i0 + budget;
+      if (step_ > 0) {
+        double* comp[kDim];
+        for (std::size_t d = 0; d < kDim; ++d) comp[d] = comp_[d].data() + i0;
+        detail::propagate_soa(model, comp, i1 - i0, dt, rng);
+      }
       double p_k = pmf_[step_];
-      std::size_t alive = alive_;
-      std::size_t i = index_;
-      for (; i < n_ && budget > 0; ++i, --budget) {
+      for (std::size_t i = i0; i < i1; ++i) {
         const double mass = alive_mass_[i];
-        if (!(mass > 0.0)) continue;
-        if (step_ > 0) particles_[i] = model.transition(particles_[i], dt, rng);
-        const double h = hz.probability(model.indicator(particles_[i]));
+        const double h = hz.probability(model.indicator(particle(i)));
         p_k += mass * h;
-        const double left = mass * (1.0 - h);
-        alive_mass_[i] = left;
-        if (left > 0.0) ++alive;
+        alive_mass_[i] = mass * (1.0 - h);
       }
       pmf_[step_] = p_k;
-      if (i < n_) {  // budget ran out inside this step
-        index_ = i;
-        alive_ = alive;
+      budget -= i1 - i0;
+      if (i1 < live_) {  // budget ran out inside this step
+        index_ = i1;
         rng_ = rng;
         if (used != nullptr) *used = given - budget;
         return core::Status::kBudgetExhausted;
       }
+      compact_live();
       index_ = 0;
-      alive_ = 0;
       ++step_;
-      if (alive == 0) break;  // every particle has failed: later pmf entries stay 0
-      if (budget == 0 && step_ <= horizon) {
+      if (live_ > 0 && budget == 0 && step_ <= horizon) {
         rng_ = rng;
         if (used != nullptr) *used = given;
         return core::Status::kBudgetExhausted;
@@ -131,7 +141,7 @@ class Predictor {
     rng_ = rng;
     if (used != nullptr) *used = given - budget;
     double beyond = 0.0;
-    for (std::size_t i = 0; i < n_; ++i) beyond += alive_mass_[i];
+    for (std::size_t i = 0; i < live_; ++i) beyond += alive_mass_[i];
     active_ = false;
     done_ = true;
     return summarize_failure_pmf(pmf_.data(), horizon + 1, beyond, dt, config_.summary, rul_);
@@ -159,16 +169,34 @@ class Predictor {
   double dt() const noexcept { return config_.dt; }
 
  private:
+  State particle(std::size_t i) const noexcept {
+    State st{};
+    for (std::size_t d = 0; d < kDim; ++d) st[d] = comp_[d][i];
+    return st;
+  }
+  // Keeps the particles with mass left (> 0; a NaN mass is dead too), in order, at the front.
+  void compact_live() noexcept {
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < live_; ++i) {
+      if (!(alive_mass_[i] > 0.0)) continue;
+      if (j != i) {
+        alive_mass_[j] = alive_mass_[i];
+        for (std::size_t d = 0; d < kDim; ++d) comp_[d][j] = comp_[d][i];
+      }
+      ++j;
+    }
+    live_ = j;
+  }
+
   PredictionConfig config_{};
   Model model_{};
   core::Rng rng_{};
-  std::array<State, kMaxParticles> particles_{};
+  std::array<std::array<double, kMaxParticles>, kDim> comp_{};  // live particles first
   std::array<double, kMaxParticles> alive_mass_{};
   std::array<double, kMaxHorizon + 1> pmf_{};
-  std::size_t n_ = 0;
+  std::size_t live_ = 0;   // particles with mass, at the front of comp_ and alive_mass_
   std::size_t step_ = 0;
-  std::size_t index_ = 0;
-  std::size_t alive_ = 0;
+  std::size_t index_ = 0;  // the next live particle of step_ (a slice ended inside the step)
   bool active_ = false;
   bool done_ = false;
   RulSummary rul_{};

@@ -20,11 +20,30 @@ enum class ResamplingScheme : std::uint8_t {
   kMultinomial,  // n independent draws (sorted by exponential spacings, O(n))
 };
 
+// Copy counts: particle i is kept counts[i] times (sum n). 16-bit up to n = 65535, so a
+// filter's copy counts cost 2 bytes a particle (issue 15's memory budget), not an 8-byte
+// index; 32-bit for larger sets (reference runs with 10^6 particles).
+using ParticleCount = std::uint16_t;
+using WideParticleCount = std::uint32_t;
+constexpr std::size_t kMaxResampleParticles = 65535;       // with ParticleCount
+constexpr std::size_t kMaxWideResampleParticles = 1u << 30;  // with WideParticleCount
+
 // weights: n >= 1 values >= 0 with a positive sum (normalisation is not required: the walk is
-// scaled by the sum). out_indices: n entries. scratch: n doubles (used by kResidual only; may
-// be null for the others). Returns kInvalidArgument for n == 0 or a non-positive sum.
-core::Status resample(ResamplingScheme scheme, const double* weights, std::size_t n,
-                      core::Rng& rng, std::size_t* out_indices, double* scratch) noexcept;
+// scaled by the sum). counts: n entries, written. scratch: n doubles (used by kResidual only;
+// may be null for the others; may be the weights array itself, which it then overwrites).
+// Returns kInvalidArgument for n == 0, n above the count type's limit or a non-positive sum.
+core::Status resample_counts(ResamplingScheme scheme, const double* weights, std::size_t n,
+                             core::Rng& rng, ParticleCount* counts, double* scratch) noexcept;
+core::Status resample_counts(ResamplingScheme scheme, const double* weights, std::size_t n,
+                             core::Rng& rng, WideParticleCount* counts,
+                             double* scratch) noexcept;
+
+// Applies copy counts to one state component in place: afterwards v holds counts[i] copies of
+// each old v[i], in index order (the layout of v[k] = old v[idx[k]] with idx non-decreasing),
+// with no second buffer. Blocks that move right are written first, from the last particle
+// down, then the rest from the first up: every source is read before any block covers it.
+void apply_counts(const ParticleCount* counts, std::size_t n, double* v) noexcept;
+void apply_counts(const WideParticleCount* counts, std::size_t n, double* v) noexcept;
 
 // Effective sample size 1 / sum w_i^2 of normalised weights.
 double effective_sample_size(const double* weights, std::size_t n) noexcept;
