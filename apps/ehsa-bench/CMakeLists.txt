@@ -13,3 +13,9 @@ if(_ehsa_bench_sources)
   endforeach()
   ehsa_target_defaults(ehsa-bench)
 endif()
+
+# ehsa-pf-h2h: the particle filter on a measurement file, for the ProgPy head-to-head
+# (tools/bench/progpy_head_to_head.py).
+add_executable(ehsa-pf-h2h pf_head_to_head.cpp)
+target_link_libraries(ehsa-pf-h2h PRIVATE ehsa::core)
+ehsa_target_defaults(ehsa-pf-h2h)

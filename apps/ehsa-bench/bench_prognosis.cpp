@@ -1,6 +1,6 @@
-// Particle-filter benchmarks on the synthetic exponential degradation (truth a = 0.05,
-// x0 = 0.01, dt = 0.5, sigma = 0.005, threshold x >= 1; tests/prognosis/synthetic.hpp has the
-// same numbers). Names are fixed: BM_ParticleFilterUpdate/<N>, BM_RulPrediction/<N>.
+// Particle-filter benchmarks on the synthetic exponential degradation (synthetic_workload.hpp:
+// truth a = 0.05, x0 = 0.01, dt = 0.5, sigma = 0.005, threshold x >= 1). Names are fixed:
+// BM_ParticleFilterUpdate/<N>, BM_RulPrediction/<N>.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -11,6 +11,7 @@
 #include "ehsa/prognosis/growth_model.hpp"
 #include "ehsa/prognosis/particle_filter.hpp"
 #include "ehsa/prognosis/predictor.hpp"
+#include "synthetic_workload.hpp"
 
 namespace {
 
@@ -21,24 +22,13 @@ using BenchFilter = ParticleFilter<GrowthModel, 10000>;
 BenchFilter g_filter;  // static storage: the object holds every buffer inline
 Predictor<GrowthModel, 10000, 512> g_predictor;
 
-constexpr double kX0 = 0.01, kRate = 0.05, kDt = 0.5, kSigma = 0.005;
+using ehsa::bench::kDt;
+using ehsa::bench::kRate;
+using ehsa::bench::kSigma;
+using ehsa::bench::kX0;
+using ehsa::bench::synthetic_model;
 
 double truth(std::size_t k) { return kX0 * std::exp(kRate * kDt * static_cast<double>(k)); }
-
-GrowthModel synthetic_model() {
-  GrowthModelConfig c;
-  c.form = GrowthForm::kExponential;
-  c.x0_mean = kX0;
-  c.x0_sd = 0.01;
-  c.a0_mean = 0.02;
-  c.a0_sd = 0.02;
-  c.x_noise_sd_per_sqrt_time = 0.002;
-  c.a_noise_sd_per_sqrt_time = 0.0005;
-  c.measurement_sd = kSigma;
-  GrowthModel m;
-  if (m.configure(c) != Status::kOk) std::abort();
-  return m;
-}
 
 // Filter initialised with N particles and run to mid-life (t = 46, step 92 of 185).
 void run_to_mid_life(std::size_t n, ehsa::core::Rng& noise,
