@@ -1,6 +1,7 @@
 #include "ehsa/prognosis/resampling.hpp"
 
 #include "ehsa/prognosis/det_math.hpp"
+#include "ehsa/prognosis/lanes.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -45,8 +46,9 @@ class CumulativeWalk {
 // the boundaries (rounding is monotone) and every point has exactly one owner.
 class SystematicOwner {
  public:
-  SystematicOwner(double inv_step, double u0, std::size_t n) noexcept
-      : inv_step_(inv_step), u0_(u0), n_(n) {}
+  // m points with spacing 1 / inv_step from u0 / inv_step (m = n_ below).
+  SystematicOwner(double inv_step, double u0, std::size_t m) noexcept
+      : inv_step_(inv_step), u0_(u0), n_(m) {}
   // m(c): the number of points below c.
   std::size_t points_below(double c) const noexcept {
     const double t = c * inv_step_ - u0_;
@@ -60,11 +62,13 @@ class SystematicOwner {
     const std::size_t mu = static_cast<std::size_t>(m);
     return mu < n_ ? mu : n_;
   }
-  // Particle i with cumulative weight c owns the points [prev, m(c)): its count, prev updated.
-  template <typename Count>
+  // Particle i with cumulative weight c owns the points [prev, m(c)): its count (added to the
+  // count already there when kAdd), prev updated.
+  template <bool kAdd, typename Count>
   void own(std::size_t i, double c, std::size_t& prev, Count* counts) const noexcept {
     const std::size_t m = points_below(c);
-    counts[i] = static_cast<Count>(m - prev);  // m >= prev: C is non-decreasing
+    const std::size_t base = kAdd ? counts[i] : 0;
+    counts[i] = static_cast<Count>(base + (m - prev));  // m >= prev: C is non-decreasing
     prev = m;
   }
 
@@ -74,9 +78,13 @@ class SystematicOwner {
   std::size_t n_;
 };
 
-template <typename Count>
-void systematic(const double* w, std::size_t n, double total, double u0, Count* out) noexcept {
-  const SystematicOwner owner(static_cast<double>(n) / total, u0, n);
+// m points over the n weights (m = n for the systematic scheme; the rest after the floors for
+// the residual one, which adds them to the counts there: kAdd).
+template <bool kAdd, typename Count>
+void systematic(const double* w, std::size_t n, double total, double u0, std::size_t m,
+                Count* out) noexcept {
+  const SystematicOwner owner(static_cast<double>(m) / total, u0, m);
+  std::size_t owned = 0;  // m(C_{n-1}): the counts telescope
   constexpr std::size_t kBlocks = 4;
   const std::size_t len = n / kBlocks;  // blocks 0..2; block 3 also takes the n % 4 rest
   if (len == 0) {
@@ -84,8 +92,9 @@ void systematic(const double* w, std::size_t n, double total, double u0, Count* 
     std::size_t prev = 0;  // m(C_{-1}) = m(0) = 0 since u0 >= 0
     for (std::size_t i = 0; i < n; ++i) {
       c += w[i];
-      owner.own(i, c, prev, out);
+      owner.own<kAdd>(i, c, prev, out);
     }
+    owned = prev;
   } else {
     const std::size_t last_len = n - (kBlocks - 1) * len;
     // Block sums, in the order the main pass forms its running sums.
@@ -107,42 +116,63 @@ void systematic(const double* w, std::size_t n, double total, double u0, Count* 
         const std::size_t i = b * len + j;
         run[b] += w[i];
         // The block's last C is O_b + block_sum[b] = O_{b+1}, the same rounding.
-        owner.own(i, offset[b] + run[b], prev[b], out);
+        owner.own<kAdd>(i, offset[b] + run[b], prev[b], out);
       }
     }
     for (std::size_t j = len; j < last_len; ++j) {
       const std::size_t i = (kBlocks - 1) * len + j;
       run[kBlocks - 1] += w[i];
-      owner.own(i, offset[kBlocks - 1] + run[kBlocks - 1], prev[kBlocks - 1], out);
+      owner.own<kAdd>(i, offset[kBlocks - 1] + run[kBlocks - 1], prev[kBlocks - 1], out);
     }
+    owned = prev[kBlocks - 1];
   }
-  // Rounding can leave the last points (u_k at the very end of the sum) unowned.
-  std::size_t owned = 0, last = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    owned += out[i];
-    if (out[i] > 0) last = i;
+  // Rounding can leave the last points (u_k at the very end of the sum) unowned: they go to
+  // the last particle with weight, whose interval ends the sum.
+  if (owned < m) {
+    std::size_t last = n - 1;
+    while (last > 0 && !(w[last] > 0.0)) --last;
+    out[last] = static_cast<Count>(out[last] + (m - owned));
   }
-  if (owned == 0) {  // cannot happen with a positive sum; keep the count total n regardless
-    while (last + 1 < n && !(w[last] > 0.0)) ++last;
-  }
-  out[last] = static_cast<Count>(out[last] + (n - owned));
+}
+
+// The next len (<= kSpacingBlock) exponential spacings -ln U into e: the uniforms drawn in
+// order (the generator is serial), their logarithms two lanes at a time (log_positive_t: each
+// lane the scalar function's bits).
+constexpr std::size_t kSpacingBlock = 64;
+void exponential_spacings(core::Rng& rng, std::size_t len, double* e) noexcept {
+  for (std::size_t j = 0; j < len; ++j) e[j] = rng.uniform_open();
+  std::size_t j = 0;
+  for (; j + 2 <= len; j += 2)
+    lanes::store(e + j, -log_positive_t<lanes::V2d, lanes::V2u>(lanes::load(e + j)));
+  if (j < len) e[j] = -log_positive(e[j]);
 }
 
 // m sorted uniforms on [0, total) from exponential spacings: u_(k) = (E_1 + ... + E_k) / S with
 // S = E_1 + ... + E_{m+1} (Devroye 1986, ch. V.2). The total S is found on a copy of the
-// generator, then the same draws are replayed, so no buffer is needed.
+// generator, then the same draws are replayed, so no buffer of m is needed (a block of 64 on
+// the stack). Both passes add the spacings one by one in draw order, so S is the replay's
+// last partial sum plus E_{m+1}, bit for bit.
 template <typename Count>
 void multinomial_walk(const double* w, std::size_t n, std::size_t m, double total, core::Rng& rng,
                       Count* counts) noexcept {
+  double e[kSpacingBlock];
   core::Rng probe = rng;
   double s = 0.0;
-  for (std::size_t k = 0; k <= m; ++k) s -= log_positive(probe.uniform_open());
+  for (std::size_t k = 0; k <= m; k += kSpacingBlock) {
+    const std::size_t len = m + 1 - k < kSpacingBlock ? m + 1 - k : kSpacingBlock;
+    exponential_spacings(probe, len, e);
+    for (std::size_t j = 0; j < len; ++j) s += e[j];
+  }
   CumulativeWalk walk(w, n);
   double cum = 0.0;
   const double scale = total / s;
-  for (std::size_t k = 0; k < m; ++k) {
-    cum -= log_positive(rng.uniform_open());
-    ++counts[walk.select(cum * scale)];
+  for (std::size_t k = 0; k < m; k += kSpacingBlock) {
+    const std::size_t len = m - k < kSpacingBlock ? m - k : kSpacingBlock;
+    exponential_spacings(rng, len, e);
+    for (std::size_t j = 0; j < len; ++j) {
+      cum += e[j];
+      ++counts[walk.select(cum * scale)];
+    }
   }
   rng = probe;  // consume E_{m+1} as well, exactly as the probe did
 }
@@ -161,7 +191,7 @@ core::Status resample_counts_t(ResamplingScheme scheme, const double* weights, s
   switch (scheme) {
     case ResamplingScheme::kSystematic:
       // u0 in [0, 1): the first point can be 0, so particle 0 is reachable.
-      systematic(weights, n, total, rng.uniform(), counts);
+      systematic<false>(weights, n, total, rng.uniform(), n, counts);
       return core::Status::kOk;
     case ResamplingScheme::kStratified: {
       for (std::size_t i = 0; i < n; ++i) counts[i] = 0;
@@ -175,28 +205,32 @@ core::Status resample_counts_t(ResamplingScheme scheme, const double* weights, s
       multinomial_walk(weights, n, n, total, rng, counts);
       return core::Status::kOk;
     case ResamplingScheme::kResidual: {
-      // floor(n w_i) copies, then the rest multinomial on the residuals n w_i - floor(n w_i),
-      // so E[copies_i] = n w_i exactly (filterpy#290 draws the rest on w_i - floor(n w_i),
-      // which over-draws the heavy particles; test_resampling.cpp checks the expectation).
-      const double nd = static_cast<double>(n);
+      // floor(n w_i) copies, then the rest by systematic sampling on the residuals
+      // r_i = n w_i - floor(n w_i) (sum: the rest), so E[copies_i] = n w_i exactly
+      // (filterpy#290 draws the rest on w_i - floor(n w_i), which over-draws the heavy
+      // particles; test_resampling.cpp checks the expectation). Systematic, not multinomial,
+      // for the rest: one uniform and no logarithm or data-dependent walk (issue 15: 28 ns a
+      // particle with the multinomial rest), and no more variance than multinomial.
+      const double per_weight = static_cast<double>(n) / total;  // n w_i = weights[i] * this
       std::size_t filled = 0;
       for (std::size_t i = 0; i < n; ++i) {
-        const double expected = weights[i] / total * nd;  // read before scratch[i] is written
-        double copies = std::floor(expected);
+        const double expected = weights[i] * per_weight;  // read before scratch[i] is written
+        // floor by truncation (expected >= 0 and <= n about): SSE2 has no rounding instruction,
+        // std::floor would be a call a particle.
+        std::size_t c = static_cast<std::size_t>(static_cast<std::int64_t>(expected));
         // Rounding can only push the total of floors above n by accumulation: clamp.
-        const double room = static_cast<double>(n - filled);
-        if (copies > room) copies = room;
-        const std::size_t c = static_cast<std::size_t>(copies);
+        const std::size_t room = n - filled;
+        c = c < room ? c : room;
         counts[i] = static_cast<Count>(c);
         filled += c;
-        const double r = expected - copies;
+        const double r = expected - static_cast<double>(static_cast<std::int64_t>(c));
         scratch[i] = r > 0.0 ? r : 0.0;
       }
       const std::size_t rest = n - filled;
       if (rest == 0) return core::Status::kOk;
       const double residual_total = sum_ordered(scratch, n);
       if (residual_total > 0.0) {
-        multinomial_walk(scratch, n, rest, residual_total, rng, counts);
+        systematic<true>(scratch, n, residual_total, rng.uniform(), rest, counts);
       } else {
         // Only by rounding (the residuals sum to rest > 0 in exact arithmetic): the particle
         // with the most copies takes the rest.
@@ -211,28 +245,16 @@ core::Status resample_counts_t(ResamplingScheme scheme, const double* weights, s
 }
 
 template <typename Count>
-void apply_counts_t(const Count* counts, std::size_t n, double* v) noexcept {
-  // Block i is [s_i, s_i + c_i), s_i = c_0 + ... + c_{i-1}. A block with s_i > i lies right
-  // of its source; written from the last such particle down, it covers only positions above
-  // its own source, which belong to discarded particles or to right-moving sources already
-  // read. Then the blocks with s_i <= i, from the first up: each covers positions below the
-  // next such source.
-  std::size_t pos = n;
-  for (std::size_t i = n; i-- > 0;) {
-    const std::size_t c = counts[i];
-    pos -= c;
-    if (c > 0 && pos > i) {
-      const double x = v[i];
-      for (std::size_t k = 0; k < c; ++k) v[pos + k] = x;
-    }
-  }
-  pos = 0;
+void apply_counts_t(const Count* counts, std::size_t n, const double* src, double* dst) noexcept {
+  // The last store to slot p is its owner's: a later particle's stores start at or after
+  // its own first slot, which is past p.
+  std::size_t pos = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t c = counts[i];
-    if (c > 0 && pos <= i) {
-      const double x = v[i];
-      for (std::size_t k = 0; k < c; ++k) v[pos + k] = x;
-    }
+    const double x = src[i];
+    dst[pos] = x;
+    dst[pos + 1] = x;
+    for (std::size_t k = 2; k < c; ++k) dst[pos + k] = x;
     pos += c;
   }
 }
@@ -248,11 +270,13 @@ core::Status resample_counts(ResamplingScheme scheme, const double* weights, std
                              double* scratch) noexcept {
   return resample_counts_t(scheme, weights, n, kMaxWideResampleParticles, rng, counts, scratch);
 }
-void apply_counts(const ParticleCount* counts, std::size_t n, double* v) noexcept {
-  apply_counts_t(counts, n, v);
+void apply_counts(const ParticleCount* counts, std::size_t n, const double* src,
+                  double* dst) noexcept {
+  apply_counts_t(counts, n, src, dst);
 }
-void apply_counts(const WideParticleCount* counts, std::size_t n, double* v) noexcept {
-  apply_counts_t(counts, n, v);
+void apply_counts(const WideParticleCount* counts, std::size_t n, const double* src,
+                  double* dst) noexcept {
+  apply_counts_t(counts, n, src, dst);
 }
 
 double effective_sample_size(const double* weights, std::size_t n) noexcept {

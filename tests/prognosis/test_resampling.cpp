@@ -166,10 +166,13 @@ TEST(ResamplingTest, ResidualKeepsAtLeastTheIntegerPartOfEveryShare) {
 // n w_i - floor(n w_i), which makes E[copies_i] = n w_i exactly; drawn on w_i - floor(n w_i)
 // the heavy particles are over-drawn (48.2 copies of a particle that should get 42.0, in the
 // issue). Weights: one particle with n w = 42.37, four with 7.5 .. 9.1, the rest small
-// (n = 100, 1.5e4 seeded draws). Only the rest (the number of points left after the floors)
-// is random: copies_i = floor(n w_i) + B_i, B_i ~ Binomial(rest, r_i / sum r), whose
-// standard deviation bounds the sampling error of the mean: within 5 standard errors for
-// every particle (for 100 particles a false failure has probability below 1e-4).
+// (n = 100, 1.5e4 seeded draws). Only the rest (the points left after the floors) is random:
+// copies_i = floor(n w_i) + B_i with B_i the floor or ceiling of x_i = rest r_i / sum r
+// (systematic on the residuals), variance f (1 - f) with f = frac(x_i), which is at most the
+// Binomial(rest, r_i / sum r) variance of a multinomial rest (x_i < 1: x_i (1 - x_i) against
+// x_i (1 - r_i / sum r); x_i >= 1: 1/4 against about x_i). So the binomial standard error
+// bounds the mean's sampling error: within 5 of them for every particle (for 100 particles a
+// false failure has probability below 1e-4).
 TEST(ResamplingTest, ResidualCopiesHaveTheExpectationOfTheWeights) {
   const std::size_t n = 100;
   const double nd = static_cast<double>(n);
@@ -218,18 +221,21 @@ TEST(ResamplingTest, ResidualCopiesHaveTheExpectationOfTheWeights) {
   EXPECT_NEAR(sum[0] / kDraws, 42.37, 0.05);
 }
 
-// apply_counts rearranges a state component in place into the layout of a gather through the
-// non-decreasing index list (the old two-buffer copy), for counts from every scheme and for
-// hand-made patterns (everything to the first, to the last, alternating zeros).
-TEST(ResamplingTest, ApplyCountsInPlaceEqualsTheGatherLayout) {
+// apply_counts lays a component out as the gather through the non-decreasing index list
+// (particle i repeated counts[i] times; the old two-buffer copy), for counts from every
+// scheme and for hand-made patterns (everything to the first, to the last, alternating
+// zeros); the two slack entries may be written, nothing beyond them.
+TEST(ResamplingTest, ApplyCountsEqualsTheGatherThroughTheIndexList) {
   const auto check = [](const std::vector<ParticleCount>& c) {
     const std::size_t n = c.size();
-    std::vector<double> v(n), want;
-    for (std::size_t i = 0; i < n; ++i) v[i] = 100.0 + static_cast<double>(i);
+    std::vector<double> src(n), want, dst(n + kResampleSlack + 1, -1.0);
+    for (std::size_t i = 0; i < n; ++i) src[i] = 100.0 + static_cast<double>(i);
     for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = 0; j < c[i]; ++j) want.push_back(v[i]);
-    apply_counts(c.data(), n, v.data());
-    return want.size() == n && v == want;
+      for (std::size_t j = 0; j < c[i]; ++j) want.push_back(src[i]);
+    apply_counts(c.data(), n, src.data(), dst.data());
+    const bool beyond_untouched = dst[n + kResampleSlack] == -1.0;
+    dst.resize(n);
+    return want.size() == n && dst == want && beyond_untouched;
   };
   for (std::size_t n : {1u, 2u, 3u, 7u, 64u, 257u}) {
     Rng gen(n);

@@ -33,8 +33,8 @@
 // the update runs in passes over them: the model's optional batched propagate(), the
 // log-likelihood and its maximum, then one pass that stores the log-weights and their
 // exponentials two lanes at a time (lanes.hpp; exp_in_range is branch-free), sums in
-// sum_ordered's fixed four-lane order, and resampling as copy counts (resampling.hpp) applied
-// in place. The order of every floating-point operation is fixed in the source, so the bits
+// sum_ordered's fixed four-lane order, and resampling as copy counts (resampling.hpp) laid out
+// from a copy in the spare log-weight array. The order of every floating-point operation is fixed in the source, so the bits
 // are the same on every IEEE-754 target (x86-64 with SSE2 lanes, aarch64 with NEON, the
 // Cortex-M7's scalar FPU: tests/golden/determinism_*.txt).
 //
@@ -359,10 +359,16 @@ class ParticleFilter {
   }
 
   void resample_now() noexcept {
-    // Cannot fail: n_ >= 1 and the weights have a positive sum. w_ is the residual scheme's
-    // scratch (overwritten; reset below).
+    // Cannot fail: n_ >= 1 and the weights have a positive sum. The weights and log-weights
+    // are reset below, so until then they are scratch: w_ for the residual scheme's residuals,
+    // log_w_ for a copy of one state component at a time, laid back out by the copy counts
+    // (the old gather into a second particle buffer, without the buffer).
     (void)resample_counts(config_.scheme, w_.data(), n_, rng_, counts_.data(), w_.data());
-    for (std::size_t d = 0; d < kDim; ++d) apply_counts(counts_.data(), n_, comp_[d].data());
+    for (std::size_t d = 0; d < kDim; ++d) {
+      double* const copy = log_w_.data();
+      for (std::size_t k = 0; k < n_; ++k) copy[k] = comp_[d][k];
+      apply_counts(counts_.data(), n_, copy, comp_[d].data());
+    }
     const double log_w = -std::log(static_cast<double>(n_));
     const double w = 1.0 / static_cast<double>(n_);
     for (std::size_t k = 0; k < n_; ++k) {
@@ -392,7 +398,8 @@ class ParticleFilter {
   FilterConfig config_{};
   core::Rng rng_{};
   std::size_t n_ = 0;
-  std::array<std::array<double, kMaxParticles>, kDim> comp_{};  // comp_[d][i]
+  // comp_[d][i]; two slack entries for apply_counts() (resampling.hpp).
+  std::array<std::array<double, kMaxParticles + kResampleSlack>, kDim> comp_{};
   std::array<double, kMaxParticles> log_w_{};
   std::array<double, kMaxParticles> w_{};
   // 16-bit copy counts up to 65535 particles (resampling.hpp), 32-bit above.

@@ -16,7 +16,7 @@ namespace ehsa::prognosis {
 enum class ResamplingScheme : std::uint8_t {
   kSystematic,   // one uniform: u_k = (k + U) / n                        (default)
   kStratified,   // one uniform per stratum: u_k = (k + U_k) / n
-  kResidual,     // floor(n w_i) copies, the rest multinomial on the residuals
+  kResidual,     // floor(n w_i) copies, the rest systematic on the residuals
   kMultinomial,  // n independent draws (sorted by exponential spacings, O(n))
 };
 
@@ -38,12 +38,17 @@ core::Status resample_counts(ResamplingScheme scheme, const double* weights, std
                              core::Rng& rng, WideParticleCount* counts,
                              double* scratch) noexcept;
 
-// Applies copy counts to one state component in place: afterwards v holds counts[i] copies of
-// each old v[i], in index order (the layout of v[k] = old v[idx[k]] with idx non-decreasing),
-// with no second buffer. Blocks that move right are written first, from the last particle
-// down, then the rest from the first up: every source is read before any block covers it.
-void apply_counts(const ParticleCount* counts, std::size_t n, double* v) noexcept;
-void apply_counts(const WideParticleCount* counts, std::size_t n, double* v) noexcept;
+// Lays a resampled state component out: dst[k] = src[i] for the counts[i] slots of particle
+// i, in index order (the gather through the non-decreasing index list). Nearly branch-free:
+// every particle stores two copies at its first slot, whether it has 0, 1 or 2 (the extra
+// stores land on slots that a later particle, their owner, overwrites, or on the two slack
+// entries); only counts above 2 take a loop. dst: n + 2 entries (kResampleSlack), not
+// overlapping src.
+constexpr std::size_t kResampleSlack = 2;
+void apply_counts(const ParticleCount* counts, std::size_t n, const double* src,
+                  double* dst) noexcept;
+void apply_counts(const WideParticleCount* counts, std::size_t n, const double* src,
+                  double* dst) noexcept;
 
 // Effective sample size 1 / sum w_i^2 of normalised weights.
 double effective_sample_size(const double* weights, std::size_t n) noexcept;
