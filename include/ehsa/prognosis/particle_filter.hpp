@@ -53,7 +53,7 @@
 // never changes the filter's own sequence. Same seed and inputs -> bit-identical outputs.
 //
 // Memory: ParticleFilter<GrowthModel, 1000> holds one particle buffer (kStateDim arrays of
-// doubles), the log-weights, the weights and 16-bit copy counts: 34,1xx B on x86-64, with
+// doubles), the log-weights, the weights and 16-bit copy counts: 34,344 B on x86-64, with
 // Predictor<GrowthModel, 1000, 512> under 64 KiB for a chain (sizeof,
 // tests/prognosis/test_predictor.cpp checks the sum). The weights double as the residual
 // resampler's scratch; no other scratch is kept.

@@ -24,7 +24,7 @@
 // unchanged filter gives the same bits.
 //
 // Memory: Predictor<GrowthModel, 1000, 512> holds the particle copy (kStateDim arrays), the
-// alive masses and the pmf: 28,3xx B on x86-64 (sizeof, tests/prognosis/test_predictor.cpp).
+// alive masses, the pmf and the summary: 31,032 B on x86-64 (sizeof, test_predictor.cpp).
 #include <array>
 #include <cmath>
 #include <cstddef>
