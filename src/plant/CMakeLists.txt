@@ -45,6 +45,7 @@ add_library(ehsa_plant STATIC
   heli/params.cpp
   heli/heli_model.cpp
   heli/heli_simulation.cpp
+  heli/heli_frame.cpp
   heli/heli_plant.cpp
   heli/slow_states.cpp
   heli/heli_sensors.cpp

@@ -15,3 +15,4 @@ ehsa_add_gtest(test_heli_pump_wear_estimate SOURCES test_pump_wear_estimate.cpp 
 ehsa_add_gtest(test_heli_assembly_conservation SOURCES test_assembly_conservation.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_heli_line_wave SOURCES test_line_wave.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_heli_plant SOURCES test_heli_plant.cpp LIBS ehsa::plant ehsa_test_alloc_counter LABELS plant)
+ehsa_add_gtest(test_heli_frame SOURCES test_heli_frame.cpp LIBS ehsa::plant ehsa::core LABELS plant)
