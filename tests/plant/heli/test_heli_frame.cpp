@@ -113,9 +113,15 @@ TEST(HeliFrame, Fo1OnTheSensedChannelsFollowsTheFiltersTruth) {
   const Fo1Run clean = fo1_at(0.0), clogged = fo1_at(0.5);
   std::printf("clean: F_fo1 %.4g, truth %.4g, Q %.2f l/min; c = 0.5: %.4g, truth %.4g, Q %.2f l/min\n",
               clean.feature, clean.truth, clean.flow_lpm, clogged.feature, clogged.truth, clogged.flow_lpm);
-  EXPECT_NEAR(clean.feature / clean.truth, 1.0, 0.05);
-  EXPECT_NEAR(clogged.feature / clogged.truth, 1.0, 0.05);
-  EXPECT_NEAR((clogged.feature / clean.feature) / (clogged.truth / clean.truth), 1.0, 0.02);
+  // 1 %: the sensed path adds the transducers' noise and ADC steps (averaged over 5000
+  // samples), the virtual flow sensor's offline map (its density at the tank temperature) and
+  // the ratio of 0.5 Hz low-passed signals instead of the mean of instantaneous ratios (measured
+  // 0.03 % clean, 0.3 % at c = 0.5). The clogging's effect (x 2.16 here) must come through
+  // whole: the ratio of the two within 1 %.
+  EXPECT_NEAR(clean.feature / clean.truth, 1.0, 0.01);
+  EXPECT_NEAR(clogged.feature / clogged.truth, 1.0, 0.01);
+  EXPECT_GT(clogged.feature / clean.feature, 1.5);
+  EXPECT_NEAR((clogged.feature / clean.feature) / (clogged.truth / clean.truth), 1.0, 0.01);
 }
 
 }  // namespace
