@@ -48,6 +48,7 @@ void BM_EngineFeatureStep(benchmark::State& state) {
   auto engine = std::make_unique<ehsa::engine::PhmEngine>();
   auto config = ehsa::eval::synthetic_engine_config(1);
   config.prediction_budget = ehsa::engine::EngineConfig{}.prediction_budget;
+  config.call_cycle_budget = 0;  // the default engine's budget per call, as before the cycle budget
   ehsa::engine::HealthReport r;
   // Bring the engine to prognosis (alarm latched), then time further features. The report is
   // reset too: it still says prognosis_active from the previous pass, which would otherwise

@@ -45,6 +45,7 @@ void finish(eng::PhmEngine& e, eng::HealthReport& r) {
 void BM_EngineWorstStep(benchmark::State& state) {
   eng::EngineConfig config = ev::synthetic_engine_config(7);
   config.prediction_budget = static_cast<std::uint32_t>(state.range(0));
+  config.call_cycle_budget = 0;  // the slice is the budget given, taken in the updating call
   if (state.range(1) != 0) config.chains[0].filter.policy = ehsa::prognosis::ResamplingPolicy::kEveryStep;
   const bool onset = state.range(2) != 0;
   ev::SyntheticHistoryConfig hc;

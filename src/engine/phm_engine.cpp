@@ -113,6 +113,7 @@ Status PhmEngineT<N>::init(const EngineConfig& c) noexcept {
                        need_temperature);
   predictor_.cancel();
   predictions_queued_ = false;
+  filter_updated_ = false;
   predicting_ = kNoChain;
   next_chain_ = 0;
   report_ = HealthReport{};
@@ -128,6 +129,7 @@ void PhmEngineT<N>::begin_report() noexcept {
   report_.status = 0;
   report_.channels = 0;
   report_.prediction_steps = 0;
+  filter_updated_ = false;
   for (std::uint32_t k = 0; k < chains_in_use(); ++k) {
     report_.chains[k].status = 0;
     report_.chains[k].feature_new = false;
@@ -253,6 +255,7 @@ template <std::size_t N>
 void PhmEngineT<N>::after_feature(std::uint32_t k) noexcept {
   if (report_.chains[k].feature_new) report_.usage_h = chains_[k].last_feature_usage_h();
   predictions_queued_ = predictions_queued_ || chains_[k].prediction_wanted();
+  filter_updated_ = filter_updated_ || chains_[k].prediction_wanted();
   // A new request supersedes the chain's running prediction (its filter has moved on).
   if (chains_[k].prediction_wanted() && predicting_ == k && predictor_.active())
     predictor_.cancel();
@@ -285,7 +288,9 @@ template <std::size_t N>
 void PhmEngineT<N>::advance_predictions() noexcept {
   if (!predictions_queued_) return;  // nothing running, nothing asked for: the common frame
   const std::uint32_t n = chains_in_use();
-  std::size_t budget = budget_in_use_;
+  // Under a cycle budget the call that updated a filter has spent its cycles on the update.
+  std::size_t budget = config_.call_cycle_budget > 0 && filter_updated_ ? 0 : budget_in_use_;
+  filter_updated_ = false;
   while (budget > 0) {
     if (!predictor_.active()) {
       std::uint32_t next = kNoChain;

@@ -22,17 +22,18 @@ using ehsa::engine::prediction_calls;
 constexpr CallCostModel kModel{10000, 200, 100};
 
 TEST(CallBudget, ClosedForm) {
-  // (300000 - 10000 - 200 * 1000) / 100 = 900 particle-steps.
-  EXPECT_EQ(derive_prediction_budget(300000, kModel, 1000), 900u);
+  // A predicting call: (300000 - 10000) / 100 = 2900 particle-steps.
+  EXPECT_EQ(derive_prediction_budget(300000, kModel, 1000), 2900u);
   // Floor, not round: 1 cycle short of the next step.
-  EXPECT_EQ(derive_prediction_budget(300099, kModel, 1000), 900u);
-  EXPECT_EQ(derive_prediction_budget(300100, kModel, 1000), 901u);
-  // Two chains of 1000 that may update in the same call: 2 x 200 000 cycles committed.
-  EXPECT_EQ(derive_prediction_budget(500000, kModel, 2000), 900u);
-  // Nothing left for prediction, or a cost model without a per-step cost: refused (0).
-  EXPECT_EQ(derive_prediction_budget(210000, kModel, 1000), 0u);
-  EXPECT_EQ(derive_prediction_budget(210099, kModel, 1000), 0u);
-  EXPECT_EQ(derive_prediction_budget(210100, kModel, 1000), 1u);
+  EXPECT_EQ(derive_prediction_budget(300099, kModel, 1000), 2900u);
+  EXPECT_EQ(derive_prediction_budget(300100, kModel, 1000), 2901u);
+  // The updating call must fit too: 10 000 + 200 x N <= the call's cycles.
+  EXPECT_EQ(derive_prediction_budget(210000, kModel, 1000), 2000u);  // exactly fits
+  EXPECT_EQ(derive_prediction_budget(209999, kModel, 1000), 0u);     // one cycle short: refused
+  // Two chains of 1000 that may update in the same call: 10 000 + 400 000 cycles.
+  EXPECT_EQ(derive_prediction_budget(300000, kModel, 2000), 0u);
+  EXPECT_EQ(derive_prediction_budget(410000, kModel, 2000), 4000u);
+  // A cost model without a per-step cost: refused.
   EXPECT_EQ(derive_prediction_budget(300000, CallCostModel{10000, 200, 0}, 1000), 0u);
   // Calls to finish a prediction: ceil(N (K + 1) / budget), steps k = 0 .. K.
   EXPECT_EQ(prediction_calls(1000, 400, 900), 446u);
@@ -44,12 +45,16 @@ TEST(CallBudget, EngineUsesTheSmallerBudget) {
   auto e = std::make_unique<PhmEngine>();
   ehsa::engine::EngineConfig c = ehsa::test::synthetic_engine_config(7);
   ASSERT_EQ(c.chains[0].filter.particle_count, 1000u);
+  // The reference configuration's own: the M7 cost model at 600 000 cycles per call.
+  ASSERT_EQ(e->init(c), Status::kOk);
+  EXPECT_EQ(e->prediction_budget_in_use(), (600000u - 9000u) / 390u);
+  c.call_cycle_budget = 0;
   ASSERT_EQ(e->init(c), Status::kOk);
   EXPECT_EQ(e->prediction_budget_in_use(), c.prediction_budget);  // no cycle budget: as given
   c.call_cycle_budget = 300000;
   c.call_cost = kModel;
   ASSERT_EQ(e->init(c), Status::kOk);
-  EXPECT_EQ(e->prediction_budget_in_use(), 900u);
+  EXPECT_EQ(e->prediction_budget_in_use(), 2900u);
   c.prediction_budget = 500;  // the explicit budget is still a cap
   ASSERT_EQ(e->init(c), Status::kOk);
   EXPECT_EQ(e->prediction_budget_in_use(), 500u);
@@ -62,18 +67,21 @@ TEST(CallBudget, RefusesUpdatesThatDoNotFitAndKeepsTheOldConfiguration) {
   c.call_cost = kModel;
   ASSERT_EQ(e->init(c), Status::kOk);
   ehsa::engine::EngineConfig bad = c;
-  bad.call_cycle_budget = 200000;  // 10 000 + 200 000 committed: nothing left
+  bad.call_cycle_budget = 200000;  // the update alone takes 10 000 + 200 000
   EXPECT_EQ(e->init(bad), Status::kInvalidArgument);
-  EXPECT_EQ(e->prediction_budget_in_use(), 900u);
+  EXPECT_EQ(e->prediction_budget_in_use(), 2900u);
   EXPECT_EQ(e->config().call_cycle_budget, 300000u);
 }
 
-// The synthetic history through two engines, one at the configuration's 20 000 particle-steps
-// per call and one under the cycle budget (900 per call): every report after each prediction has
-// run to completion is bit-identical, no call exceeds the derived budget, and a prediction takes
-// no more calls than prediction_calls() says.
+// The synthetic history through two engines, one at 20 000 particle-steps per call without a
+// cycle budget and one under it (2900 per call, none in a call that updated the filter): every
+// report after each prediction has run to completion is bit-identical, no call exceeds the
+// derived budget, a call that updated the filter predicted nothing, and a prediction takes no
+// more calls than prediction_calls() says.
 TEST(CallBudget, DerivedSlicesChangeNoResultBit) {
   ehsa::engine::EngineConfig wide = ehsa::test::synthetic_engine_config(7);
+  wide.call_cycle_budget = 0;
+  wide.prediction_budget = 20000;
   ehsa::engine::EngineConfig narrow = wide;
   narrow.call_cycle_budget = 300000;
   narrow.call_cost = kModel;
@@ -82,7 +90,7 @@ TEST(CallBudget, DerivedSlicesChangeNoResultBit) {
   ASSERT_EQ(a->init(wide), Status::kOk);
   ASSERT_EQ(b->init(narrow), Status::kOk);
   const std::uint32_t budget = b->prediction_budget_in_use();
-  ASSERT_EQ(budget, 900u);
+  ASSERT_EQ(budget, 2900u);
   const std::uint64_t max_calls = prediction_calls(narrow.chains[0].filter.particle_count,
                                                    narrow.chains[0].horizon_steps, budget);
   ehsa::eval::SyntheticHistoryConfig hc;
@@ -94,6 +102,9 @@ TEST(CallBudget, DerivedSlicesChangeNoResultBit) {
     ASSERT_EQ(a->step_feature(pt.usage_h, pt.feature, ra), Status::kOk);
     ehsa::test::finish_prediction(*a, ra);
     ASSERT_EQ(b->step_feature(pt.usage_h, pt.feature, rb), Status::kOk);
+    if (rb.chains[0].feature_new && rb.chains[0].prognosis_active) {
+      ASSERT_EQ(rb.prediction_steps, 0u);  // the updating call predicts nothing
+    }
     ASSERT_LE(rb.prediction_steps, budget);
     std::uint64_t calls = rb.prediction_steps > 0 ? 1 : 0;
     while (rb.status & ehsa::engine::kHealthPredictionPending) {

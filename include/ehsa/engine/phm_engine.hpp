@@ -51,10 +51,10 @@ struct EngineConfig {
   // (kNoChannel: none; a chain with a temperature exponent then needs step_feature()).
   std::uint8_t temperature_channel = core::kChOilTemp;
   std::uint32_t prediction_budget = 50000;  ///< particle-steps per call, all chains (> 0)
-  // Cycles one call may take on the target (0: no cycle budget). When set, the slice per call is
-  // the smaller of prediction_budget and the slice call_budget.hpp derives from call_cost for
-  // the chains' particle counts; init() refuses a configuration whose filter updates alone
-  // exceed it.
+  // Cycles one call may take on the target (0: no cycle budget). When set, a call that updated a
+  // filter runs no prediction slice (the prediction starts at the next call), the slice per call
+  // is the smaller of prediction_budget and the slice call_budget.hpp derives from call_cost, and
+  // init() refuses a configuration whose filter updates (all chains in one call) exceed it.
   std::uint32_t call_cycle_budget = 0;
   CallCostModel call_cost{};  ///< the target's cycles per part of a call (call_budget.hpp)
   std::uint32_t chain_count = 1;            ///< 1 .. the engine's chain capacity
@@ -143,6 +143,7 @@ class PhmEngineT {
 
   EngineConfig config_{};
   std::uint32_t budget_in_use_ = 0;
+  bool filter_updated_ = false;  // a chain's filter updated in this call (cycle budget: no slice)
   bool initialized_ = false;
   FrameScreen screen_{};
   Segmenter segmenter_{};

@@ -73,6 +73,9 @@ inline engine::EngineConfig synthetic_engine_config(std::uint64_t seed = 7,
   ch.prediction_dt_h = 5.0;
   ch.horizon_steps = 400;
   c.prediction_budget = 20000;
+  // The reference image's cycle budget: a 1 kHz frame of a 600 MHz Cortex-M7, with that target's
+  // cost model (engine/call_budget.hpp); the slice is then 1515 particle-steps.
+  c.call_cycle_budget = engine::kReferenceCallCycles;
   ch.rul_summary.histogram_bin_width = 50.0;
   ch.rul_summary.histogram_bins = 40;
   return c;
