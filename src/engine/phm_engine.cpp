@@ -290,7 +290,6 @@ void PhmEngineT<N>::advance_predictions() noexcept {
   const std::uint32_t n = chains_in_use();
   // Under a cycle budget the call that updated a filter has spent its cycles on the update.
   std::size_t budget = config_.call_cycle_budget > 0 && filter_updated_ ? 0 : budget_in_use_;
-  filter_updated_ = false;
   while (budget > 0) {
     if (!predictor_.active()) {
       std::uint32_t next = kNoChain;

@@ -9,24 +9,24 @@ using core::Status;
 namespace {
 bool finite_nonneg(double x) noexcept { return std::isfinite(x) && x >= 0.0; }
 }  // namespace
+using detail::channel_ok;
 
 Status FilterResistanceExtractor::configure(const FilterResistanceConfig& c,
                                             double sample_hz) noexcept {
   if (!(std::isfinite(sample_hz) && sample_hz > 0.0)) return Status::kInvalidArgument;
-  if (c.dp_channel >= core::kMaxChannels || c.temp_channel >= core::kMaxChannels)
-    return Status::kInvalidArgument;
-  if (!finite_nonneg(c.settle_s) || !finite_nonneg(c.min_flow_m3_s) ||
+  if (!channel_ok(c.dp_channel) || !channel_ok(c.temp_channel)) return Status::kInvalidArgument;
+  if (!detail::settle_ok(c.settle_s) || !finite_nonneg(c.min_flow_m3_s) ||
       !finite_nonneg(c.tare_flow_m3_s) || !std::isfinite(c.min_temp_k) || c.min_samples == 0)
     return Status::kInvalidArgument;
   if (!(c.viscosity.c_k < c.min_temp_k) || !std::isfinite(c.viscosity.a) ||
       !std::isfinite(c.viscosity.b_k))
     return Status::kInvalidArgument;  // the law must be defined over the gate's temperatures
   if (c.flow_source == FlowSource::kFlowChannel) {
-    if (c.flow_channel >= core::kMaxChannels) return Status::kInvalidArgument;
+    if (!channel_ok(c.flow_channel)) return Status::kInvalidArgument;
   } else if (c.flow_source == FlowSource::kRodSpeeds || c.flow_source == FlowSource::kRodSpeedsSigned) {
     if (c.rod_count == 0 || c.rod_count > kMaxFlowRods) return Status::kInvalidArgument;
     for (std::uint32_t i = 0; i < c.rod_count; ++i)
-      if (c.rod_channel[i] >= core::kMaxChannels || !(std::isfinite(c.rod_area_m2[i]) && c.rod_area_m2[i] > 0.0))
+      if (!channel_ok(c.rod_channel[i]) || !(std::isfinite(c.rod_area_m2[i]) && c.rod_area_m2[i] > 0.0))
         return Status::kInvalidArgument;
   } else {
     return Status::kInvalidArgument;
@@ -43,8 +43,7 @@ Status FilterResistanceExtractor::configure(const FilterResistanceConfig& c,
   lp_dp_ = dp;
   lp_q_ = q;
   for (std::uint32_t i = 0; i < kMaxFlowRods; ++i) speed_[i] = d[i];
-  const double n = std::floor(c.settle_s * sample_hz + 0.5);
-  settle_samples_ = n > 4.0e9 ? 4000000000u : static_cast<std::uint32_t>(n);
+  settle_samples_ = detail::settle_count(c.settle_s, sample_hz);
   samples_ = used_ = 0;
   sum_ = 0.0;
   return Status::kOk;

@@ -6,13 +6,9 @@ namespace ehsa::features {
 
 using core::Status;
 
-namespace {
-bool channel_ok(std::uint8_t c) noexcept { return c < core::kMaxChannels; }
-bool settle_ok(double settle_s) noexcept { return std::isfinite(settle_s) && settle_s >= 0.0; }
-std::uint32_t settle_count(double settle_s, double sample_hz) noexcept {
-  return static_cast<std::uint32_t>(std::ceil(settle_s * sample_hz));
-}
-}  // namespace
+using detail::channel_ok;
+using detail::settle_count;
+using detail::settle_ok;
 
 Status PressureGainExtractor::configure(const PressureGainExtractorConfig& config,
                                         double sample_hz) noexcept {

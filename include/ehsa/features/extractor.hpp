@@ -14,8 +14,10 @@
 // engine's storage is fixed at compile time, and no virtual call or RTTI is needed on the
 // Cortex-M7. A new extractor is a new class with these four members, a FeatureKind and one
 // case per member in the slot.
+#include <cmath>
 #include <cstdint>
 
+#include "ehsa/core/sensor_frame.hpp"
 #include "ehsa/core/status.hpp"
 
 namespace ehsa::features {
@@ -43,6 +45,18 @@ struct FeatureResult {
   bool dp_zero_valid = false;  ///< enough moving samples in both directions
   double dp_zero_pa = 0.0;     ///< (Pa), valid when dp_zero_valid
 };
+
+// Configuration checks the extractors share.
+namespace detail {
+inline bool channel_ok(std::uint8_t c) noexcept { return c < core::kMaxChannels; }
+inline bool settle_ok(double settle_s) noexcept { return std::isfinite(settle_s) && settle_s >= 0.0; }
+// Samples in settle_s at sample_hz, rounded up (settle_ok() checked), saturated far beyond any
+// window so the conversion stays defined.
+inline std::uint32_t settle_count(double settle_s, double sample_hz) noexcept {
+  const double n = std::ceil(settle_s * sample_hz);
+  return n >= 4.0e9 ? 4000000000u : static_cast<std::uint32_t>(n);
+}
+}  // namespace detail
 
 // A window mean as a feature: sum / used, or kTooFewSamples below min_samples (or none at all).
 inline FeatureResult mean_feature(double sum, std::uint32_t used, std::uint32_t min_samples) noexcept {
