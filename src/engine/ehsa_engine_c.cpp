@@ -54,6 +54,7 @@ static_assert(same_bit(EHSA_TAINT_STUCK, eng::kTaintStuck), "");
 static_assert(same_bit(EHSA_TAINT_TIME_GAP, eng::kTaintTimeGap), "");
 static_assert(same_bit(EHSA_TAINT_BAD_SHARE, eng::kTaintBadShare), "");
 static_assert(same_bit(EHSA_TAINT_NO_TEMPERATURE, eng::kTaintNoTemperature), "");
+static_assert(same_bit(EHSA_TAINT_NO_SUPPLY, eng::kTaintNoSupply), "");
 static_assert(EHSA_MAX_CHANNELS == ehsa::core::kMaxChannels, "capacities");
 static_assert(EHSA_MAX_CHAINS == eng::kMaxChains, "");
 static_assert(EHSA_MAX_SCREENED_CHANNELS == eng::kMaxScreenedChannels, "");

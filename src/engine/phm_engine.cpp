@@ -78,6 +78,13 @@ Status PhmEngineT<N>::init(const EngineConfig& c) noexcept {
     if (t == nullptr || t->role != ChannelRole::kAuxiliary) return Status::kInvalidArgument;
     temperature_index = static_cast<int>(t - c.checks.channels);
   }
+  int supply_index = -1;
+  if (c.supply_channel != kNoChannel) {
+    const ScreenedChannel* p = find_channel(c.checks, c.supply_channel);
+    if (p == nullptr || p->role != ChannelRole::kAuxiliary || c.supply_channel == c.temperature_channel)
+      return Status::kInvalidArgument;
+    supply_index = static_cast<int>(p - c.checks.channels);
+  }
   // Every part is validated before any is changed: a refused configuration leaves the engine
   // as it was.
   FeatureSlot probe;
@@ -100,17 +107,19 @@ Status PhmEngineT<N>::init(const EngineConfig& c) noexcept {
   (void)screen_.configure(c.checks, c.sample_hz, c.max_time_gap_factor);
   std::uint8_t phases = 0;
   bool need_temperature = false;
+  bool need_supply = false;
   for (std::uint32_t k = 0; k < c.chain_count; ++k) {
     const ChainConfig& cc = c.chains[k];
     (void)features_[k].configure(cc.feature_kind, cc.pressure_gain, cc.channel_mean, cc.filter_resistance, c.sample_hz);
     (void)chains_[k].configure(cc);
     phases = static_cast<std::uint8_t>(phases | phase_bit(cc.window_phase));
-    need_temperature =
-        need_temperature || cc.temperature_exponent > 0.0 || cc.feature_temperature_exponent > 0.0;
+    need_temperature = need_temperature || chains_[k].needs_temperature();
+    need_supply = need_supply || chains_[k].needs_supply();
   }
   temperature_index_ = temperature_index;
+  supply_index_ = supply_index;
   segmenter_.configure(phases, c.sample_hz, c.checks.bit_max_gap_s, c.checks.bit_max_bad_share,
-                       need_temperature);
+                       need_temperature, need_supply);
   predictor_.cancel();
   predictions_queued_ = false;
   filter_updated_ = false;
@@ -197,6 +206,8 @@ Status PhmEngineT<N>::step(const core::SensorFrame& frame, HealthReport& report)
       const bool ok = screen_.judge_auxiliary(i, frame, bits, channels);
       if (ok && static_cast<int>(i) == temperature_index_)
         segmenter_.add_temperature(frame.value[config_.checks.channels[i].channel]);
+      else if (ok && static_cast<int>(i) == supply_index_)
+        segmenter_.add_supply(frame.value[config_.checks.channels[i].channel]);
     }
     const core::Phase phase = segmenter_.current().phase;
     for (std::uint32_t c = 0; c < chains_in_use(); ++c)
@@ -245,7 +256,7 @@ void PhmEngineT<N>::close_window() noexcept {
       continue;
     }
     if (chains_[c].on_sensor_zero(r.dp_zero_valid, r.dp_zero_pa, report_.chains[c])) continue;
-    (void)chains_[c].on_feature(w.usage_h, r.value, w.temperature_k, w.window_id,
+    (void)chains_[c].on_feature(w.usage_h, r.value, w.temperature_k, w.supply_pa, w.window_id,
                                 report_.chains[c]);
     after_feature(c);
   }
@@ -263,11 +274,12 @@ void PhmEngineT<N>::after_feature(std::uint32_t k) noexcept {
 
 template <std::size_t N>
 Status PhmEngineT<N>::feed_feature(std::uint32_t chain, double usage_h, double feature,
-                                   HealthReport& report, double oil_temp_k) noexcept {
+                                   HealthReport& report, double oil_temp_k,
+                                   double supply_pa) noexcept {
   if (!initialized_) return Status::kNotInitialized;
   if (chain >= chains_in_use()) return Status::kInvalidArgument;
   begin_report();
-  const Status s = chains_[chain].on_feature(usage_h, feature, oil_temp_k, 0,
+  const Status s = chains_[chain].on_feature(usage_h, feature, oil_temp_k, supply_pa, 0,
                                              report_.chains[chain]);
   after_feature(chain);
   advance_predictions();

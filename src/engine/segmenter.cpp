@@ -5,12 +5,14 @@
 namespace ehsa::engine {
 
 void Segmenter::configure(std::uint8_t phases, double sample_hz, double max_gap_s,
-                          double max_bad_share, bool need_temperature) noexcept {
+                          double max_bad_share, bool need_temperature,
+                          bool need_supply) noexcept {
   phases_ = static_cast<std::uint8_t>(phases & ~phase_bit(core::Phase::kIdle));
   sample_hz_ = sample_hz;
   max_gap_s_ = max_gap_s;
   max_bad_share_ = max_bad_share;
   need_temperature_ = need_temperature;
+  need_supply_ = need_supply;
   reset();
 }
 
@@ -22,6 +24,8 @@ void Segmenter::reset() noexcept {
   taint_ = 0;
   temp_sum_k_ = 0.0;
   temp_n_ = 0;
+  supply_sum_pa_ = 0.0;
+  supply_n_ = 0;
   summary_ = WindowSummary{};
 }
 
@@ -33,6 +37,8 @@ void Segmenter::begin(const core::SensorFrame& first) noexcept {
   taint_ = 0;
   temp_sum_k_ = 0.0;
   temp_n_ = 0;
+  supply_sum_pa_ = 0.0;
+  supply_n_ = 0;
   summary_ = WindowSummary{};
   summary_.phase = first.phase;
   summary_.window_id = first.window_id;
@@ -52,9 +58,12 @@ const WindowSummary& Segmenter::end() noexcept {
     taint_ |= kTaintBadShare;
   // With the compensation on, an uncompensated indicator is not comparable with the others.
   if (need_temperature_ && temp_n_ == 0) taint_ |= kTaintNoTemperature;
+  if (need_supply_ && supply_n_ == 0) taint_ |= kTaintNoSupply;
   summary_.taint = taint_;
   summary_.temperature_k = temp_n_ > 0 ? temp_sum_k_ / static_cast<double>(temp_n_)
                                        : std::numeric_limits<double>::quiet_NaN();
+  summary_.supply_pa = supply_n_ > 0 ? supply_sum_pa_ / static_cast<double>(supply_n_)
+                                     : std::numeric_limits<double>::quiet_NaN();
   return summary_;
 }
 

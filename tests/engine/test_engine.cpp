@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -302,4 +304,143 @@ TEST_F(PhmEngineTest, FeatureTemperatureCompensationFlattensTheHealthyLevel) {
   EXPECT_GT(std::fabs(expected), 0.05);  // the uncompensated drift is not negligible
   c.chains[0].feature_temperature_exponent = 3.5;
   EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);
+}
+
+// Supply compensation (feature_supply_exponent s_f, supply_exponent s_i): a healthy feature that
+// goes as (p_s / p_ref)^-s_f gives a flat baseline, and a fault read at another supply pressure
+// has its indicator scaled by (p_s / p_ref)^s_i. Without a pressure nothing is applied; bad
+// exponents or references are refused.
+TEST_F(PhmEngineTest, SupplyCompensationFlattensTheHealthyLevelAndScalesTheIndicator) {
+  EngineConfig c = ehsa::test::synthetic_engine_config();
+  c.chains[0].feature_supply_exponent = 1.0;
+  c.chains[0].supply_exponent = 0.5;
+  c.chains[0].detector.baseline_count = 10;
+  c.chains[0].detector.window = 5;
+  c.chains[0].detector.threshold_method = ehsa::detect::ThresholdMethod::kNormalFit;
+  const double p_ref = c.chains[0].supply_reference_pa;
+  auto healthy = [&](double p_pa) { return 2e11 * p_ref / p_pa; };
+  ASSERT_EQ(engine_->init(c), Status::kOk);
+  double t = 0.0;
+  const double pressures[] = {19.7e6, 20.7e6, 21.7e6, 20.2e6};
+  for (int i = 0; i < 10; ++i)
+    ASSERT_EQ(engine_->step_feature(t += 2.0, healthy(pressures[i % 4]), report_, NAN,
+                                    pressures[i % 4]),
+              Status::kOk);
+  ASSERT_EQ(engine_->step_feature(t += 2.0, healthy(19.0e6), report_, NAN, 19.0e6), Status::kOk);
+  EXPECT_NEAR(report_.chains[0].indicator, 0.0, 1e-12);  // compensated to the baseline
+  EXPECT_EQ(report_.chains[0].feature, healthy(19.0e6));  // the report keeps the raw feature
+  // A falling feature 10 % below the healthy level at 22 MPa: indicator 0.1 (22 / 20.7)^0.5.
+  ASSERT_EQ(engine_->step_feature(t += 2.0, 0.9 * healthy(22.0e6), report_, NAN, 22.0e6),
+            Status::kOk);
+  EXPECT_NEAR(report_.chains[0].indicator, 0.1 * std::sqrt(22.0e6 / p_ref), 1e-9);
+  // Without a pressure the feature and the indicator are taken as they are.
+  ASSERT_EQ(engine_->step_feature(t += 2.0, 0.9 * 2e11, report_), Status::kOk);
+  EXPECT_NEAR(report_.chains[0].indicator, 0.1, 1e-9);
+  // Off, the same 1 / p_s feature reads as a fault of 1 - 20.7 / 19.0 (falling feature).
+  EngineConfig off = c;
+  off.chains[0].feature_supply_exponent = 0.0;
+  off.chains[0].supply_exponent = 0.0;
+  ASSERT_EQ(engine_->init(off), Status::kOk);
+  t = 0.0;
+  for (int i = 0; i < 10; ++i)
+    ASSERT_EQ(engine_->step_feature(t += 2.0, healthy(p_ref), report_, NAN, p_ref), Status::kOk);
+  ASSERT_EQ(engine_->step_feature(t += 2.0, healthy(19.0e6), report_, NAN, 19.0e6), Status::kOk);
+  EXPECT_NEAR(report_.chains[0].indicator, 1.0 - p_ref / 19.0e6, 1e-9);
+  for (double bad : {3.5, -3.5, std::numeric_limits<double>::quiet_NaN()}) {
+    EngineConfig b = c;
+    b.chains[0].feature_supply_exponent = bad;
+    EXPECT_EQ(engine_->init(b), Status::kInvalidArgument) << bad;
+    b = c;
+    b.chains[0].supply_exponent = bad;
+    EXPECT_EQ(engine_->init(b), Status::kInvalidArgument) << bad;
+  }
+  for (double bad : {0.0, -1.0, std::numeric_limits<double>::infinity()}) {
+    EngineConfig b = c;
+    b.chains[0].supply_reference_pa = bad;
+    EXPECT_EQ(engine_->init(b), Status::kInvalidArgument) << bad;
+  }
+}
+
+// The prediction grid scaled to the remaining life: after the first prediction (the configured
+// step), each one takes the step 3 m / K from the previous median m, clamped to its bounds, and
+// a median beyond the horizon doubles the step. Off (factor 0), every prediction keeps the
+// configured step. The RUL stays accurate on the finer grid (alpha-lambda as with the fixed one).
+TEST_F(PhmEngineTest, AdaptivePredictionGridScalesTheStepToTheLastMedian) {
+  ev::SyntheticHistoryConfig hc;
+  hc.seed = 3;
+  const auto history = ev::make_synthetic_history(hc);
+  const double eol_h = ev::synthetic_eol_h(hc);
+  for (const double factor : {0.0, 3.0}) {
+    EngineConfig c = ehsa::test::synthetic_engine_config();
+    eng::ChainConfig& ch = c.chains[0];
+    ch.prediction_span_factor = factor;
+    ch.prediction_dt_min_h = 0.05 * ch.prediction_dt_h;
+    ch.prediction_dt_max_h = 4.0 * ch.prediction_dt_h;
+    ASSERT_EQ(engine_->init(c), Status::kOk);
+    const double k = static_cast<double>(ch.horizon_steps);
+    double expected_dt = ch.prediction_dt_h;
+    int predictions = 0, fine = 0;
+    std::vector<ev::RulPrediction> points;
+    double detection_h = -1.0;
+    for (const auto& p : history) {
+      ASSERT_EQ(engine_->step_feature(p.usage_h, p.feature, report_), Status::kOk);
+      ehsa::test::finish_prediction(*engine_, report_);
+      if (report_.chains[0].alarm && detection_h < 0) detection_h = report_.chains[0].alarm_usage_h;
+      if (!(report_.chains[0].rul_valid && report_.chains[0].rul_reference_usage_h == p.usage_h))
+        continue;
+      ++predictions;
+      ASSERT_EQ(engine_->predictor().dt(), expected_dt) << "prediction " << predictions;
+      const double m = report_.chains[0].rul_median_h;
+      if (std::isfinite(m)) points.push_back(ev::RulPrediction::point(p.usage_h, m));
+      if (factor > 0.0) {
+        double next = std::isfinite(m) ? factor * m / k : 2.0 * expected_dt;
+        next = std::min(std::max(next, ch.prediction_dt_min_h), ch.prediction_dt_max_h);
+        expected_dt = next;
+        fine += next < ch.prediction_dt_h ? 1 : 0;
+      }
+    }
+    ASSERT_GT(predictions, 20) << factor;
+    if (factor > 0.0) {
+      EXPECT_GT(fine, 5) << "the step never became finer than the fixed one";
+    }
+    const auto al = ev::alpha_lambda(points, eol_h, 0.2, 0.5, 0.5, detection_h);
+    ASSERT_TRUE(al.evaluated) << factor;
+    EXPECT_TRUE(al.passed) << "factor " << factor << ": RUL at t_lambda "
+                           << points[al.index].rul << " true " << eol_h - points[al.index].time;
+  }
+  // Refused: a factor under 1.5, bounds that do not bracket the step.
+  EngineConfig c = ehsa::test::synthetic_engine_config();
+  eng::ChainConfig& ch = c.chains[0];
+  ch.prediction_span_factor = 3.0;
+  ch.prediction_dt_min_h = 0.5 * ch.prediction_dt_h;
+  ch.prediction_dt_max_h = 2.0 * ch.prediction_dt_h;
+  ASSERT_EQ(engine_->init(c), Status::kOk);
+  EngineConfig b = c;
+  b.chains[0].prediction_span_factor = 1.0;
+  EXPECT_EQ(engine_->init(b), Status::kInvalidArgument);
+  b = c;
+  b.chains[0].prediction_dt_min_h = 2.0 * ch.prediction_dt_h;
+  EXPECT_EQ(engine_->init(b), Status::kInvalidArgument);
+  b = c;
+  b.chains[0].prediction_dt_max_h = 0.5 * ch.prediction_dt_h;
+  EXPECT_EQ(engine_->init(b), Status::kInvalidArgument);
+  b = c;
+  b.chains[0].prediction_dt_min_h = 0.0;
+  EXPECT_EQ(engine_->init(b), Status::kInvalidArgument);
+}
+
+// The supply channel must be an auxiliary channel of the checks, and not the temperature's.
+TEST_F(PhmEngineTest, SupplyChannelMustBeAScreenedAuxiliaryChannel) {
+  EngineConfig c = ehsa::test::synthetic_engine_config();
+  c.supply_channel = ehsa::core::kChSupply;
+  EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);  // not in the checks
+  c.supply_channel = ehsa::core::kChDp;
+  EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);  // a required channel
+  c.supply_channel = c.temperature_channel;
+  EXPECT_EQ(engine_->init(c), Status::kInvalidArgument);  // the temperature's
+  c.supply_channel = ehsa::core::kChSupply;
+  ASSERT_LT(c.checks.channel_count, ehsa::engine::kMaxScreenedChannels);
+  c.checks.channels[c.checks.channel_count++] = ehsa::engine::ScreenedChannel{
+      ehsa::core::kChSupply, ehsa::engine::ChannelRole::kAuxiliary, ehsa::engine::kEhsaSupplyLimits};
+  EXPECT_EQ(engine_->init(c), Status::kOk);
 }

@@ -124,7 +124,7 @@ TEST(FaultChainModelTest, APhysicalStateModelDetectsTracksAndPredictsThroughTheS
     const double c = t > kOn ? kRate * (t - kOn) : 0.0;
     const double feature = kHealthy * (1.0 + RatioModel::h(c)) * (1.0 + 0.01 * noise.normal());
     r.feature_new = false;
-    ASSERT_EQ(chain->on_feature(t, feature, std::nan(""), 0, r), Status::kOk) << t;
+    ASSERT_EQ(chain->on_feature(t, feature, std::nan(""), std::nan(""), 0, r), Status::kOk) << t;
     if (r.alarm && alarm_h == 0.0) alarm_h = r.alarm_usage_h;
     if (chain->prediction_wanted()) {
       ASSERT_EQ(chain->start_prediction(*predictor), Status::kOk);

@@ -161,3 +161,24 @@ TEST(SegmenterTest, AWindowWithoutTemperatureIsTaintedWhenAChainNeedsIt) {
   EXPECT_EQ(w.taint, eng::kTaintNoTemperature);
   EXPECT_TRUE(std::isnan(w.temperature_k));
 }
+
+// The supply pressure's window mean, and the taint when a chain needs it and none came.
+TEST(SegmenterTest, SupplyPressureMeanAndItsTaintWhenAChainNeedsIt) {
+  eng::Segmenter g;
+  g.configure(eng::phase_bit(core::Phase::kFlight), 1000.0, 0.01, 0.05, false, true);
+  core::SensorFrame f = frame(1000, 0.0);
+  f.phase = core::Phase::kFlight;
+  g.begin(f);
+  g.note_used();
+  eng::WindowSummary w = g.end();
+  EXPECT_EQ(w.taint, eng::kTaintNoSupply);
+  EXPECT_TRUE(std::isnan(w.supply_pa));
+  g.begin(f);
+  g.note_used();
+  g.add_supply(20.0e6);
+  g.add_supply(21.0e6);
+  w = g.end();
+  EXPECT_EQ(w.taint, 0u);
+  EXPECT_DOUBLE_EQ(w.supply_pa, 20.5e6);
+  EXPECT_TRUE(std::isnan(w.temperature_k));  // not needed: no taint without a temperature
+}

@@ -85,6 +85,17 @@ struct ChainConfig {
   // as p. 0 = off (the detector then sees the raw feature).
   double feature_temperature_exponent = 0.0;  ///< q (>= 0, <= 3)
   features::VogelFit viscosity{};     ///< oil viscosity law for nu(T)
+  // Supply-pressure compensation, the same two stages (p_s the window's mean supply pressure,
+  // EngineConfig::supply_channel, or the one given to feed_feature()):
+  //   feature * (p_s / supply_reference_pa)^s_f, then indicator * (p_s / supply_reference_pa)^s_i.
+  // The BIT feature is spool opening per load pressure: near null the valve's pressure
+  // sensitivity is proportional to the supply pressure (Merritt, critical-centre and underlapped
+  // spools: K_p0 = 2 p_s / U for an underlap U), so the healthy feature goes as 1 / p_s and
+  // s_f = 1 flattens it; s_i covers the leak term's own dependence. Both are identified with
+  // the temperature exponents (campaign's threshold sweep). 0 = off.
+  double feature_supply_exponent = 0.0;  ///< s_f (>= -3, <= 3)
+  double supply_exponent = 0.0;          ///< s_i (>= -3, <= 3)
+  double supply_reference_pa = 20.7e6;   ///< p_ref (> 0): the reference system's supply (Pa)
 
   // Detection.
   detect::DetectorConfig detector{};  ///< direction: kRising for the default feature (spool
@@ -102,8 +113,16 @@ struct ChainConfig {
   double measurement_sd_relative = 0.0;  ///< noise growth with the fault: sd = r0 + this |x|
   prognosis::FilterConfig filter{1000, prognosis::ResamplingScheme::kSystematic,
                                  prognosis::ResamplingPolicy::kWhenEssBelow, 0.5, 1, {}};
-  double prediction_dt_h = 10.0;      ///< prediction step (h)
+  double prediction_dt_h = 10.0;      ///< prediction step (h); the first one when adaptive
   std::uint32_t horizon_steps = 500;  ///< prediction horizon in steps (<= kMaxHorizonSteps)
+  // A prediction grid scaled to the remaining life (0: off, the fixed prediction_dt_h). When
+  // > 0, each prediction after the first takes the step prediction_span_factor * m / K, m the
+  // last completed prediction's median RUL and K horizon_steps, so the horizon spans this many
+  // medians and the RUL's resolution is a fixed share of it; a median beyond the horizon
+  // doubles the step instead. Clamped to [prediction_dt_min_h, prediction_dt_max_h].
+  double prediction_span_factor = 0.0;  ///< 0, or [1.5, 100]
+  double prediction_dt_min_h = 0.0;     ///< (h) > 0 and <= prediction_dt_h when adaptive
+  double prediction_dt_max_h = 0.0;     ///< (h) >= prediction_dt_h when adaptive
   prognosis::RulSummaryConfig rul_summary{0.05, 0.95, 100.0, 50};
 };
 
@@ -148,8 +167,16 @@ class FaultChain {
   // A feature value at usage time usage_h from window window_id (0: none). oil_temp_k: for
   // the compensation (NaN: none applied). Fills the chain's report entry; a filter update
   // raises a prediction request (prediction_wanted()).
-  core::Status on_feature(double usage_h, double feature, double oil_temp_k,
+  // supply_pa: for the supply compensation (NaN: none applied).
+  core::Status on_feature(double usage_h, double feature, double oil_temp_k, double supply_pa,
                           std::uint16_t window_id, ChainReport& report) noexcept;
+  // Whether the chain compensates for temperature / supply pressure (windows need them).
+  bool needs_temperature() const noexcept {
+    return config_.temperature_exponent > 0.0 || config_.feature_temperature_exponent > 0.0;
+  }
+  bool needs_supply() const noexcept {
+    return config_.supply_exponent != 0.0 || config_.feature_supply_exponent != 0.0;
+  }
   // The window the chain consumes ended without a feature: why (HealthBits).
   void on_no_feature(std::uint32_t health_bits, ChainReport& report) noexcept {
     report.status |= health_bits;
@@ -172,6 +199,7 @@ class FaultChain {
   // Starts the requested prediction in the shared predictor (clears the request).
   core::Status start_prediction(Predictor& p) noexcept {
     prediction_wanted_ = false;
+    prediction_.dt = next_dt_h_;
     return p.start(filter_, prediction_);
   }
   // The predictor finished this chain's prediction with status s.
@@ -189,6 +217,7 @@ class FaultChain {
   double to_indicator(double feature) const noexcept;
   double compensation(double oil_temp_k) const noexcept;
   double feature_compensation(double oil_temp_k) const noexcept;
+  static double supply_factor(double exponent, double supply_pa, double reference_pa) noexcept;
   core::Status start_prognosis(double indicator, double usage_h, ChainReport& report) noexcept;
   void publish_filter(ChainReport& report) const noexcept;
 
@@ -205,6 +234,7 @@ class FaultChain {
   bool baseline_ready_ = false;
   bool prognosis_active_ = false;
   bool prediction_wanted_ = false;
+  double next_dt_h_ = 0.0;  ///< step of the next prediction (h)
 };
 
 // The chain type of the engine today (GrowthModel); fault_chain.cpp instantiates it.

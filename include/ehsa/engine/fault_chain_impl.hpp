@@ -29,6 +29,10 @@ core::Status FaultChain<Model>::validate(const ChainConfig& c) noexcept {
     return core::Status::kInvalidArgument;
   if (!std::isfinite(features::viscosity_ratio_to_40c(313.15 + 30.0, c.viscosity)))
     return core::Status::kInvalidArgument;
+  if (!(c.feature_supply_exponent >= -3.0 && c.feature_supply_exponent <= 3.0) ||
+      !(c.supply_exponent >= -3.0 && c.supply_exponent <= 3.0) ||
+      !(std::isfinite(c.supply_reference_pa) && c.supply_reference_pa > 0.0))
+    return core::Status::kInvalidArgument;
   const FailureThreshold& t = c.failure;
   if (!std::isfinite(t.mean) || !std::isfinite(t.sd) || !std::isfinite(t.lower) ||
       !std::isfinite(t.upper) || t.sd < 0.0 || t.lower > t.upper ||
@@ -53,6 +57,12 @@ core::Status FaultChain<Model>::validate(const ChainConfig& c) noexcept {
   if (!chain_detail::finite_positive(c.prediction_dt_h) || c.horizon_steps == 0)
     return core::Status::kInvalidArgument;
   if (c.horizon_steps > kMaxHorizonSteps) return core::Status::kCapacityExceeded;
+  if (c.prediction_span_factor != 0.0 &&
+      !(c.prediction_span_factor >= 1.5 && c.prediction_span_factor <= 100.0 &&
+        chain_detail::finite_positive(c.prediction_dt_min_h) &&
+        c.prediction_dt_min_h <= c.prediction_dt_h && std::isfinite(c.prediction_dt_max_h) &&
+        c.prediction_dt_max_h >= c.prediction_dt_h))
+    return core::Status::kInvalidArgument;
   return prognosis::validate(c.rul_summary);
 }
 
@@ -77,6 +87,7 @@ void FaultChain<Model>::reset() noexcept {
   baseline_ready_ = false;
   prognosis_active_ = false;
   prediction_wanted_ = false;
+  next_dt_h_ = config_.prediction_dt_h;
   sensor_check_.reset();
 }
 
@@ -107,13 +118,24 @@ double FaultChain<Model>::feature_compensation(double oil_temp_k) const noexcept
 }
 
 template <typename Model>
+double FaultChain<Model>::supply_factor(double exponent, double supply_pa,
+                                        double reference_pa) noexcept {
+  if (exponent == 0.0 || !(std::isfinite(supply_pa) && supply_pa > 0.0)) return 1.0;
+  const double f = std::pow(supply_pa / reference_pa, exponent);
+  return std::isfinite(f) && f > 0.0 ? f : 1.0;
+}
+
+template <typename Model>
 core::Status FaultChain<Model>::on_feature(double usage_h, double raw_feature, double oil_temp_k,
-                                     std::uint16_t window_id, ChainReport& report) noexcept {
+                                           double supply_pa, std::uint16_t window_id,
+                                           ChainReport& report) noexcept {
   if (!std::isfinite(raw_feature) || !std::isfinite(usage_h)) {
     report.status |= kHealthFeatureRejected;
     return core::Status::kNotFinite;
   }
-  const double feature = raw_feature / feature_compensation(oil_temp_k);
+  const double p_ref = config_.supply_reference_pa;
+  const double feature = raw_feature / feature_compensation(oil_temp_k) *
+                         supply_factor(config_.feature_supply_exponent, supply_pa, p_ref);
   if (have_feature_time_ && !(usage_h > last_feature_usage_h_)) {
     report.status |= kHealthFeatureTimeInvalid;
     return core::Status::kOutOfRange;
@@ -134,7 +156,9 @@ core::Status FaultChain<Model>::on_feature(double usage_h, double raw_feature, d
     baseline_sd_ = det.baseline_sd;
   }
   const double indicator =
-      baseline_ready_ ? to_indicator(feature) * compensation(oil_temp_k) : 0.0;
+      baseline_ready_ ? to_indicator(feature) * compensation(oil_temp_k) *
+                            supply_factor(config_.supply_exponent, supply_pa, p_ref)
+                      : 0.0;
 
   report.window_id = window_id;
   report.feature_new = true;
@@ -186,6 +210,7 @@ core::Status FaultChain<Model>::start_prognosis(double indicator, double usage_h
                       : prediction_.hazard.set_uniform(lo, hi);
   if (s != core::Status::kOk) return s;
   prediction_.dt = config_.prediction_dt_h;
+  next_dt_h_ = config_.prediction_dt_h;
   prediction_.horizon_steps = config_.horizon_steps;
   prediction_.summary = config_.rul_summary;
 
@@ -210,6 +235,16 @@ void FaultChain<Model>::complete_prediction(const Predictor& p, core::Status s,
                                             ChainReport& report) noexcept {
   if (s != core::Status::kOk) return;
   const prognosis::RulSummary& r = p.rul();
+  if (config_.prediction_span_factor > 0.0) {
+    const double dt = p.dt();
+    double next = std::isfinite(r.median)
+                      ? config_.prediction_span_factor * r.median /
+                            static_cast<double>(config_.horizon_steps)
+                      : 2.0 * dt;
+    if (!(next >= config_.prediction_dt_min_h)) next = config_.prediction_dt_min_h;  // NaN too
+    if (next > config_.prediction_dt_max_h) next = config_.prediction_dt_max_h;
+    next_dt_h_ = next;
+  }
   report.rul_valid = true;
   report.rul_mean_h = r.mean;
   report.rul_median_h = r.median;

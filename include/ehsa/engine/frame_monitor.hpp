@@ -64,6 +64,11 @@ constexpr ChannelLimits kEhsaDpLimits{-25.875e6, 25.875e6, 5.0e5, 5.0e9, 50};
 // temperature only leaves the window's temperature mean; the frame is kept (its spool and dP
 // are good). Stuck-at off: over a few seconds of BIT a steady oil temperature is normal.
 constexpr ChannelLimits kEhsaOilTempLimits{213.15, 433.15, 3.0, 1.0, 0};
+// Supply pressure (only for the supply compensation, an auxiliary channel like the oil
+// temperature): 0..40 MPa, twice the reference 20.7 MPa system. Jump: 2 MPa (the transducer's
+// 0.3 % noise is 60 kPa) plus 50 MPa/s (a pump's pressure transient). Stuck-at off, as for the
+// oil temperature: a regulated supply is steady.
+constexpr ChannelLimits kEhsaSupplyLimits{0.0, 40.0e6, 2.0e6, 50.0e6, 0};
 
 // What a channel's failed check does.
 enum class ChannelRole : std::uint8_t {
@@ -121,6 +126,7 @@ enum BitTaint : std::uint32_t {
   kTaintTimeGap = 1u << 2,        ///< a gap longer than bit_max_gap_s
   kTaintBadShare = 1u << 3,       ///< too many dropped or missing samples
   kTaintNoTemperature = 1u << 4,  ///< compensation on, but no usable oil temperature
+  kTaintNoSupply = 1u << 5,       ///< supply compensation on, but no usable supply pressure
 };
 
 enum class ChannelVerdict : std::uint8_t {

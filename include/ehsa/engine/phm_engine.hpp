@@ -50,6 +50,10 @@ struct EngineConfig {
   // Auxiliary channel of `checks` whose window mean is the temperature of the compensation
   // (kNoChannel: none; a chain with a temperature exponent then needs step_feature()).
   std::uint8_t temperature_channel = core::kChOilTemp;
+  // Auxiliary channel of `checks` whose window mean is the supply pressure of the supply
+  // compensation (ChainConfig::feature_supply_exponent; kNoChannel: none, the default). A chain
+  // with a supply exponent needs it, or step_feature() with the pressure.
+  std::uint8_t supply_channel = kNoChannel;
   std::uint32_t prediction_budget = 50000;  ///< particle-steps per call, all chains (> 0)
   // Cycles one call may take on the target (0: no cycle budget). When set, a call that updated a
   // filter runs no prediction slice (the prediction starts at the next call), the slice per call
@@ -97,13 +101,16 @@ class PhmEngineT {
 
   // A feature computed elsewhere (another extractor, a replay) for chain `chain`, at usage time
   // usage_h. oil_temp_k: for the temperature compensation (NaN: none applied to this feature).
+  // supply_pa: for the supply compensation (NaN: none applied).
   core::Status feed_feature(std::uint32_t chain, double usage_h, double feature,
                             HealthReport& report,
-                            double oil_temp_k = std::numeric_limits<double>::quiet_NaN()) noexcept;
+                            double oil_temp_k = std::numeric_limits<double>::quiet_NaN(),
+                            double supply_pa = std::numeric_limits<double>::quiet_NaN()) noexcept;
   // The same for chain 0.
   core::Status step_feature(double usage_h, double feature, HealthReport& report,
-                            double oil_temp_k = std::numeric_limits<double>::quiet_NaN()) noexcept {
-    return feed_feature(0, usage_h, feature, report, oil_temp_k);
+                            double oil_temp_k = std::numeric_limits<double>::quiet_NaN(),
+                            double supply_pa = std::numeric_limits<double>::quiet_NaN()) noexcept {
+    return feed_feature(0, usage_h, feature, report, oil_temp_k, supply_pa);
   }
 
   // Advances pending predictions without new data (e.g. in idle cycles).
@@ -147,6 +154,7 @@ class PhmEngineT {
   bool initialized_ = false;
   FrameScreen screen_{};
   Segmenter segmenter_{};
+  int supply_index_ = -1;       ///< list index of the supply channel in the screen, or -1
   int temperature_index_ = -1;  ///< list index of the temperature channel in the screen
   FeatureSlot features_[kChainCapacity];
   Chain chains_[kChainCapacity];

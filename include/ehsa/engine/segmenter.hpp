@@ -32,14 +32,17 @@ struct WindowSummary {
   std::uint32_t taint = 0;    ///< BitTaint causes; 0: clean
   double temperature_k = std::numeric_limits<double>::quiet_NaN();  ///< mean of the usable
                                                                     ///< temperatures (K)
+  double supply_pa = std::numeric_limits<double>::quiet_NaN();  ///< mean of the usable supply
+                                                                ///< pressures (Pa)
 };
 
 class Segmenter {
  public:
   // phases: phase_bit()s that open windows (never kIdle). need_temperature: a window without a
-  // usable temperature is tainted (kTaintNoTemperature).
+  // usable temperature is tainted (kTaintNoTemperature); need_supply the same for the supply
+  // pressure (kTaintNoSupply).
   void configure(std::uint8_t phases, double sample_hz, double max_gap_s, double max_bad_share,
-                 bool need_temperature) noexcept;
+                 bool need_temperature, bool need_supply = false) noexcept;
   void reset() noexcept;
 
   bool in_window() const noexcept { return in_window_; }
@@ -70,6 +73,10 @@ class Segmenter {
     temp_sum_k_ += t_k;
     ++temp_n_;
   }
+  void add_supply(double p_pa) noexcept {
+    supply_sum_pa_ += p_pa;
+    ++supply_n_;
+  }
   // Ends the window in progress: its summary (taint decided here).
   const WindowSummary& end() noexcept;
 
@@ -79,6 +86,7 @@ class Segmenter {
   double max_gap_s_ = 0.01;
   double max_bad_share_ = 0.05;
   bool need_temperature_ = false;
+  bool need_supply_ = false;
   bool in_window_ = false;
   core::Phase phase_ = core::Phase::kIdle;
   std::uint16_t id_ = 0;
@@ -87,6 +95,8 @@ class Segmenter {
   std::uint32_t taint_ = 0;
   double temp_sum_k_ = 0.0;
   std::uint32_t temp_n_ = 0;
+  double supply_sum_pa_ = 0.0;
+  std::uint32_t supply_n_ = 0;
   WindowSummary summary_{};
 };
 
