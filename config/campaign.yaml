@@ -26,6 +26,12 @@ particles: 1000                   # particle count; valid [10, 1000]
 indicator_noise_rel_sd_per_sqrt_h: 4.0e-3  # process noise on the indicator, per failure indicator (1/sqrt(h)); valid [0, 1]
 growth_noise_sd_per_sqrt_h: 1.0e-4     # random walk of the growth rate (1/(h sqrt(h))); valid [0, 1]
 adapt_process_noise: true         # innovation-based process-noise adaptation
+# The BIT feature goes as 1 / supply pressure (the valve's null pressure sensitivity is
+# proportional to it), so a supply scatter of 2.5 % per flight is 2.5 % of feature scatter, more
+# than oil temperature and sensor noise leave after their compensation. true: the threshold
+# sweep identifies the supply exponents with the temperature ones, and the engine reads the
+# window's mean supply pressure from the legacy supply transducer.
+supply_compensation: true
 
 # Prognostic metrics (Saxena 2008).
 metrics:

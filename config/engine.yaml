@@ -37,6 +37,13 @@ campaign:
   growth_rate_prior_sd_per_h: 0.02   # broad: the filter learns the rate (1/h); valid [0, 1]
   prediction_dt_h: 5.0            # prediction step (h); valid [0.001, 1e4]
   horizon_steps: 300              # prediction horizon, 1500 h; valid [1, 512]
+  prediction_grid:                # the step scaled to the remaining life (engine::ChainConfig)
+    # Off: on tuning seeds 101-105 of the wide generator, span 3 gave RA 60.3 % against 61.3 %
+    # with the fixed 5 h step (70 % against 74 % on the 5 lives under 200 h): the early bias is
+    # the growth model's, not the grid's (apps/ehsa-campaign/EVALUATION.md).
+    span_factor: 0.0              # horizon = span_factor last medians, the RUL's resolution 1/K of it (0: the fixed step); valid [0, 100], 0 or >= 1.5
+    dt_min_h: 0.25                # finest step (h): a quarter of the shortest flight; valid [0.001, 1e4], <= prediction_dt_h
+    dt_max_h: 10.0                # coarsest step (h): a 3000 h horizon, twice the longest life; valid [0.001, 1e4], >= prediction_dt_h
   prediction_budget: 50000        # particle-steps of prediction per engine step; valid [1, 1e9]
   rul_summary:
     histogram_bin_width_h: 50.0   # RUL histogram bin (h); valid [0.001, 1e5]

@@ -355,6 +355,21 @@ engine::EngineConfig campaign_engine_config(const CampaignConfig& c, const Featu
   // at failure, both relative to the healthy mean.
   ch.temperature_exponent = t.temperature_exponent;
   ch.feature_temperature_exponent = t.feature_temperature_exponent;
+  // Supply compensation: the window's mean supply pressure from the legacy supply transducer,
+  // screened as an auxiliary channel (a doubtful value leaves the mean, the frame is kept).
+  if (t.feature_supply_exponent != 0.0 || t.supply_exponent != 0.0) {
+    ch.feature_supply_exponent = t.feature_supply_exponent;
+    ch.supply_exponent = t.supply_exponent;
+    ch.supply_reference_pa = t.supply_reference_pa;
+    engine::FrameChecks& checks = e.checks;
+    if (engine::find_channel(checks, core::kChSupply) == nullptr) {
+      if (checks.channel_count >= engine::kMaxScreenedChannels)
+        throw std::invalid_argument("campaign: no room in the frame checks for the supply channel");
+      checks.channels[checks.channel_count++] = engine::ScreenedChannel{
+          core::kChSupply, engine::ChannelRole::kAuxiliary, engine::kEhsaSupplyLimits};
+    }
+    e.supply_channel = core::kChSupply;
+  }
   ch.measurement_sd_relative =
       std::isfinite(c.measurement_sd_relative) ? c.measurement_sd_relative
       : t.failure_indicator_mean > 0.0 ? t.failure_indicator_sd / t.failure_indicator_mean
@@ -396,7 +411,8 @@ CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig&
   }
   CampaignResult r;
   r.threshold = map_failure_to_feature(base, c.bit, c.engine.front, c.failure,
-                                       c.life.environment, c.threshold_samples, c.seed, c.jobs);
+                                       c.life.environment, c.threshold_samples, c.seed, c.jobs,
+                                       c.supply_compensation);
   r.engine_config = campaign_engine_config(c, r.threshold);
   // Once here, before any thread: an engine that refuses the campaign's configuration (e.g. a
   // baseline too short for the detector) is a configuration error of the whole campaign.
@@ -454,6 +470,9 @@ Json summary_json(const CampaignResult& r, const CampaignConfig& c) {
                     : "feature"},
       {"temperature_exponent", t.temperature_exponent},
       {"feature_temperature_exponent", t.feature_temperature_exponent},
+      {"feature_supply_exponent", t.feature_supply_exponent},
+      {"supply_exponent", t.supply_exponent},
+      {"supply_reference_pa", t.supply_reference_pa},
       {"failure_indicator_sd", t.failure_indicator_sd},
       {"mean", t.threshold.mean},
       {"sd", t.threshold.sd},

@@ -132,6 +132,7 @@ sim::FieldTable campaign_field_table(CampaignConfig& c, SelectionConfig& s) {
   t.add_real("growth_noise_sd_per_sqrt_h", c.growth_noise_sd_per_sqrt_h, 0.0, 1.0,
              "1/(h sqrt(h))");
   t.add_bool("adapt_process_noise", c.adapt_process_noise);
+  t.add_bool("supply_compensation", c.supply_compensation);
   MetricsConfig& m = c.metrics;
   t.add_real("metrics.alpha_lambda_alpha", m.alpha_lambda_alpha, 1e-3, 1.0, "");
   t.add_real("metrics.lambda", m.lambda, 0.0, 1.0, "");

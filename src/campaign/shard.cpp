@@ -112,6 +112,9 @@ bool same_threshold(const FeatureThreshold& a, const FeatureThreshold& b) {
          same_bits(a.threshold.upper, b.threshold.upper) &&
          same_bits(a.temperature_exponent, b.temperature_exponent) &&
          same_bits(a.feature_temperature_exponent, b.feature_temperature_exponent) &&
+         same_bits(a.feature_supply_exponent, b.feature_supply_exponent) &&
+         same_bits(a.supply_exponent, b.supply_exponent) &&
+         same_bits(a.supply_reference_pa, b.supply_reference_pa) &&
          same_bits(a.failure_indicator_mean, b.failure_indicator_mean) &&
          same_bits(a.failure_indicator_sd, b.failure_indicator_sd) &&
          same_bits(a.healthy_mean, b.healthy_mean) && same_bits(a.healthy_sd, b.healthy_sd) &&
@@ -135,6 +138,9 @@ bool same_chain_settings(const engine::ChainConfig& a, const engine::ChainConfig
          same_bits(a.measurement_sd_relative, b.measurement_sd_relative) &&
          same_bits(a.temperature_exponent, b.temperature_exponent) &&
          same_bits(a.feature_temperature_exponent, b.feature_temperature_exponent) &&
+         same_bits(a.feature_supply_exponent, b.feature_supply_exponent) &&
+         same_bits(a.supply_exponent, b.supply_exponent) &&
+         same_bits(a.supply_reference_pa, b.supply_reference_pa) &&
          same_bits(a.prediction_dt_h, b.prediction_dt_h) && a.horizon_steps == b.horizon_steps &&
          a.growth_form == b.growth_form;
 }

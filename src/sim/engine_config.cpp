@@ -3,10 +3,12 @@
 #include "ehsa/sim/engine_config.hpp"
 
 #include <algorithm>
+#include <map>
 
 #include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/engine/capacity.hpp"
 #include "ehsa/prognosis/rul_summary.hpp"
+#include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/embedded.hpp"
 #include "ehsa/sim/scenario_config.hpp"
 #include "settings_yaml.hpp"
@@ -61,6 +63,9 @@ FieldTable engine_field_table(EngineSettings& s) {
              "1/h");
   t.add_real("campaign.prediction_dt_h", c.prediction_dt_h, 1e-3, 1e4, "h");
   t.add_integer("campaign.horizon_steps", c.horizon_steps, 1, kHorizonStepsLimit);
+  t.add_real("campaign.prediction_grid.span_factor", c.prediction_span_factor, 0.0, 100.0, "");
+  t.add_real("campaign.prediction_grid.dt_min_h", c.prediction_dt_min_h, 1e-3, 1e4, "h");
+  t.add_real("campaign.prediction_grid.dt_max_h", c.prediction_dt_max_h, 1e-3, 1e4, "h");
   t.add_integer("campaign.prediction_budget", c.prediction_budget, 1, 1e9);
   t.add_real("campaign.rul_summary.histogram_bin_width_h", c.rul_histogram_bin_width_h, 1e-3, 1e5,
              "h");
@@ -84,16 +89,42 @@ FieldTable engine_field_table(EngineSettings& s) {
   return t;
 }
 
+namespace {
+// Cross-field rules of engine.yaml, at the key's line when `at` knows it (the engine's own
+// validation, FaultChain::validate, would only say "invalid argument").
+void check_engine_rules(const EngineSettings& s,
+                        const std::map<std::string, SourceLocation>& at, const std::string& file) {
+  const auto require = [&](bool ok, const std::string& key, const std::string& rule) {
+    if (ok) return;
+    const auto it = at.find(key);
+    const SourceLocation where = it != at.end() ? it->second : SourceLocation{file, 0, 0};
+    throw ConfigError(file, where.line, where.column, key, rule);
+  };
+  const CampaignEngineSettings& c = s.campaign;
+  if (c.prediction_span_factor == 0.0) return;
+  require(c.prediction_span_factor >= 1.5, "campaign.prediction_grid.span_factor",
+          "must be 0 (a fixed step) or >= 1.5");
+  require(c.prediction_dt_min_h <= c.prediction_dt_h, "campaign.prediction_grid.dt_min_h",
+          "must be <= campaign.prediction_dt_h");
+  require(c.prediction_dt_max_h >= c.prediction_dt_h, "campaign.prediction_grid.dt_max_h",
+          "must be >= campaign.prediction_dt_h");
+}
+}  // namespace
+
 void apply_engine_setting(EngineSettings& s, std::string_view assignment,
                           std::string_view source) {
   EngineSettings trial = s;
   apply_override(engine_field_table(trial), assignment, source);
+  check_engine_rules(trial, {}, std::string(source));
   s = trial;
 }
 
+
 EngineSettings load_engine_settings_text(std::string_view text, const std::string& file) {
   EngineSettings s;
-  (void)detail::load_settings(text, file, engine_field_table(s));
+  std::map<std::string, SourceLocation> at;
+  load_yaml_text(text, file, engine_field_table(s), &at);
+  check_engine_rules(s, at, file);
   return s;
 }
 
@@ -144,6 +175,9 @@ void apply_campaign_settings(const CampaignEngineSettings& s, engine::EngineConf
   ch.growth_rate_prior_sd = s.growth_rate_prior_sd_per_h;
   ch.prediction_dt_h = s.prediction_dt_h;
   ch.horizon_steps = static_cast<std::uint32_t>(s.horizon_steps);
+  ch.prediction_span_factor = s.prediction_span_factor;
+  ch.prediction_dt_min_h = s.prediction_dt_min_h;
+  ch.prediction_dt_max_h = s.prediction_dt_max_h;
   e.prediction_budget = static_cast<std::uint32_t>(s.prediction_budget);
   // The summary's time unit is the prediction step's: hours.
   ch.rul_summary.histogram_bin_width = s.rul_histogram_bin_width_h;

@@ -53,3 +53,31 @@ TEST(LeakageBitTest, ColdLockoutGivesNoFeature) {
   EXPECT_TRUE(
       std::isfinite(ehsa::campaign::bit_feature(base, 4e-15, warm_k, 20.7e6, kBit, kEngine, 3)));
 }
+
+// The healthy feature against the supply pressure. Near null the valve's pressure sensitivity is
+// proportional to the supply (Merritt sec. 5.2: K_p0 = 2 p_s / U for an underlap U, the same
+// scaling for a critical centre), so spool per pressure goes as 1 / p_s: the log-log slope over
+// +/- 10 % of the reference supply is -1. Tolerance 10 % of the slope: the sensor noise on one
+// BIT (same seed at each pressure, so most of it cancels) and the part of the valve's null
+// coefficient that is not from the land geometry. The leak term has its own dependence
+// (identified by the threshold sweep, not a closed form): at the failure leakage the feature
+// falls with the supply too, but less than the healthy level does relative to it, so the
+// relative change of the fault indicator is smaller than that of the healthy feature.
+TEST(LeakageBitTest, HealthyFeatureGoesAsOneOverTheSupplyPressure) {
+  const ehsa::plant::EhsaParams base;
+  const double p[] = {0.9 * 20.7e6, 20.7e6, 1.1 * 20.7e6};
+  double healthy[3], failed[3];
+  for (int i = 0; i < 3; ++i) {
+    healthy[i] = ehsa::campaign::bit_feature(base, base.leakage.k1_m3_s_pa, 313.15, p[i], kBit,
+                                             kEngine, 21);
+    failed[i] = ehsa::campaign::bit_feature(base, 2.4e-13, 313.15, p[i], kBit, kEngine, 21);
+    ASSERT_TRUE(std::isfinite(healthy[i]) && std::isfinite(failed[i])) << p[i];
+  }
+  const double slope = std::log(healthy[2] / healthy[0]) / std::log(p[2] / p[0]);
+  EXPECT_NEAR(slope, -1.0, 0.1) << "healthy feature ~ p_s^" << slope;
+  // The mid point lies on the power law (the dependence is smooth, not a kink at the reference).
+  EXPECT_NEAR(std::log(healthy[1] / healthy[0]) / std::log(p[1] / p[0]), slope, 0.1);
+  const double ind_lo = failed[0] / healthy[0] - 1.0, ind_hi = failed[2] / healthy[2] - 1.0;
+  EXPECT_GT(failed[0], failed[2]);
+  EXPECT_LT(std::fabs(std::log(ind_hi / ind_lo)), std::fabs(std::log(healthy[2] / healthy[0])));
+}

@@ -134,6 +134,10 @@ TEST_F(CampaignEndToEndTest, ThresholdLiesBetweenHealthyAndFailedFeature) {
   EXPECT_GT(t.threshold.upper, t.threshold.mean);
   // The compensation removes part of the temperature scatter: its exponent was chosen to.
   EXPECT_GT(t.temperature_exponent, 0.0);
+  // The healthy feature goes as 1 / p_s (closed form, tests/campaign/test_bit.cpp).
+  EXPECT_EQ(t.feature_supply_exponent, 1.0);
+  EXPECT_EQ(t.supply_exponent, 0.0);  // not identifiable from a sweep (failure.cpp)
+  EXPECT_EQ(t.supply_reference_pa, 20.7e6);
   EXPECT_LT(t.failure_indicator_sd / t.failure_indicator_mean,
             t.failure_sd / (t.failure_mean - t.healthy_mean));
 }

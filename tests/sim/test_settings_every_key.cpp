@@ -408,6 +408,21 @@ TEST(SettingsRulesTest, CampaignPersistenceAndHistoryCountAreChecked) {
               "healthy_histories", "at least one history");
 }
 
+TEST(SettingsRulesTest, EnginePredictionGridBoundsMustBracketTheStep) {
+  const auto load = [](const std::string& t, const std::string& f) {
+    (void)load_engine_settings_text(t, f);
+  };
+  const std::string grid = "campaign.prediction_grid.";
+  // The bounds are checked only with the grid on (the file has it off).
+  expect_rule("engine.yaml", load, {{grid + "span_factor", "1.2"}}, grid + "span_factor",
+              "must be 0 (a fixed step) or >= 1.5");
+  expect_rule("engine.yaml", load, {{grid + "span_factor", "3"}, {grid + "dt_min_h", "6.0"}},
+              grid + "dt_min_h", "must be <= campaign.prediction_dt_h");
+  expect_rule("engine.yaml", load, {{grid + "span_factor", "3"}, {grid + "dt_max_h", "4.0"}},
+              grid + "dt_max_h", "must be >= campaign.prediction_dt_h");
+  (void)load_engine_settings_text(source_text("engine.yaml"), "config/engine.yaml");
+}
+
 TEST(SettingsRulesTest, HilHealthyFlightsMustBeFewerThanTheFlights) {
   const auto load = [](const std::string& t, const std::string& f) {
     hil::LifeConfig c;

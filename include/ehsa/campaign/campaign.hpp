@@ -66,6 +66,8 @@ struct CampaignConfig {
   // NaN: derived from the threshold sweep (see campaign_engine_config); --meas-rel sets it.
   double measurement_sd_relative = std::numeric_limits<double>::quiet_NaN();
   bool adapt_process_noise = false;
+  // Identify and apply the supply-pressure compensation of the BIT feature (failure.hpp).
+  bool supply_compensation = false;
   // Per-history parameter overrides, checked (key, type, range, the plant's cross-field rules,
   // id within the population) before anything runs: a bad one is an ehsa::sim::ConfigError.
   std::vector<HistoryOverride> history_overrides;

@@ -20,6 +20,10 @@
 // which depends on viscosity, so the indicator at failure falls with oil temperature; the
 // sweep identifies the exponent p of (nu40/nu(T))^p that removes most of that scatter
 // (a grid over [0, 1.5]), and the threshold is expressed in that compensated indicator.
+// Supply pressure (supply_compensation): the healthy feature goes as 1 / p_s (the valve's null
+// pressure sensitivity is proportional to p_s) and the leak term has its own dependence; the
+// same sweep identifies both exponents, jointly with the temperature ones (a two-dimensional
+// grid), and the threshold is then in the indicator compensated for both.
 #include <cstdint>
 #include <string>
 
@@ -52,6 +56,9 @@ struct FeatureThreshold {
   engine::FailureThreshold threshold;
   double temperature_exponent = 0.0;    ///< p of EngineConfig::temperature_exponent
   double feature_temperature_exponent = 0.0;  ///< q of ChainConfig::feature_temperature_exponent
+  double feature_supply_exponent = 0.0;  ///< s_f of ChainConfig::feature_supply_exponent
+  double supply_exponent = 0.0;          ///< s_i of ChainConfig::supply_exponent
+  double supply_reference_pa = 0.0;      ///< p_ref: the environment's nominal supply (Pa)
   double failure_indicator_mean = 0.0;  ///< compensated indicator at failure, mean over BITs
   double failure_indicator_sd = 0.0;    ///< its BIT-to-BIT sd (the measurement noise there)
   double healthy_mean = 0.0;           ///< feature mean at the healthy leakage, same sweep
@@ -74,6 +81,7 @@ FeatureThreshold map_failure_to_feature(const plant::EhsaParams& base, const sim
                                         const sim::EngineFrontSettings& engine,
                                         const FailureDefinition& failure,
                                         const EnvironmentRange& range, int samples,
-                                        std::uint64_t seed, int jobs);
+                                        std::uint64_t seed, int jobs,
+                                        bool supply_compensation = false);
 
 }  // namespace ehsa::campaign

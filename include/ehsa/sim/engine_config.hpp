@@ -54,6 +54,9 @@ struct CampaignEngineSettings {
   double growth_rate_prior_sd_per_h = 0.0;     ///< growth_rate_prior_sd (1/h)
   double prediction_dt_h = 0.0;                ///< prediction_dt_h (h)
   int horizon_steps = 0;                       ///< horizon_steps
+  double prediction_span_factor = 0.0;         ///< prediction_grid.span_factor (0: fixed step)
+  double prediction_dt_min_h = 0.0;            ///< prediction_grid.dt_min_h (h)
+  double prediction_dt_max_h = 0.0;            ///< prediction_grid.dt_max_h (h)
   int prediction_budget = 0;                   ///< prediction_budget (particle-steps per step)
   double rul_histogram_bin_width_h = 0.0;      ///< rul_summary.histogram_bin_width_h (h)
   int rul_histogram_bins = 0;                  ///< rul_summary.histogram_bins
