@@ -26,7 +26,7 @@ detector:
     drift: 0.5                    # reference value k, half the step to detect (baseline sd); valid [0, 10]
     threshold: 4.3                # decision interval h (baseline sd): the exceedance test's healthy false-alarm rate at k 0.5 (tests/detect); valid [0.001, 1e6]
 sensor_check:                     # dP transducer zero from the BIT's approach and return (engine/sensor_check.hpp)
-  enabled: false                  # off: every feature is leakage evidence (the reference results)
+  enabled: true                   # on: a BIT whose dP zero moved is flagged and not read as leakage. Tuning seeds 101-105 (100 histories, no sensor fault): results identical to off, no BIT flagged; report seeds 1-5 with a +/-1 MPa offset in each of 50 healthy histories: 0 leakage alarms (17 with it off), 50 flagged (EVALUATION.md)
   baseline_bits: 10               # BITs whose zero estimate forms the reference; valid [1, 1000]
   limit_pa: 25000                 # flag a BIT whose estimate moved by more than this: 0.05 % of the 50 MPa span, 2.6x the largest healthy shift (tests/engine/test_dp_zero_plant.cpp) (Pa); valid [1, 1e9]
 

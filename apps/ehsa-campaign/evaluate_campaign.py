@@ -17,6 +17,7 @@ Usage: evaluate_campaign.py --bin build/ci/apps/ehsa-campaign/ehsa-campaign [--w
        [--setting file:key=value ...] [--json results.json]
 """
 import argparse
+import csv
 import json
 import os
 import statistics
@@ -68,8 +69,32 @@ def metrics(histories):
         "leak_at_detection_mean": statistics.mean(leak) if leak else float("nan"),
         "healthy": len(healthy),
         "healthy_false_alarms": sum(1 for h in healthy if h.get("false_alarm")),
+        "healthy_flights": sum(h.get("monitored_flights", 0) for h in healthy),
+        "healthy_alarm_flights": sum(h.get("alarm_flights", 0) for h in healthy),
+        "healthy_alarms_raised": sum(h.get("alarms_raised", 0) for h in healthy),
         "degraded_false_alarms": sum(1 for h in deg if h.get("false_alarm")),
     }
+
+
+def count_alarm_flights(out, h):
+    """Per-flight false alarms of a healthy history: flights after the detector's baseline
+    (detector state monitoring or alarm, >= 2) and those of them on which an
+    alarm was raised (the alarm column is set on the flight the detector latched)."""
+    if h["kind"] != "healthy":
+        return
+    monitored = alarms = raised = 0
+    last = 0
+    with open(os.path.join(out, h["file"])) as f:
+        for r in csv.DictReader(f):
+            a = int(r["alarm"])
+            raised += 1 if a and not last else 0
+            last = a
+            if r["bit_ran"] == "1" and int(r["detector_state"]) >= 2:
+                monitored += 1
+                alarms += a
+    h["monitored_flights"] = monitored
+    h["alarm_flights"] = alarms
+    h["alarms_raised"] = raised
 
 
 def row(name, m):
@@ -115,6 +140,7 @@ def main():
             hist = json.load(f)["histories"]
         for h in hist:
             h["seed"] = seed
+            count_alarm_flights(out, h)
         pooled.extend(hist)
         per_seed[seed] = metrics(hist)
         sys.stderr.write("seed {} done\n".format(seed))
@@ -139,6 +165,14 @@ def main():
             print(row(c, metrics([h for h in pooled if h[field] == c])))
     print("\n" + HEADER.format("all"))
     print(row("all seeds", metrics(pooled)))
+    pm = metrics(pooled)
+    if pm["healthy_flights"]:
+        print("\nHealthy flights showing a false alarm (latched, so every flight after it): {} of {} "
+              "monitored ({:.3f} %); alarms raised: {} ({:.4f} % of flights)".format(
+                  pm["healthy_alarm_flights"], pm["healthy_flights"],
+                  100.0 * pm["healthy_alarm_flights"] / pm["healthy_flights"],
+                  pm["healthy_alarms_raised"],
+                  100.0 * pm["healthy_alarms_raised"] / pm["healthy_flights"]))
     if a.json:
         with open(a.json, "w") as f:
             json.dump({"settings": settings, "per_seed": per_seed, "summary": summary,

@@ -468,9 +468,13 @@ TEST(SettingsUseTest, EngineFrontEndFollowsTheBitLevels) {
   const engine::ScreenedChannel* pos = engine::find_channel(c.checks, core::kChPos);
   ASSERT_NE(pos, nullptr);
   EXPECT_EQ(pos->limits.stuck_frames, static_cast<std::uint32_t>(s.front.checks_pos_stuck_frames));
-  // The CUSUM and the sensor check: off in the reference file, their values passed through.
+  // The CUSUM off and the sensor check on in the reference file; switched, their values pass
+  // through.
   EXPECT_FALSE(c.chains[0].detector.cusum_enabled);
-  EXPECT_FALSE(c.chains[0].sensor_check.enabled);
+  EXPECT_TRUE(c.chains[0].sensor_check.enabled);
+  EngineSettings off = s;
+  off.front.sensor_check_enabled = false;
+  EXPECT_FALSE(bit_engine_config(off.front, bit).chains[0].sensor_check.enabled);
   EngineSettings on = s;
   on.front.detector_cusum_enabled = true;
   on.front.sensor_check_enabled = true;
