@@ -1,8 +1,9 @@
-// FaultChain for the engine's model (GrowthModel); the definitions are in fault_chain_impl.hpp.
+// FaultChain for the engines' models (GrowthModel, ShapeGrowthModel); the definitions are in fault_chain_impl.hpp.
 #include "ehsa/engine/fault_chain_impl.hpp"
 
 namespace ehsa::engine {
 
 template class FaultChain<prognosis::GrowthModel>;
+template class FaultChain<prognosis::ShapeGrowthModel>;
 
 }  // namespace ehsa::engine

@@ -57,8 +57,8 @@ bool features_input_screened(const FrameChecks& checks, const ChainConfig& cc) n
 
 }  // namespace
 
-template <std::size_t N>
-Status PhmEngineT<N>::init(const EngineConfig& c) noexcept {
+template <std::size_t N, typename Model>
+Status PhmEngineT<N, Model>::init(const EngineConfig& c) noexcept {
   if (c.chain_count == 0) return Status::kInvalidArgument;
   if (c.chain_count > N) return Status::kCapacityExceeded;
   if (c.prediction_budget == 0) return Status::kInvalidArgument;
@@ -133,8 +133,8 @@ Status PhmEngineT<N>::init(const EngineConfig& c) noexcept {
   return Status::kOk;
 }
 
-template <std::size_t N>
-void PhmEngineT<N>::begin_report() noexcept {
+template <std::size_t N, typename Model>
+void PhmEngineT<N, Model>::begin_report() noexcept {
   report_.status = 0;
   report_.channels = 0;
   report_.prediction_steps = 0;
@@ -145,8 +145,8 @@ void PhmEngineT<N>::begin_report() noexcept {
   }
 }
 
-template <std::size_t N>
-void PhmEngineT<N>::finish_report(std::uint32_t bits, core::ChannelMask channels,
+template <std::size_t N, typename Model>
+void PhmEngineT<N, Model>::finish_report(std::uint32_t bits, core::ChannelMask channels,
                                   HealthReport& out) noexcept {
   report_.status |= bits;
   for (std::uint32_t k = 0; k < chains_in_use(); ++k)
@@ -155,8 +155,8 @@ void PhmEngineT<N>::finish_report(std::uint32_t bits, core::ChannelMask channels
   copy_report(report_, out, chains_in_use());
 }
 
-template <std::size_t N>
-void PhmEngineT<N>::count_rejection(std::uint32_t bits) noexcept {
+template <std::size_t N, typename Model>
+void PhmEngineT<N, Model>::count_rejection(std::uint32_t bits) noexcept {
   ++report_.frames_rejected;
   // One cause per frame: the first check that failed (FrameScreen's order); stuck wins over a
   // jump on another channel of the same frame.
@@ -169,8 +169,8 @@ void PhmEngineT<N>::count_rejection(std::uint32_t bits) noexcept {
   else ++report_.rejected_jump;
 }
 
-template <std::size_t N>
-Status PhmEngineT<N>::step(const core::SensorFrame& frame, HealthReport& report) noexcept {
+template <std::size_t N, typename Model>
+Status PhmEngineT<N, Model>::step(const core::SensorFrame& frame, HealthReport& report) noexcept {
   if (!initialized_) return Status::kNotInitialized;
   begin_report();
   const bool continues = segmenter_.continues(frame);
@@ -219,8 +219,8 @@ Status PhmEngineT<N>::step(const core::SensorFrame& frame, HealthReport& report)
   return Status::kOk;
 }
 
-template <std::size_t N>
-Status PhmEngineT<N>::end_window(HealthReport& report) noexcept {
+template <std::size_t N, typename Model>
+Status PhmEngineT<N, Model>::end_window(HealthReport& report) noexcept {
   if (!initialized_) return Status::kNotInitialized;
   begin_report();
   if (segmenter_.in_window()) close_window();
@@ -229,16 +229,16 @@ Status PhmEngineT<N>::end_window(HealthReport& report) noexcept {
   return Status::kOk;
 }
 
-template <std::size_t N>
-void PhmEngineT<N>::open_window(const core::SensorFrame& f) noexcept {
+template <std::size_t N, typename Model>
+void PhmEngineT<N, Model>::open_window(const core::SensorFrame& f) noexcept {
   segmenter_.begin(f);
   screen_.start_window(f);
   for (std::uint32_t c = 0; c < chains_in_use(); ++c)
     if (consumes(c, f.phase)) features_[c].begin(f);
 }
 
-template <std::size_t N>
-void PhmEngineT<N>::close_window() noexcept {
+template <std::size_t N, typename Model>
+void PhmEngineT<N, Model>::close_window() noexcept {
   const WindowSummary& w = segmenter_.end();
   report_.bit_taint = w.taint;
   if (w.taint != 0) {
@@ -262,8 +262,8 @@ void PhmEngineT<N>::close_window() noexcept {
   }
 }
 
-template <std::size_t N>
-void PhmEngineT<N>::after_feature(std::uint32_t k) noexcept {
+template <std::size_t N, typename Model>
+void PhmEngineT<N, Model>::after_feature(std::uint32_t k) noexcept {
   if (report_.chains[k].feature_new) report_.usage_h = chains_[k].last_feature_usage_h();
   predictions_queued_ = predictions_queued_ || chains_[k].prediction_wanted();
   filter_updated_ = filter_updated_ || chains_[k].prediction_wanted();
@@ -272,8 +272,8 @@ void PhmEngineT<N>::after_feature(std::uint32_t k) noexcept {
     predictor_.cancel();
 }
 
-template <std::size_t N>
-Status PhmEngineT<N>::feed_feature(std::uint32_t chain, double usage_h, double feature,
+template <std::size_t N, typename Model>
+Status PhmEngineT<N, Model>::feed_feature(std::uint32_t chain, double usage_h, double feature,
                                    HealthReport& report, double oil_temp_k,
                                    double supply_pa) noexcept {
   if (!initialized_) return Status::kNotInitialized;
@@ -287,8 +287,8 @@ Status PhmEngineT<N>::feed_feature(std::uint32_t chain, double usage_h, double f
   return s;
 }
 
-template <std::size_t N>
-Status PhmEngineT<N>::continue_prediction(HealthReport& report) noexcept {
+template <std::size_t N, typename Model>
+Status PhmEngineT<N, Model>::continue_prediction(HealthReport& report) noexcept {
   if (!initialized_) return Status::kNotInitialized;
   begin_report();
   advance_predictions();
@@ -296,8 +296,8 @@ Status PhmEngineT<N>::continue_prediction(HealthReport& report) noexcept {
   return Status::kOk;
 }
 
-template <std::size_t N>
-void PhmEngineT<N>::advance_predictions() noexcept {
+template <std::size_t N, typename Model>
+void PhmEngineT<N, Model>::advance_predictions() noexcept {
   if (!predictions_queued_) return;  // nothing running, nothing asked for: the common frame
   const std::uint32_t n = chains_in_use();
   // Under a cycle budget the call that updated a filter has spent its cycles on the update.
@@ -336,5 +336,6 @@ void PhmEngineT<N>::advance_predictions() noexcept {
 
 template class PhmEngineT<1>;
 template class PhmEngineT<kMaxChains>;
+template class PhmEngineT<1, prognosis::ShapeGrowthModel>;
 
 }  // namespace ehsa::engine

@@ -160,6 +160,57 @@ TEST(PhmEngineAllocationTest, StepsUpdatesAndPredictionsAllocateNothing) {
   (void)pf_updates;
 }
 
+// The engine on the shape-estimating model (PhmShapeEngine): a synthetic life to detection
+// and through prognosis, every prediction run to completion, allocates nothing; a second
+// engine fed the same features reports bit-identical RULs and filter states.
+TEST(PhmEngineAllocationTest, ShapeModelEngineAllocatesNothingAndRerunsBitIdentically) {
+  ehsa::eval::SyntheticHistoryConfig hc;
+  hc.seed = 5;
+  const auto history = ehsa::eval::make_synthetic_history(hc);
+  auto config = ehsa::test::synthetic_engine_config();
+  config.chains[0].growth_form = ehsa::prognosis::GrowthForm::kShape;
+  auto run = [&](std::vector<eng::ChainReport>& out, ehsa::test::AllocStats* stats) {
+    auto engine = std::make_unique<eng::PhmShapeEngine>();
+    ASSERT_EQ(engine->init(config), Status::kOk);
+    eng::HealthReport r;
+    out.clear();
+    out.reserve(history.size());
+    ehsa::test::AllocScope scope;
+    Eigen::internal::set_is_malloc_allowed(false);
+    for (const auto& p : history) {
+      (void)engine->step_feature(p.usage_h, p.feature, r);
+      while (r.status & eng::kHealthPredictionPending) (void)engine->continue_prediction(r);
+      out.push_back(r.chains[0]);
+    }
+    Eigen::internal::set_is_malloc_allowed(true);
+    const auto st = scope.stop();
+    if (stats != nullptr) *stats = st;
+  };
+  ASSERT_TRUE(ehsa::test::alloc_counter_self_test());
+  std::vector<eng::ChainReport> a, b;
+  ehsa::test::AllocStats stats;
+  run(a, &stats);
+  EXPECT_EQ(stats.allocations, 0u) << stats.bytes << " bytes";
+  EXPECT_EQ(stats.frees, 0u);
+  run(b, nullptr);
+  ASSERT_EQ(a.size(), b.size());
+  int predictions = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(std::memcmp(&a[i].rul_median_h, &b[i].rul_median_h, sizeof(double)), 0) << i;
+    EXPECT_EQ(std::memcmp(&a[i].fault_mean, &b[i].fault_mean, sizeof(double)), 0) << i;
+    EXPECT_EQ(std::memcmp(&a[i].growth_rate_mean, &b[i].growth_rate_mean, sizeof(double)), 0) << i;
+    predictions += a[i].rul_valid && std::isfinite(a[i].rul_median_h) ? 1 : 0;
+  }
+  EXPECT_GE(predictions, 20) << "the shape engine never predicted";
+  // A growth form the model does not implement is refused by either engine.
+  auto shape = std::make_unique<eng::PhmShapeEngine>();
+  auto growth = std::make_unique<eng::PhmEngine>();
+  auto exponential = config;
+  exponential.chains[0].growth_form = ehsa::prognosis::GrowthForm::kExponential;
+  EXPECT_EQ(shape->init(exponential), Status::kInvalidArgument);
+  EXPECT_EQ(growth->init(config), Status::kInvalidArgument);
+}
+
 // The C API's step path (ehsa_engine_step, ehsa_engine_step_feature,
 // ehsa_engine_continue_prediction) with the engine in caller storage: a feature history to
 // detection and prognosis, then BIT runs as frames with the filter and the predictions active.

@@ -81,6 +81,7 @@ template <>
 struct ChainModelTraits<RatioModel> {
   static constexpr std::size_t kIndicator = 0;  // the damage c
   static constexpr std::size_t kGrowth = 1;     // its rate
+  static bool accepts(prognosis::GrowthForm) noexcept { return true; }
   static RatioModelConfig model_config(const ChainConfig& c, double x0,
                                        double measurement_sd) noexcept {
     RatioModelConfig m;

@@ -36,6 +36,7 @@
 #include "ehsa/prognosis/growth_model.hpp"
 #include "ehsa/prognosis/particle_filter.hpp"
 #include "ehsa/prognosis/predictor.hpp"
+#include "ehsa/prognosis/shape_growth_model.hpp"
 
 namespace ehsa::engine {
 
@@ -111,6 +112,18 @@ struct ChainConfig {
   MeasurementNoise measurement_noise = MeasurementNoise::kFromBaseline;
   double measurement_sd = 0.0;        ///< used with kFixed (indicator units, > 0)
   double measurement_sd_relative = 0.0;  ///< noise growth with the fault: sd = r0 + this |x|
+  // The shape-estimating model (growth_form kShape, ShapeGrowthModel; an engine on that model):
+  // priors of the shape b = d ln r / d ln x and of the rate r relative to the indicator at
+  // detection, and the random walks of b and ln r. x's own noise is
+  // indicator_noise_sd_per_sqrt_h, the floor of its growth law the measurement noise.
+  double shape_prior_mean = 0.7;               ///< b0 (-)
+  double shape_prior_sd = 0.5;                 ///< (-)
+  double shape_min = -1.0;                     ///< b's range (-)
+  double shape_max = 1.3;
+  double shape_noise_sd_per_sqrt_h = 0.002;    ///< random walk of b (1/sqrt(h))
+  double shape_rate_prior_rel_per_h = 0.01;    ///< prior median of r / x at detection (1/h)
+  double shape_rate_prior_log_sd = 1.5;        ///< prior sd of ln r (-)
+  double shape_log_rate_noise_sd_per_sqrt_h = 0.001;  ///< random walk of ln r (1/sqrt(h))
   prognosis::FilterConfig filter{1000, prognosis::ResamplingScheme::kSystematic,
                                  prognosis::ResamplingPolicy::kWhenEssBelow, 0.5, 1, {}};
   double prediction_dt_h = 10.0;      ///< prediction step (h); the first one when adaptive
@@ -134,6 +147,7 @@ template <>
 struct ChainModelTraits<prognosis::GrowthModel> {
   static constexpr std::size_t kIndicator = prognosis::GrowthModel::kX;
   static constexpr std::size_t kGrowth = prognosis::GrowthModel::kA;
+  static bool accepts(prognosis::GrowthForm f) noexcept { return f != prognosis::GrowthForm::kShape; }
   // x0 = the indicator at detection, sd = the measurement noise.
   static prognosis::GrowthModelConfig model_config(const ChainConfig& c, double x0,
                                                    double measurement_sd) noexcept {
@@ -145,6 +159,36 @@ struct ChainModelTraits<prognosis::GrowthModel> {
     mc.a0_sd = c.growth_rate_prior_sd;
     mc.x_noise_sd_per_sqrt_time = c.indicator_noise_sd_per_sqrt_h;
     mc.a_noise_sd_per_sqrt_time = c.growth_noise_sd_per_sqrt_h;
+    mc.measurement_sd = measurement_sd;
+    mc.measurement_sd_relative = c.measurement_sd_relative;
+    return mc;
+  }
+};
+
+// The shape-estimating model: x0 the indicator at detection, its sd and the growth law's floor
+// the measurement noise; ChainReport::growth_rate_mean is the posterior mean of ln r.
+template <>
+struct ChainModelTraits<prognosis::ShapeGrowthModel> {
+  static constexpr std::size_t kIndicator = prognosis::ShapeGrowthModel::kX;
+  static constexpr std::size_t kGrowth = prognosis::ShapeGrowthModel::kLogRate;
+  static bool accepts(prognosis::GrowthForm f) noexcept { return f == prognosis::GrowthForm::kShape; }
+  static prognosis::ShapeGrowthModelConfig model_config(const ChainConfig& c, double x0,
+                                                        double measurement_sd) noexcept {
+    prognosis::ShapeGrowthModelConfig mc;
+    mc.x0_mean = x0;
+    mc.x0_sd = measurement_sd;
+    const double x_rate = x0 > measurement_sd ? x0 : measurement_sd;
+    const double r0 = x_rate * c.shape_rate_prior_rel_per_h;
+    mc.log_rate0_mean = r0 > 0.0 && std::isfinite(r0) ? std::log(r0) : 0.0;
+    mc.log_rate0_sd = c.shape_rate_prior_log_sd;
+    mc.shape0_mean = c.shape_prior_mean;
+    mc.shape0_sd = c.shape_prior_sd;
+    mc.shape_min = c.shape_min;
+    mc.shape_max = c.shape_max;
+    mc.x_noise_sd_per_sqrt_time = c.indicator_noise_sd_per_sqrt_h;
+    mc.log_rate_noise_sd_per_sqrt_time = c.shape_log_rate_noise_sd_per_sqrt_h;
+    mc.shape_noise_sd_per_sqrt_time = c.shape_noise_sd_per_sqrt_h;
+    mc.x_floor = measurement_sd;
     mc.measurement_sd = measurement_sd;
     mc.measurement_sd_relative = c.measurement_sd_relative;
     return mc;
@@ -240,5 +284,6 @@ class FaultChain {
 // The chain type of the engine today (GrowthModel); fault_chain.cpp instantiates it.
 using GrowthChain = FaultChain<prognosis::GrowthModel>;
 extern template class FaultChain<prognosis::GrowthModel>;
+extern template class FaultChain<prognosis::ShapeGrowthModel>;
 
 }  // namespace ehsa::engine

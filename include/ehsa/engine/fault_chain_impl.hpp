@@ -47,6 +47,7 @@ core::Status FaultChain<Model>::validate(const ChainConfig& c) noexcept {
   if (s != core::Status::kOk) return s;
 
   const double probe_sd = c.measurement_noise == MeasurementNoise::kFixed ? c.measurement_sd : 1.0;
+  if (!Traits::accepts(c.growth_form)) return core::Status::kInvalidArgument;
   Model probe_model;
   s = probe_model.configure(Traits::model_config(c, 0.0, probe_sd));
   if (s != core::Status::kOk) return s;

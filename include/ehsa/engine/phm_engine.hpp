@@ -68,15 +68,17 @@ struct EngineConfig {
 // The reference EHSA's configuration: one chain on the BIT's pressure-gain feature.
 EngineConfig default_engine_config() noexcept;
 
-template <std::size_t kChainCapacity>
+// Model: the chains' filter model (fault_chain.hpp); GrowthModel everywhere but where a
+// campaign asks for the shape-estimating model (ShapeGrowthModel, PhmShapeEngine).
+template <std::size_t kChainCapacity, typename Model = prognosis::GrowthModel>
 class PhmEngineT {
   static_assert(kChainCapacity >= 1 && kChainCapacity <= kMaxChains,
                 "chain capacity 1 .. kMaxChains (HealthReport holds kMaxChains entries)");
 
  public:
-  using Chain = GrowthChain;
-  using Filter = Chain::Filter;
-  using Predictor = Chain::Predictor;
+  using Chain = FaultChain<Model>;
+  using Filter = typename Chain::Filter;
+  using Predictor = typename Chain::Predictor;
   static constexpr std::size_t kChains = kChainCapacity;
   static constexpr std::uint32_t kNoChain = 0xFFFFFFFFu;
 
@@ -167,7 +169,10 @@ class PhmEngineT {
 
 using PhmEngine = PhmEngineT<1>;
 using MultiChainEngine = PhmEngineT<kMaxChains>;
+// One chain on the shape-estimating growth model (prognosis/shape_growth_model.hpp).
+using PhmShapeEngine = PhmEngineT<1, prognosis::ShapeGrowthModel>;
 extern template class PhmEngineT<1>;
 extern template class PhmEngineT<kMaxChains>;
+extern template class PhmEngineT<1, prognosis::ShapeGrowthModel>;
 
 }  // namespace ehsa::engine

@@ -24,12 +24,15 @@
 #include "ehsa/core/rng.hpp"
 #include "ehsa/core/status.hpp"
 #include "ehsa/prognosis/det_math.hpp"
+#include "ehsa/prognosis/indicator_measurement.hpp"
 #include "ehsa/prognosis/lanes.hpp"
 #include "ehsa/prognosis/ziggurat.hpp"
 
 namespace ehsa::prognosis {
 
-enum class GrowthForm : std::uint8_t { kExponential, kPowerLaw, kLinear };
+// kShape: not a form of this model (configure() refuses it) but the choice of the
+// shape-estimating model, ShapeGrowthModel (shape_growth_model.hpp), for a chain.
+enum class GrowthForm : std::uint8_t { kExponential, kPowerLaw, kLinear, kShape };
 
 
 struct GrowthModelConfig {
@@ -81,6 +84,8 @@ class GrowthModel {
         break;
       case GrowthForm::kPowerLaw:
         x_next = power_law_step(x, a, dt);
+        break;
+      case GrowthForm::kShape:  // refused by configure(): never this model's form
         break;
     }
     const double sqrt_dt = std::sqrt(dt);
@@ -149,6 +154,8 @@ class GrowthModel {
           for (std::size_t i = 0; i < len; ++i)
             finish(x[i], a[i], power_law_step(x[i], a[i], dt), nx[i], na[i], x_gain, a_gain);
           break;
+        case GrowthForm::kShape:  // refused by configure()
+          break;
       }
     }
     rng = local;
@@ -172,7 +179,7 @@ class GrowthModel {
     return sd * sd;
   }
   double measurement_sd_at(double x) const noexcept {
-    return config_.measurement_sd + config_.measurement_sd_relative * std::fabs(x);
+    return indicator_measurement_sd(config_.measurement_sd, config_.measurement_sd_relative, x);
   }
   // The value compared with the hazard zone.
   double indicator(const State& s) const noexcept { return s[kX]; }
@@ -180,9 +187,7 @@ class GrowthModel {
   // Adaptation hook (ParticleFilter's innovation loop): multiplies the growth parameter's
   // random-walk sd. Must be finite and > 0, otherwise ignored and kInvalidArgument.
   core::Status set_noise_scale(double scale) noexcept {
-    if (!std::isfinite(scale) || !(scale > 0.0)) return core::Status::kInvalidArgument;
-    noise_scale_ = scale;
-    return core::Status::kOk;
+    return set_checked_noise_scale(scale, noise_scale_);
   }
   double noise_scale() const noexcept { return noise_scale_; }
 
