@@ -32,7 +32,7 @@ sensor_check:                     # dP transducer zero from the BIT's approach a
 
 # The life-history campaign (ehsa-campaign run).
 campaign:
-  growth_form: exponential        # fault indicator growth law; one of exponential, power_law, linear
+  growth_form: exponential        # fault indicator growth law; one of exponential, power_law, linear, shape (the shape estimated with the state: EVALUATION.md)
   growth_rate_prior_mean_per_h: 0.0  # prior mean of the growth rate (1/h); valid [-1, 1]
   growth_rate_prior_sd_per_h: 0.02   # broad: the filter learns the rate (1/h); valid [0, 1]
   prediction_dt_h: 5.0            # prediction step (h); valid [0.001, 1e4]
@@ -45,6 +45,14 @@ campaign:
     dt_min_h: 0.25                # finest step (h): a quarter of the shortest flight; valid [0.001, 1e4], <= prediction_dt_h
     dt_max_h: 10.0                # coarsest step (h): a 3000 h horizon, twice the longest life; valid [0.001, 1e4], >= prediction_dt_h
   prediction_budget: 50000        # particle-steps of prediction per engine step; valid [1, 1e9]
+  shape:                          # growth_form shape only (prognosis/shape_growth_model.hpp); values from the numpy prototype on tuning seeds 101-105 (tools/prognosis)
+    prior_mean: 0.7               # b0 = d ln r / d ln x: between a power law (0.33-0.67) and exponential (1); valid [-1, 1.3]
+    prior_sd: 0.5                 # wide: linear (0) to exponential (1) within 1.4 sd; valid [0, 2]
+    noise_sd_per_sqrt_h: 0.002    # random walk of b (1/sqrt(h)): 0.03 over 200 h; valid [0, 1]
+    rate_prior_rel_per_h: 0.05    # prior median of r / x at detection (1/h): the indicator doubles in about 20 h at that rate, a 7 % to 100 % rise in about 300 h; valid [1e-6, 10]
+    rate_prior_log_sd: 1.5        # a factor 4.5 either way at 1 sd; valid [0, 10]
+    log_rate_noise_sd_per_sqrt_h: 0.001  # random walk of ln r (1/sqrt(h)); valid [0, 1]
+    indicator_noise_rel_sd_per_sqrt_h: 1.14e-3  # process noise on x, per failure indicator (1/sqrt(h)); valid [0, 1]
   rul_summary:
     histogram_bin_width_h: 50.0   # RUL histogram bin (h); valid [0.001, 1e5]
     histogram_bins: 30            # valid [1, 64]

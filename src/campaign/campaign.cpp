@@ -27,7 +27,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Prediction from the filter's failure-time pmf at the moment it was computed. Bins are centred
 // on k dt (P(T = k) is the mass of failing at step k).
-eval::RulPrediction prediction_from(const engine::PhmEngine& e, double t_h) {
+template <class Engine>
+eval::RulPrediction prediction_from(const Engine& e, double t_h) {
   const auto& f = e.predictor();
   const double dt = f.dt();
   std::vector<double> edges, masses;
@@ -123,8 +124,10 @@ plant::EhsaParams history_params(const plant::EhsaParams& base, const CampaignCo
   return p;
 }
 
-HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c,
-                          const engine::EngineConfig& ec, const LifeHistory& life) {
+// Engine: engine::PhmEngine, or engine::PhmShapeEngine for growth_form shape.
+template <class Engine>
+HistoryResult run_history_on(const plant::EhsaParams& base, const CampaignConfig& c,
+                             const engine::EngineConfig& ec, const LifeHistory& life) {
   HistoryResult out;
   out.history = life;
   const std::uint64_t seed =
@@ -132,7 +135,7 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
       (life.degraded ? 1 : 0);
   engine::EngineConfig cfg = ec;
   cfg.chains[0].filter.seed = seed;
-  auto engine = std::make_unique<engine::PhmEngine>();
+  auto engine = std::make_unique<Engine>();
   // run_campaign checked this configuration before any history (it differs only by the seed);
   // a refusal here is recorded, never thrown: this runs on a worker thread.
   if (const core::Status s = engine->init(cfg); s != core::Status::kOk) {
@@ -185,6 +188,22 @@ HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c
   }
   out.metrics = score_history(out, preds, has_point, c.failure.k1_m3_s_pa(), c.metrics);
   return out;
+}
+
+bool uses_shape_model(const engine::EngineConfig& ec) {
+  return ec.chains[0].growth_form == prognosis::GrowthForm::kShape;
+}
+
+HistoryResult run_history(const plant::EhsaParams& base, const CampaignConfig& c,
+                          const engine::EngineConfig& ec, const LifeHistory& life) {
+  return uses_shape_model(ec) ? run_history_on<engine::PhmShapeEngine>(base, c, ec, life)
+                              : run_history_on<engine::PhmEngine>(base, c, ec, life);
+}
+
+template <class Engine>
+core::Status probe_init(const engine::EngineConfig& ec) {
+  auto probe = std::make_unique<Engine>();
+  return probe->init(ec);
 }
 
 AggregateMetrics aggregate(const std::vector<HistoryResult>& hs) {
@@ -379,7 +398,10 @@ engine::EngineConfig campaign_engine_config(const CampaignConfig& c, const Featu
   // the plant (the BIT feature's healthy level), and the same relative noise gives the same
   // filter behaviour whatever that range is.
   ch.indicator_noise_sd_per_sqrt_h =
-      c.indicator_noise_rel_sd_per_sqrt_h * std::fabs(t.threshold.mean);
+      (ch.growth_form == prognosis::GrowthForm::kShape
+           ? c.engine.campaign.shape_indicator_noise_rel_sd_per_sqrt_h
+           : c.indicator_noise_rel_sd_per_sqrt_h) *
+      std::fabs(t.threshold.mean);
   ch.growth_noise_sd_per_sqrt_h = c.growth_noise_sd_per_sqrt_h;
   return e;
 }
@@ -417,8 +439,9 @@ CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig&
   // Once here, before any thread: an engine that refuses the campaign's configuration (e.g. a
   // baseline too short for the detector) is a configuration error of the whole campaign.
   {
-    auto probe = std::make_unique<engine::PhmEngine>();
-    const core::Status s = probe->init(r.engine_config);
+    const core::Status s = uses_shape_model(r.engine_config)
+                               ? probe_init<engine::PhmShapeEngine>(r.engine_config)
+                               : probe_init<engine::PhmEngine>(r.engine_config);
     if (s != core::Status::kOk) {
       throw std::invalid_argument(std::string("campaign: the engine refuses this configuration (") +
                                   core::to_string(s) + "); check --baseline, --particles and "

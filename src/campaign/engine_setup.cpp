@@ -7,10 +7,20 @@
 
 namespace ehsa::campaign {
 
-void close_bit(engine::PhmEngine& engine, engine::HealthReport& report) {
+namespace {
+template <class Engine>
+void close_bit_t(Engine& engine, engine::HealthReport& report) {
   (void)engine.end_window(report);
   // Bounded: every call advances the prediction by the configured budget.
   while (report.status & engine::kHealthPredictionPending) (void)engine.continue_prediction(report);
+}
+}  // namespace
+
+void close_bit(engine::PhmEngine& engine, engine::HealthReport& report) {
+  close_bit_t(engine, report);
+}
+void close_bit(engine::PhmShapeEngine& engine, engine::HealthReport& report) {
+  close_bit_t(engine, report);
 }
 
 BitRun run_bit_on_fresh_plant(const plant::EhsaParams& base, double k1_m3_s_pa,

@@ -56,7 +56,7 @@ FieldTable engine_field_table(EngineSettings& s) {
   t.add_real("sensor_check.limit_pa", f.sensor_check_limit_pa, 1.0, 1e9, "Pa");
 
   CampaignEngineSettings& c = s.campaign;
-  add_enum(t, "campaign.growth_form", c.growth_form, {"exponential", "power_law", "linear"});
+  add_enum(t, "campaign.growth_form", c.growth_form, {"exponential", "power_law", "linear", "shape"});
   t.add_real("campaign.growth_rate_prior_mean_per_h", c.growth_rate_prior_mean_per_h, -1.0, 1.0,
              "1/h");
   t.add_real("campaign.growth_rate_prior_sd_per_h", c.growth_rate_prior_sd_per_h, 0.0, 1.0,
@@ -66,6 +66,17 @@ FieldTable engine_field_table(EngineSettings& s) {
   t.add_real("campaign.prediction_grid.span_factor", c.prediction_span_factor, 0.0, 100.0, "");
   t.add_real("campaign.prediction_grid.dt_min_h", c.prediction_dt_min_h, 1e-3, 1e4, "h");
   t.add_real("campaign.prediction_grid.dt_max_h", c.prediction_dt_max_h, 1e-3, 1e4, "h");
+  t.add_real("campaign.shape.prior_mean", c.shape_prior_mean, -1.0, 1.3, "");
+  t.add_real("campaign.shape.prior_sd", c.shape_prior_sd, 0.0, 2.0, "");
+  t.add_real("campaign.shape.noise_sd_per_sqrt_h", c.shape_noise_sd_per_sqrt_h, 0.0, 1.0,
+             "1/sqrt(h)");
+  t.add_real("campaign.shape.rate_prior_rel_per_h", c.shape_rate_prior_rel_per_h, 1e-6, 10.0,
+             "1/h");
+  t.add_real("campaign.shape.rate_prior_log_sd", c.shape_rate_prior_log_sd, 0.0, 10.0, "");
+  t.add_real("campaign.shape.log_rate_noise_sd_per_sqrt_h", c.shape_log_rate_noise_sd_per_sqrt_h,
+             0.0, 1.0, "1/sqrt(h)");
+  t.add_real("campaign.shape.indicator_noise_rel_sd_per_sqrt_h",
+             c.shape_indicator_noise_rel_sd_per_sqrt_h, 0.0, 1.0, "1/sqrt(h)");
   t.add_integer("campaign.prediction_budget", c.prediction_budget, 1, 1e9);
   t.add_real("campaign.rul_summary.histogram_bin_width_h", c.rul_histogram_bin_width_h, 1e-3, 1e5,
              "h");
@@ -176,6 +187,12 @@ void apply_campaign_settings(const CampaignEngineSettings& s, engine::EngineConf
   ch.prediction_dt_h = s.prediction_dt_h;
   ch.horizon_steps = static_cast<std::uint32_t>(s.horizon_steps);
   ch.prediction_span_factor = s.prediction_span_factor;
+  ch.shape_prior_mean = s.shape_prior_mean;
+  ch.shape_prior_sd = s.shape_prior_sd;
+  ch.shape_noise_sd_per_sqrt_h = s.shape_noise_sd_per_sqrt_h;
+  ch.shape_rate_prior_rel_per_h = s.shape_rate_prior_rel_per_h;
+  ch.shape_rate_prior_log_sd = s.shape_rate_prior_log_sd;
+  ch.shape_log_rate_noise_sd_per_sqrt_h = s.shape_log_rate_noise_sd_per_sqrt_h;
   ch.prediction_dt_min_h = s.prediction_dt_min_h;
   ch.prediction_dt_max_h = s.prediction_dt_max_h;
   e.prediction_budget = static_cast<std::uint32_t>(s.prediction_budget);

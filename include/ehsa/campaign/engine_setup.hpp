@@ -15,6 +15,7 @@ namespace ehsa::campaign {
 // Ends a BIT run in the engine (PhmEngine::end_window()), then runs a pending prediction to
 // completion. `report` holds the engine's report afterwards.
 void close_bit(engine::PhmEngine& engine, engine::HealthReport& report);
+void close_bit(engine::PhmShapeEngine& engine, engine::HealthReport& report);
 
 // One BIT on a fresh plant at leakage k1 in the given environment, its frames fed to a fresh
 // engine: the BIT's hold summary and the engine's feature (NaN when the BIT gave none, e.g.

@@ -58,6 +58,14 @@ struct CampaignEngineSettings {
   double prediction_dt_min_h = 0.0;            ///< prediction_grid.dt_min_h (h)
   double prediction_dt_max_h = 0.0;            ///< prediction_grid.dt_max_h (h)
   int prediction_budget = 0;                   ///< prediction_budget (particle-steps per step)
+  // shape.*: the shape-estimating model's priors and noises (growth_form shape only).
+  double shape_prior_mean = 0.0;               ///< shape.prior_mean (-)
+  double shape_prior_sd = 0.0;                 ///< shape.prior_sd (-)
+  double shape_noise_sd_per_sqrt_h = 0.0;      ///< shape.noise_sd_per_sqrt_h (1/sqrt(h))
+  double shape_rate_prior_rel_per_h = 0.0;     ///< shape.rate_prior_rel_per_h (1/h)
+  double shape_rate_prior_log_sd = 0.0;        ///< shape.rate_prior_log_sd (-)
+  double shape_log_rate_noise_sd_per_sqrt_h = 0.0;  ///< shape.log_rate_noise_sd_per_sqrt_h
+  double shape_indicator_noise_rel_sd_per_sqrt_h = 0.0;  ///< shape.indicator_noise_rel_sd_per_sqrt_h
   double rul_histogram_bin_width_h = 0.0;      ///< rul_summary.histogram_bin_width_h (h)
   int rul_histogram_bins = 0;                  ///< rul_summary.histogram_bins
 };
