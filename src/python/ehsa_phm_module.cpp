@@ -104,6 +104,12 @@ ehsa::campaign::CampaignConfig campaign_config(const py::object& settings, const
 class Engine {
  public:
   explicit Engine(const ehsa::engine::EngineConfig& c) : engine_(std::make_unique<MultiChainEngine>()) {
+    for (std::uint32_t k = 0; k < c.chain_count && k < ehsa::engine::kMaxChains; ++k)
+      if (c.chains[k].growth_form == ehsa::prognosis::GrowthForm::kShape)
+        throw std::invalid_argument(
+            "engine configuration refused: growth_form 'shape' (chain " + std::to_string(k) +
+            ") runs on the shape-estimating engine, which this module does not wrap; "
+            "run it with ehsa-campaign");
     const Status s = engine_->init(c);
     if (s != Status::kOk)
       throw std::invalid_argument(std::string("engine configuration refused: ") +

@@ -164,6 +164,9 @@ def test_bad_settings_raise_value_errors_naming_the_key():
         ehsa_phm.Engine.campaign(settings={"campaign": {"particles": 0}})
     with pytest.raises(ValueError, match="values"):
         ehsa_phm.Engine.synthetic(7).step_batch(np.zeros(3, np.uint64), np.zeros(3), np.zeros((2, 9)))
+    # The shape-estimating model runs on its own engine, which the module does not wrap.
+    with pytest.raises(ValueError, match="growth_form 'shape'"):
+        ehsa_phm.Engine.campaign(settings={"engine": {"campaign": {"growth_form": "shape"}}})
 
 
 SMALL = {"campaign": {"degraded_histories": 2, "healthy_histories": 1, "threshold_samples": 4,
