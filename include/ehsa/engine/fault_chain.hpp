@@ -243,7 +243,6 @@ class FaultChain {
   // Starts the requested prediction in the shared predictor (clears the request).
   core::Status start_prediction(Predictor& p) noexcept {
     prediction_wanted_ = false;
-    prediction_.dt = next_dt_h_;
     return p.start(filter_, prediction_);
   }
   // The predictor finished this chain's prediction with status s.
@@ -254,7 +253,8 @@ class FaultChain {
   const ChainConfig& config() const noexcept { return config_; }
   bool prognosis_active() const noexcept { return prognosis_active_; }
   double last_feature_usage_h() const noexcept { return last_feature_usage_h_; }
-  // The hazard zone, step and horizon of the chain's predictions (set when prognosis starts).
+  // The hazard zone, step and horizon of the chain's predictions (set when prognosis starts; with
+  // prediction_span_factor the step is the next prediction's, set when the last one completed).
   const prognosis::PredictionConfig& prediction_config() const noexcept { return prediction_; }
 
  private:
@@ -278,7 +278,6 @@ class FaultChain {
   bool baseline_ready_ = false;
   bool prognosis_active_ = false;
   bool prediction_wanted_ = false;
-  double next_dt_h_ = 0.0;  ///< step of the next prediction (h)
 };
 
 // The chain type of the engine today (GrowthModel); fault_chain.cpp instantiates it.

@@ -88,7 +88,6 @@ void FaultChain<Model>::reset() noexcept {
   baseline_ready_ = false;
   prognosis_active_ = false;
   prediction_wanted_ = false;
-  next_dt_h_ = config_.prediction_dt_h;
   sensor_check_.reset();
 }
 
@@ -211,7 +210,6 @@ core::Status FaultChain<Model>::start_prognosis(double indicator, double usage_h
                       : prediction_.hazard.set_uniform(lo, hi);
   if (s != core::Status::kOk) return s;
   prediction_.dt = config_.prediction_dt_h;
-  next_dt_h_ = config_.prediction_dt_h;
   prediction_.horizon_steps = config_.horizon_steps;
   prediction_.summary = config_.rul_summary;
 
@@ -244,7 +242,7 @@ void FaultChain<Model>::complete_prediction(const Predictor& p, core::Status s,
                       : 2.0 * dt;
     if (!(next >= config_.prediction_dt_min_h)) next = config_.prediction_dt_min_h;  // NaN too
     if (next > config_.prediction_dt_max_h) next = config_.prediction_dt_max_h;
-    next_dt_h_ = next;
+    prediction_.dt = next;  // the step of the chain's next prediction
   }
   report.rul_valid = true;
   report.rul_mean_h = r.mean;
