@@ -179,3 +179,44 @@ TEST(PumpTest, StaticCharacteristicFullStrokeThenDroopToDeadHead) {
   EXPECT_NEAR(y[0] / th, 1.0, 1e-5);
   EXPECT_NEAR(y[2] / pc, 1.0, 1e-5);
 }
+
+// The control chamber below its cavitation floor p_m (pump_rhs's cavitation_floor_pa): a liquid
+// chamber cannot pull on its piston, and a net outflow makes vapour, not a lower pressure. Found
+// in a helicopter campaign life: a numerical undershoot to P_c ~ -7e9 Pa held the yoke 0.1 rad
+// past its full-stroke stop (45 l/min against the geometry's 33) for the rest of the life.
+TEST(PumpTest, CavitatingControlChamberNeitherPullsTheYokeNorFallsFurther) {
+  const PumpParams p;
+  const double leak = pump_leakage_coef(p, 1.0, 0.0);
+  const double open = compensator_open_pressure_pa(p, leak, kCase);
+  const double pm = 1.0e4;  // the fluid's min_pressure_pa
+  // P_c at -10 bar, the yoke at full stroke moving fast towards de-stroke: the piston draws
+  // more than the drain port's back-flow from the case refills, a net outflow.
+  const double pc = -1.0e6;
+  const double deep[3] = {0.0, 2000.0, pc};
+  double dx[3], raw[3], dx_at_floor[3];
+  pump_rhs(p, open, kDensity, kBeta, deep, 1.0e7, kCase, dx, pm);
+  pump_rhs(p, open, kDensity, kBeta, deep, 1.0e7, kCase, raw);
+  const double at_floor[3] = {0.0, 2000.0, pm};
+  pump_rhs(p, open, kDensity, kBeta, at_floor, 1.0e7, kCase, dx_at_floor, pm);
+  // Torque: as if P_c were at the floor. The soft floor gives p_m + p_m^2/(4 |P_c - p_m|) at
+  // P_c and 1.5 p_m at p_m: the difference of the two, exact to rounding (1e-9).
+  const double arm = p.control_area_m2 * p.control_arm_m;
+  const double floor_deep = pm + 0.5 * (pc - pm + std::sqrt((pc - pm) * (pc - pm) + pm * pm));
+  EXPECT_NEAR(dx[1] - dx_at_floor[1], (floor_deep - 1.5 * pm) * arm / p.yoke_inertia_kg_m2,
+              1e-9 * std::fabs(dx_at_floor[1]));
+  // Unfloored, the negative pressure pulls the yoke towards (and past) its full-stroke stop.
+  EXPECT_LT(raw[1], dx[1] - 0.9 * std::fabs(pc) * arm / p.yoke_inertia_kg_m2);
+  // Pressure: unfloored it falls; floored, the outflow's effect is gated down by 2.5e-5 (the
+  // gate at -100 p_m) and the inflow selector adds nothing: at least 1e4 times slower.
+  ASSERT_LT(raw[2], 0.0);
+  EXPECT_LE(dx[2], 0.0);
+  EXPECT_GT(dx[2], 1e-4 * raw[2]);
+  // Well above the floor (10 bar) it changes nothing but the soft floor's own error:
+  // p_m^2 / (4 P_c) = 25 Pa on 10 bar in the torque, a 1e-4 gate error in the flow.
+  const double normal[3] = {0.1, 0.5, 1.0e6};
+  double a[3], b[3];
+  pump_rhs(p, open, kDensity, kBeta, normal, 2.0e7, kCase, a, pm);
+  pump_rhs(p, open, kDensity, kBeta, normal, 2.0e7, kCase, b);
+  EXPECT_NEAR(a[1], b[1], 30.0 * arm / p.yoke_inertia_kg_m2);
+  EXPECT_NEAR(a[2], b[2], 1e-4 * std::fabs(b[2]));
+}

@@ -123,17 +123,29 @@ CompensatorFlows<T> compensator_flows(const PumpParams& p, double open_pressure_
 }
 
 // Right-hand side of the pump's 3 states x = (theta_d, theta_d', P_c). beta the control
-// chamber's effective bulk modulus (the assembly evaluates it at P_c).
+// chamber's effective bulk modulus (the assembly evaluates it at P_c). cavitation_floor_pa
+// (p_m > 0; 0: none): the chamber cavitates below it. The pressure that acts on the control
+// piston is P_c floored smoothly at p_m, p_m + soft_pos(P_c - p_m, p_m) (a liquid chamber
+// cannot pull on its piston), and below p_m only a net inflow changes P_c. Without it, a numerical undershoot of P_c far below zero (the
+// air law's vanishing beta there lets it stay) held the yoke 0.1 rad beyond its full-stroke stop
+// against a 4e5 N m/rad stop: delivery 45 l/min (the geometry's maximum is 33), the relief valve
+// open, for the rest of a life (HS01 of a helicopter campaign history, cold turn at c = 0.3).
+// Width of the inflow selector of a cavitating control chamber (m^3/s): 1e-2 .. 1e-3 of its
+// compensator flows (1e-5 .. 1e-4).
+inline constexpr double kCavitationFlowWidthM3S = 1.0e-7;
 struct PumpState {
   enum : int { kDestroke = 0, kDestrokeRate, kControlPressure, kCount };
 };
 template <class T>
 void pump_rhs(const PumpParams& p, double open_pressure_pa, double density, const T& beta,
-              const T* x, const T& p_out, const T& p_case, T* dx) {
+              const T* x, const T& p_out, const T& p_case, T* dx, double cavitation_floor_pa = 0.0) {
   using S = PumpState;
   const T& th = x[S::kDestroke];
   const T& w = x[S::kDestrokeRate];
   const T& pc = x[S::kControlPressure];
+  const T pc_force = cavitation_floor_pa > 0.0
+                         ? cavitation_floor_pa + soft_pos(pc - cavitation_floor_pa, cavitation_floor_pa)
+                         : pc;
   const double arm = p.control_area_m2 * p.control_arm_m;
   // Stops: penetration beyond 0 and theta_max, smooth, with damping in contact only.
   const T pen_lo = soft_pos(-th, p.stop_width_rad) - 0.5 * p.stop_width_rad;
@@ -142,12 +154,20 @@ void pump_rhs(const PumpParams& p, double open_pressure_pa, double density, cons
   const T stop = p.stop_stiffness_n_m_rad * (pen_lo - pen_hi) -
                  p.stop_damping_n_m_s_rad * w * (contact / (contact + p.stop_width_rad));
   dx[S::kDestroke] = w;
-  dx[S::kDestrokeRate] = (pc * arm - p.yoke_preload_n_m - p.yoke_stiffness_n_m_rad * th -
+  dx[S::kDestrokeRate] = (pc_force * arm - p.yoke_preload_n_m - p.yoke_stiffness_n_m_rad * th -
                           p.yoke_damping_n_m_s_rad * w + stop) /
                          p.yoke_inertia_kg_m2;
   const CompensatorFlows<T> f = compensator_flows(p, open_pressure_pa, density, p_out, pc, p_case);
   const T volume = p.control_volume_m3 + arm * th;
-  dx[S::kControlPressure] = beta / volume * (f.in - f.out - arm * w);
+  T q_net = f.in - f.out - arm * w;
+  if (cavitation_floor_pa > 0.0) {
+    // Below the floor the chamber cavitates: a net outflow makes vapour, not a lower pressure,
+    // and an inflow refills it. gate: 0 below 0, 1 above p_m (to ~1e-4 at a few p_m).
+    const double pm = cavitation_floor_pa, e = cavitation_floor_pa;
+    const T gate = (soft_pos(pc, e) - soft_pos(pc - pm, e)) / pm;
+    q_net = gate * q_net + (1.0 - gate) * soft_pos(q_net, kCavitationFlowWidthM3S);
+  }
+  dx[S::kControlPressure] = beta / volume * q_net;
 }
 
 // The spool full-opening pressure that makes the dead-head pressure (net delivery 0 with the

@@ -87,7 +87,7 @@ void hydraulic_system_rhs(const HydraulicSystemConst& c, const T* x, const T& q_
   const double p_m = c.fluid.min_pressure_pa;
   const T& p_c = x[S::kPump + PumpState::kControlPressure];
   pump_rhs(c.pump, c.pump_open_pressure_pa, rho, effective_bulk_modulus(c.fluid, p_m + soft_pos(p_c - p_m, p_m)),
-           x + S::kPump, p_out, p_case, dx + S::kPump);
+           x + S::kPump, p_out, p_case, dx + S::kPump, p_m);
   f.delivery = pump_delivery_m3_s(c.pump, c.pump_leak_coef, x[S::kPump + PumpState::kDestroke], p_out, p_case);
   f.case_drain = c.pump_leak_coef * (p_out - p_case);
   f.check = poppet_flow_m3_s(c.check_valve, rho, p_out - p_f);
