@@ -30,27 +30,27 @@ core::SensorFrame to_sensor_frame(const HeliSensorFrame& s,
   };
   for (int k = 0; k < kHeliSystems; ++k) {
     const HeliSystemReadings& r = s.system[static_cast<std::size_t>(k)];
-    set(hc::system_channel(k, hc::kSupply), r.supply_pa, r.valid);
-    set(hc::system_channel(k, hc::kFilterDp), r.filter_dp_pa, r.valid);
-    set(hc::system_channel(k, hc::kOrificeDp), r.orifice_dp_pa, r.valid);
-    set(hc::system_channel(k, hc::kFlow), r.flow_m3_s, r.valid);
-    set(hc::system_channel(k, hc::kOilTemp), r.oil_temp_k, r.valid);
+    set(hc::system_channel(k, hc::kSupply), r.supply_pa, r.supply_valid);
+    set(hc::system_channel(k, hc::kFilterDp), r.filter_dp_pa, r.filter_dp_valid);
+    set(hc::system_channel(k, hc::kOrificeDp), r.orifice_dp_pa, r.orifice_dp_valid);
+    set(hc::system_channel(k, hc::kFlow), r.flow_m3_s, r.flow_valid);
+    set(hc::system_channel(k, hc::kOilTemp), r.oil_temp_k, r.oil_temp_valid);
   }
   for (int j = 0; j < kHeliActuators; ++j) {
     const auto js = static_cast<std::size_t>(j);
     const HeliActuatorReadings& r = s.actuator[js];
     set(hc::actuator_channel(j, hc::kPosCmd), stroke_cmd_m[js], true);
-    set(hc::actuator_channel(j, hc::kRod), r.rod_m, r.valid);
-    set(hc::actuator_channel(j, hc::kSpoolA), r.spool_m[0], r.valid);
-    set(hc::actuator_channel(j, hc::kSpoolB), r.spool_m[1], r.valid);
-    set(hc::actuator_channel(j, hc::kCurrentA), r.current_a[0], r.valid);
-    set(hc::actuator_channel(j, hc::kCurrentB), r.current_a[1], r.valid);
-    set(hc::actuator_channel(j, hc::kDpA), r.chamber_dp_pa[0], r.valid);
-    set(hc::actuator_channel(j, hc::kDpB), r.chamber_dp_pa[1], r.valid);
-    set(hc::actuator_channel(j, hc::kP1), r.chamber_pa[0], r.valid);
-    set(hc::actuator_channel(j, hc::kP2), r.chamber_pa[1], r.valid);
-    set(hc::actuator_channel(j, hc::kP3), r.chamber_pa[2], r.valid);
-    set(hc::actuator_channel(j, hc::kP4), r.chamber_pa[3], r.valid);
+    set(hc::actuator_channel(j, hc::kRod), r.rod_m, r.rod_valid);
+    set(hc::actuator_channel(j, hc::kSpoolA), r.spool_m[0], r.spool_valid[0]);
+    set(hc::actuator_channel(j, hc::kSpoolB), r.spool_m[1], r.spool_valid[1]);
+    set(hc::actuator_channel(j, hc::kCurrentA), r.current_a[0], r.current_valid[0]);
+    set(hc::actuator_channel(j, hc::kCurrentB), r.current_a[1], r.current_valid[1]);
+    set(hc::actuator_channel(j, hc::kDpA), r.chamber_dp_pa[0], r.chamber_dp_valid[0]);
+    set(hc::actuator_channel(j, hc::kDpB), r.chamber_dp_pa[1], r.chamber_dp_valid[1]);
+    set(hc::actuator_channel(j, hc::kP1), r.chamber_pa[0], r.chamber_valid[0]);
+    set(hc::actuator_channel(j, hc::kP2), r.chamber_pa[1], r.chamber_valid[1]);
+    set(hc::actuator_channel(j, hc::kP3), r.chamber_pa[2], r.chamber_valid[2]);
+    set(hc::actuator_channel(j, hc::kP4), r.chamber_pa[3], r.chamber_valid[3]);
   }
   return f;
 }

@@ -12,8 +12,9 @@ namespace {
 struct ChannelReader {
   ehsa::core::Rng& rng;
   bool ok = true;
-  double operator()(const ChannelParams& c, double v) {
+  double operator()(const ChannelParams& c, double v, bool& in_range) {
     const AdcReading q = read_channel(c, v, rng);
+    in_range = q.in_range;
     ok = ok && q.in_range;
     return q.value;
   }
@@ -66,13 +67,14 @@ HeliSensorFrame HeliSensors::sample(const HeliModel& model, const double* x, con
     }
     HeliActuatorReadings& r = f.actuator[js];
     ChannelReader read{rng};
-    r.rod_m = read(n.rod_lvdt.ch, rod_[js].update(stroke));
-    for (int s = 0; s < 2; ++s) r.spool_m[static_cast<std::size_t>(s)] = read(n.spool_lvdt.ch, spool_[js][static_cast<std::size_t>(s)].update(spool[s]));
-    r.current_a[0] = read(n.current, in.current_a(j));
-    r.current_a[1] = read(n.current, in.current_b(j));
-    for (int c = 0; c < 4; ++c) r.chamber_pa[static_cast<std::size_t>(c)] = read(n.chamber_pressure, a[TandemState::kP1 + c]);
-    r.chamber_dp_pa[0] = read(n.chamber_dp, a[TandemState::kP1] - a[TandemState::kP2]);
-    r.chamber_dp_pa[1] = read(n.chamber_dp, a[TandemState::kP3] - a[TandemState::kP4]);
+    r.rod_m = read(n.rod_lvdt.ch, rod_[js].update(stroke), r.rod_valid);
+    for (std::size_t s = 0; s < 2; ++s) r.spool_m[s] = read(n.spool_lvdt.ch, spool_[js][s].update(spool[s]), r.spool_valid[s]);
+    r.current_a[0] = read(n.current, in.current_a(j), r.current_valid[0]);
+    r.current_a[1] = read(n.current, in.current_b(j), r.current_valid[1]);
+    for (std::size_t c = 0; c < 4; ++c)
+      r.chamber_pa[c] = read(n.chamber_pressure, a[TandemState::kP1 + static_cast<int>(c)], r.chamber_valid[c]);
+    r.chamber_dp_pa[0] = read(n.chamber_dp, a[TandemState::kP1] - a[TandemState::kP2], r.chamber_dp_valid[0]);
+    r.chamber_dp_pa[1] = read(n.chamber_dp, a[TandemState::kP3] - a[TandemState::kP4], r.chamber_dp_valid[1]);
     r.valid = read.ok;
   }
   primed_ = true;
@@ -85,10 +87,11 @@ HeliSensorFrame HeliSensors::sample(const HeliModel& model, const double* x, con
     const double orifice_dp = c.flow_orifice_b * q * std::abs(q);
     HeliSystemReadings& r = f.system[ks];
     ChannelReader read{rng};
-    r.supply_pa = read(n.supply, s[H::kSupply]);
-    r.filter_dp_pa = read(n.filter_dp, filter_dp);
-    r.orifice_dp_pa = read(n.orifice_dp, orifice_dp);
-    r.oil_temp_k = read(n.oil_temp, cond.temp_k[ks]);
+    r.supply_pa = read(n.supply, s[H::kSupply], r.supply_valid);
+    r.filter_dp_pa = read(n.filter_dp, filter_dp, r.filter_dp_valid);
+    r.orifice_dp_pa = read(n.orifice_dp, orifice_dp, r.orifice_dp_valid);
+    r.oil_temp_k = read(n.oil_temp, cond.temp_k[ks], r.oil_temp_valid);
+    r.flow_valid = r.orifice_dp_valid && r.oil_temp_valid;
     // The map uses the density at the measured tank temperature and the nominal supply.
     const double rho = density_kg_m3(p_.fluid, r.oil_temp_k, p_.pump.deadhead_pressure_pa);
     r.flow_m3_s = virtual_flow_m3_s(n.flow_orifice_cd_area_m2, r.orifice_dp_pa, rho);

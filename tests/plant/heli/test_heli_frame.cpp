@@ -55,12 +55,18 @@ TEST(HeliFrame, EveryReadingLandsInItsChannel) {
     for (int c = 0; c < 4; ++c)
       EXPECT_EQ(f.value[hc::actuator_channel(j, static_cast<hc::ActuatorChannel>(hc::kP1 + c))], r.chamber_pa[static_cast<std::size_t>(c)]);
   }
-  // An actuator whose readings left their ADC range: its channels are invalid, the others not.
-  s.actuator[2].valid = false;
+  // A reading that left its ADC range: its own channel is invalid, its neighbours' not.
+  s.actuator[2].rod_valid = false;
+  s.system[0].orifice_dp_valid = s.system[0].flow_valid = false;
   const ehsa::core::SensorFrame g = to_sensor_frame(s, cmd, HeliFrameContext{});
   EXPECT_FALSE(g.valid & ehsa::core::channel_bit(hc::actuator_channel(2, hc::kRod)));
+  EXPECT_TRUE(g.valid & ehsa::core::channel_bit(hc::actuator_channel(2, hc::kSpoolA)));
   EXPECT_TRUE(g.valid & ehsa::core::channel_bit(hc::actuator_channel(2, hc::kPosCmd)));
   EXPECT_TRUE(g.valid & ehsa::core::channel_bit(hc::actuator_channel(1, hc::kRod)));
+  EXPECT_FALSE(g.valid & ehsa::core::channel_bit(hc::system_channel(0, hc::kFlow)));
+  EXPECT_FALSE(g.valid & ehsa::core::channel_bit(hc::system_channel(0, hc::kOrificeDp)));
+  EXPECT_TRUE(g.valid & ehsa::core::channel_bit(hc::system_channel(0, hc::kFilterDp)));
+  EXPECT_TRUE(g.valid & ehsa::core::channel_bit(hc::system_channel(0, hc::kSupply)));
 }
 
 struct Fo1Run {

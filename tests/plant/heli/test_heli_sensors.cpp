@@ -89,7 +89,7 @@ TEST(HeliSensorsTest, FilterAndOrificeTransducersSplitTheBranchDrop) {
 
 // Switches: supply below 1600 psi sets the low-pressure bit; a clogged filter at 30 l/min pops
 // the indicator at 40 C and not at 10 C (lockout 20 C); an out-of-range chamber pressure clears
-// the actuator's validity.
+// its own channel's validity and the actuator's summary flag, not its neighbours'.
 TEST(HeliSensorsTest, SwitchesLockoutAndValidity) {
   HeliParams p;
   HeliModel m(p);
@@ -105,6 +105,9 @@ TEST(HeliSensorsTest, SwitchesLockoutAndValidity) {
   EXPECT_TRUE(f.system[0].filter_indicator);
   EXPECT_TRUE(f.system[1].low_pressure);
   EXPECT_FALSE(f.actuator[2].valid);
+  EXPECT_FALSE(f.actuator[2].chamber_valid[0]);  // the saturated transducer itself
+  EXPECT_TRUE(f.actuator[2].chamber_valid[1]);   // its neighbours stay valid
+  EXPECT_TRUE(f.actuator[2].rod_valid);
   EXPECT_TRUE(f.actuator[1].valid);
   c.temp_k = {283.15, 283.15};
   m.set_condition(c);

@@ -25,9 +25,9 @@ struct HeliFrameContext {
 // three MRAs, the TRA's own.
 std::array<double, kHeliActuators> stroke_commands(const HeliModel& model, const HeliCommand& cmd);
 
-// Every reading into its channel; an actuator's or system's channels are valid when its readings
-// were all inside their ADC ranges (HeliActuatorReadings::valid, HeliSystemReadings::valid), the
-// commands always.
+// Every reading into its channel; a channel is valid when its own reading was inside its ADC
+// range (the flow also needs the temperature its map uses), the commands always. (A saturated
+// orifice dP at high flow used to invalidate the whole system's channels, its filter dP too.)
 core::SensorFrame to_sensor_frame(const HeliSensorFrame& s,
                                   const std::array<double, kHeliActuators>& stroke_cmd_m,
                                   const HeliFrameContext& ctx);

@@ -23,6 +23,13 @@ struct HeliActuatorReadings {
   std::array<double, 4> chamber_pa{};
   std::array<double, 2> chamber_dp_pa{};  ///< p1 - p2, p3 - p4
   bool valid = true;                      ///< every channel inside its ADC range
+  // Each channel inside its own ADC range (a saturated transducer invalidates its own reading,
+  // not its neighbours').
+  bool rod_valid = true;
+  std::array<bool, 2> spool_valid{true, true};
+  std::array<bool, 2> current_valid{true, true};
+  std::array<bool, 4> chamber_valid{true, true, true, true};
+  std::array<bool, 2> chamber_dp_valid{true, true};
 };
 
 struct HeliSystemReadings {
@@ -34,7 +41,9 @@ struct HeliSystemReadings {
   bool low_pressure = false;        ///< pressure switch 6
   bool filter_indicator = false;    ///< HP dP indicator (on/off)
   int reservoir_level = kLevelNormal;
-  bool valid = true;
+  bool valid = true;                ///< every channel inside its ADC range
+  bool supply_valid = true, filter_dp_valid = true, orifice_dp_valid = true, oil_temp_valid = true;
+  bool flow_valid = true;           ///< the orifice dP and the temperature its map uses
 };
 
 struct HeliSensorFrame {
