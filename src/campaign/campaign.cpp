@@ -25,90 +25,22 @@ namespace ehsa::campaign {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Prediction from the filter's failure-time pmf at the moment it was computed. Bins are centred
-// on k dt (P(T = k) is the mass of failing at step k).
-template <class Engine>
-eval::RulPrediction prediction_from(const Engine& e, double t_h) {
-  const auto& f = e.predictor();
-  const double dt = f.dt();
-  std::vector<double> edges, masses;
-  for (std::size_t k = 0; k < f.pmf_size(); ++k) {
-    edges.push_back((static_cast<double>(k) - 0.5) * dt);
-    masses.push_back(f.pmf(k));
-  }
-  edges.push_back((static_cast<double>(f.pmf_size()) - 0.5) * dt);
-  eval::RulPrediction p;
-  p.time = t_h;
-  const double median = f.rul().median;
-  // A median beyond the horizon is no point estimate (score_history leaves it out of RA); the
-  // horizon is stored as its lower bound.
-  p.rul = std::isfinite(median) ? median : f.rul().horizon;
-  p.distribution = eval::RulDistribution::pmf(edges, masses, f.rul().mass_beyond_horizon);
-  return p;
-}
-
 HistoryMetrics score_history(const HistoryResult& h, const std::vector<eval::RulPrediction>& preds,
                              const std::vector<bool>& has_point, double k1_failure,
                              const MetricsConfig& m) {
-  HistoryMetrics out;
-  std::vector<double> times, size;
-  std::vector<bool> alarm;
+  ScoredSeries s;
+  s.degraded = h.history.degraded;
+  s.onset_h = h.history.onset_h;
+  s.eol_h = h.history.eol_h;
   for (const auto& f : h.flights) {
-    times.push_back(f.flight.usage_h);
-    alarm.push_back(f.report.chains[0].alarm);
-    size.push_back(f.flight.k1_m3_s_pa / k1_failure);
+    s.times.push_back(f.flight.usage_h);
+    s.alarm.push_back(f.report.chains[0].alarm);
+    s.size.push_back(f.flight.k1_m3_s_pa / k1_failure);
   }
-  if (times.empty()) return out;
-  if (h.history.degraded) {
-    const auto o = eval::evaluate_faulty_history(times, alarm, size, h.history.onset_h);
-    out.detected = o.detected;
-    out.detection_h = o.detection_time;
-    out.leak_fraction_at_detection = o.fault_size_at_detection;
-    out.k1_at_detection = o.fault_size_at_detection * k1_failure;
-    out.false_alarm = o.false_alarms > 0;
-    out.missed = !o.detected;
-  } else {
-    const auto o = eval::evaluate_healthy_history(times, alarm);
-    out.false_alarm = o.false_alarms > 0;
-  }
-  out.predictions = static_cast<int>(preds.size());
-  if (!h.history.degraded || preds.size() < 2) return out;
-  const double eol = h.history.eol_h;
-  const auto ph = eval::prognostic_horizon(preds, eol, m.horizon_alpha, m.beta,
-                                           eval::HorizonBand::kConstant,
-                                           eval::HorizonRule::kFirstEntry);
-  out.horizon_found = ph.found;
-  out.prognostic_horizon_h = ph.horizon;
-  const auto al = eval::alpha_lambda(preds, eol, m.alpha_lambda_alpha, m.lambda, m.beta);
-  out.alpha_lambda_evaluated = al.evaluated;
-  out.alpha_lambda_pass = al.passed;
-  if (al.evaluated) out.rul_error_at_lambda_h = preds[al.index].rul - (eol - preds[al.index].time);
-  // RA, CRA and convergence need a point RUL: predictions whose median lies beyond the horizon
-  // have none and are left out of them (they still count, by their distribution, for PH and
-  // alpha-lambda, where the mass beyond the horizon lies outside every band).
-  std::vector<eval::RulPrediction> points;
-  for (std::size_t i = 0; i < preds.size(); ++i)
-    if (has_point[i]) points.push_back(preds[i]);
-  out.point_predictions = static_cast<int>(points.size());
-  if (points.size() < 2) return out;
-  const double t_p = preds.front().time;
-  const auto ra = eval::relative_accuracy_at_lambda(points, eol, m.lambda, t_p);
-  out.ra_at_lambda = ra.evaluated ? ra.ra : 0.0;
-  // CRA over [t_p, t_lambda]: if every point prediction there had its median beyond the horizon
-  // (none is left), the history scores 0, as RA does when it has none at t_lambda.
-  const double t_lambda = t_p + m.lambda * (eol - t_p);
-  bool point_in_window = false;
-  for (const auto& p : points)
-    point_in_window = point_in_window || (p.time <= t_lambda && p.time < eol);
-  out.cra = point_in_window ? eval::cumulative_relative_accuracy(points, eol, m.lambda, t_p) : 0.0;
-  std::vector<double> t, err;
-  for (const auto& p : points) {
-    t.push_back(p.time);
-    err.push_back(std::fabs(p.rul - (eol - p.time)));
-  }
-  bool positive_area = false;
-  for (std::size_t i = 0; i + 1 < err.size(); ++i) positive_area = positive_area || err[i] > 0.0;
-  if (positive_area) out.convergence = eval::convergence(t, err).distance;
+  s.predictions = preds;
+  s.has_point = has_point;
+  HistoryMetrics out = score_series(s, m);
+  out.k1_at_detection = out.leak_fraction_at_detection * k1_failure;
   return out;
 }
 
@@ -207,54 +139,10 @@ core::Status probe_init(const engine::EngineConfig& ec) {
 }
 
 AggregateMetrics aggregate(const std::vector<HistoryResult>& hs) {
-  AggregateMetrics a;
-  int lead_n = 0, ra_n = 0;
-  for (const auto& h : hs) {
-    if (h.failed) {
-      ++a.failed_histories;
-      continue;
-    }
-    const HistoryMetrics& m = h.metrics;
-    if (!h.history.degraded) {
-      ++a.healthy;
-      if (m.false_alarm) ++a.false_alarms_healthy;
-      continue;
-    }
-    ++a.degraded;
-    if (m.false_alarm) ++a.false_alarms_degraded;
-    if (m.missed) ++a.missed;
-    if (m.detected) {
-      ++a.detected;
-      a.mean_leak_fraction_at_detection += m.leak_fraction_at_detection;
-      a.mean_detection_lead_h += h.history.eol_h - m.detection_h;
-      ++lead_n;
-    }
-    if (m.horizon_found) {
-      ++a.horizons_found;
-      a.mean_prognostic_horizon_h += m.prognostic_horizon_h;
-    }
-    if (m.alpha_lambda_evaluated) {
-      ++a.alpha_lambda_evaluated;
-      if (m.alpha_lambda_pass) ++a.alpha_lambda_passed;
-      a.mean_ra_at_lambda += m.ra_at_lambda;
-      a.mean_cra += m.cra;
-      a.mean_convergence += m.convergence;
-      a.mean_abs_rul_error_at_lambda_h += std::fabs(m.rul_error_at_lambda_h);
-      ++ra_n;
-    }
-  }
-  if (lead_n > 0) {
-    a.mean_leak_fraction_at_detection /= lead_n;
-    a.mean_detection_lead_h /= lead_n;
-  }
-  if (a.horizons_found > 0) a.mean_prognostic_horizon_h /= a.horizons_found;
-  if (ra_n > 0) {
-    a.mean_ra_at_lambda /= ra_n;
-    a.mean_cra /= ra_n;
-    a.mean_convergence /= ra_n;
-    a.mean_abs_rul_error_at_lambda_h /= ra_n;
-  }
-  return a;
+  std::vector<ScoredHistory> scored;
+  scored.reserve(hs.size());
+  for (const auto& h : hs) scored.push_back({h.failed, h.history.degraded, h.history.eol_h, h.metrics});
+  return aggregate_scored(scored);
 }
 
 // summary.json. The document is built as a JSON value (nlohmann::ordered_json: members keep

@@ -11,6 +11,7 @@
 
 #include "ehsa/campaign/failure.hpp"
 #include "ehsa/campaign/life.hpp"
+#include "ehsa/campaign/scoring.hpp"
 #include "ehsa/engine/health_report.hpp"
 #include "ehsa/engine/phm_engine.hpp"
 #include "ehsa/plant/ehsa/params.hpp"
@@ -19,12 +20,6 @@
 
 namespace ehsa::campaign {
 
-struct MetricsConfig {
-  double alpha_lambda_alpha = 0.0;  ///< alpha-lambda accuracy band (Saxena 2008)
-  double lambda = 0.0;              ///< t_lambda = t_P + lambda (t_EoL - t_P)
-  double beta = 0.0;                ///< probability mass required inside a band
-  double horizon_alpha = 0.0;       ///< PH band r* +/- alpha t_EoL (constant band, first entry)
-};
 
 // Plant parameters of one history only, on top of the campaign's: e.g. a history whose
 // integrator settings make CVODE fail, to show that the campaign records the failure and goes
@@ -86,24 +81,6 @@ struct FlightRecord {
   engine::HealthReport report;
 };
 
-struct HistoryMetrics {
-  bool detected = false;
-  double detection_h = 0.0;
-  double k1_at_detection = 0.0;
-  double leak_fraction_at_detection = 0.0;  ///< k1 / k1_failure at detection (the fault size)
-  bool false_alarm = false;                 ///< alarm before onset (or at all, healthy)
-  bool missed = false;                      ///< degraded and never detected before EoL
-  int predictions = 0;
-  int point_predictions = 0;                ///< predictions whose median is within the horizon
-  bool horizon_found = false;
-  double prognostic_horizon_h = 0.0;
-  bool alpha_lambda_evaluated = false;
-  bool alpha_lambda_pass = false;
-  double ra_at_lambda = 0.0;
-  double cra = 0.0;
-  double convergence = 0.0;
-  double rul_error_at_lambda_h = 0.0;       ///< median RUL - true RUL at t_lambda
-};
 
 struct HistoryResult {
   LifeHistory history;
@@ -118,21 +95,6 @@ struct HistoryResult {
   long plant_samples = 0;
 };
 
-struct AggregateMetrics {
-  int degraded = 0, healthy = 0;
-  int detected = 0, missed = 0;
-  int false_alarms_healthy = 0, false_alarms_degraded = 0;
-  int failed_histories = 0;  ///< histories stopped by an error (not in the other counts)
-  double mean_leak_fraction_at_detection = 0.0;
-  double mean_detection_lead_h = 0.0;   ///< EoL - detection time
-  int horizons_found = 0;
-  double mean_prognostic_horizon_h = 0.0;
-  int alpha_lambda_evaluated = 0, alpha_lambda_passed = 0;
-  double mean_ra_at_lambda = 0.0;
-  double mean_cra = 0.0;
-  double mean_convergence = 0.0;
-  double mean_abs_rul_error_at_lambda_h = 0.0;
-};
 
 struct CampaignResult {
   FeatureThreshold threshold;

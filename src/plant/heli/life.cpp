@@ -41,7 +41,7 @@ std::vector<PoolSegment> reference_segment_pool() {
   return pool;
 }
 
-std::vector<FlightRecord> run_life(const HeliParams& p, const LifeSettings& s) {
+std::vector<FlightRecord> run_life(const HeliParams& p, const LifeSettings& s, LifeObserver* observer) {
   check_setting("flight_hours", s.flight_hours, 1e-3, 1e6, "FH");
   check_setting("window_s", s.window_s, p.controller.sample_period_s, 3600.0, "s");
   check_setting("acceleration", s.acceleration, 1e-3, 1e6, "-");
@@ -55,6 +55,8 @@ std::vector<FlightRecord> run_life(const HeliParams& p, const LifeSettings& s) {
   } else {
     check_setting("flight_duration_h", s.flight_duration_h, 0.01, 24.0, "FH");
   }
+  check_setting("windows_per_flight", s.windows_per_flight, 1.0, 1e4, "-");
+  check_setting("install_windows", s.install_windows, 1.0, 1e4, "-");
   const HeliScenario sc = heli_scenario(s.scenario);
   // A 500 FH history at the reference cap of 500 CVODE steps per sample stopped once near
   // 466 FH (CV_TOO_MUCH_WORK in one sample of a forward-flight window, cause not yet found);
@@ -77,6 +79,7 @@ std::vector<FlightRecord> run_life(const HeliParams& p, const LifeSettings& s) {
                               : static_cast<std::size_t>(fixed_flights));
   MissionSegment previous = s.drawn_flights ? s.pool.front().segment : sc.mission.segments.front();
   double fh = 0.0;
+  bool installed = true;  // the history starts on a new HP element
   for (long f = 0;; ++f) {
     FlightRecord r;
     HeliMission mission;
@@ -113,6 +116,7 @@ std::vector<FlightRecord> run_life(const HeliParams& p, const LifeSettings& s) {
       mission = sc.mission;
       in.fuel_temp_k = sc.fuel_temp_k;
     }
+    const double start_fh = fh;
     fh += r.duration_h;
     plant.commit_condition();  // the flight's start temperature
     // Drawn flights: the trim change from the previous flight's segment and the loops' settling
@@ -120,15 +124,29 @@ std::vector<FlightRecord> run_life(const HeliParams& p, const LifeSettings& s) {
     // not all flight long);
     // then each window sample stands for (flight duration / window) of the flight's usage.
     const long transition = s.drawn_flights ? std::lround(s.transition_s / dt) : 0;
+    LifeWindow lw;
+    lw.flight = f;
+    lw.after_install = installed;
+    lw.windows = installed ? s.install_windows : s.windows_per_flight;
+    lw.usage_h = start_fh;
+    lw.duration_h = r.duration_h;
+    installed = false;
+    const long flown = window * lw.windows;
     slow.usage_scale = s.acceleration;
     plant.set_slow_states(slow);
-    for (long i = 0; i < transition + window; ++i) {
+    for (long i = 0; i < transition + flown; ++i) {
       if (i == transition) {
-        slow.usage_scale = s.acceleration * r.duration_h * 3600.0 / (static_cast<double>(window) * dt);
+        slow.usage_scale = s.acceleration * r.duration_h * 3600.0 / (static_cast<double>(flown) * dt);
         plant.set_slow_states(slow);
       }
+      // Past the window mission's end its segment continues (HeliMission::command).
       in.command = mission.command(static_cast<double>(i) * dt);
-      (void)plant.step(in);
+      const HeliSensorFrame& sample = plant.step(in);
+      if (observer == nullptr || i < transition) continue;
+      const long k = i - transition;
+      lw.window = static_cast<int>(k / window);
+      observer->on_sample(plant, in, sample, lw, k % window == 0);
+      if (k % window == window - 1) observer->on_window_end(lw);
     }
     // Between flights: the slow states move. The temperature is the window's (the lump
     // follows the fast heat, not scaled).
@@ -149,7 +167,9 @@ std::vector<FlightRecord> run_life(const HeliParams& p, const LifeSettings& s) {
       if (k == 0) r.hp_replaced = true;
     }
     plant.commit_condition();
+    installed = r.hp_replaced;
     out.push_back(r);
+    if (observer != nullptr && !observer->on_flight_end(out.back())) break;
   }
   return out;
 }

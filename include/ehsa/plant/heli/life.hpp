@@ -59,6 +59,13 @@ struct LifeSettings {
   // flight (scaled with it, the transitions added 40 % to MRA1's piston-seal wear over 15 drawn
   // FH at 0.2 s windows).
   double transition_s = 0.1;
+  // Feature windows (HELICOPTER.md 3.7 step 3): each flight's fast-plant time is this many
+  // windows of window_s, back to back, the flight's usage spread over all of them; the first
+  // flight after each HP element installation (the first flight of the history included) flies
+  // install_windows instead, the detector's baseline on a clean element (its 100 windows). With
+  // an observer, each window's samples and its end are reported (LifeObserver).
+  int windows_per_flight = 1;
+  int install_windows = 1;
 };
 
 struct FlightRecord {
@@ -78,8 +85,36 @@ struct FlightRecord {
   bool hp_replaced = false;        ///< HS01's HP element replaced after this flight
 };
 
+class HeliPlant;
+struct HeliInputs;
+struct HeliSensorFrame;
+
+// Where a window sample sits in the life.
+struct LifeWindow {
+  long flight = 0;           ///< 0-based
+  int window = 0;            ///< within the flight, 0-based
+  int windows = 1;           ///< this flight's window count
+  double usage_h = 0.0;      ///< FH at the flight's start: the slow states the window flies on
+  double duration_h = 0.0;   ///< the flight's duration (FH)
+  bool after_install = false;  ///< the first flight on a new HP element (HS01)
+};
+
+// What a campaign sees of a life while it is flown: every fast-plant sample of each feature
+// window (not the transitions), each window's end, and each flight's record once the slow states
+// moved. on_flight_end returning false ends the life after that flight (e.g. at the truth end of
+// life); the record is kept.
+class LifeObserver {
+ public:
+  virtual ~LifeObserver() = default;
+  virtual void on_sample(const HeliPlant& plant, const HeliInputs& in, const HeliSensorFrame& s,
+                         const LifeWindow& w, bool first_of_window) = 0;
+  virtual void on_window_end(const LifeWindow& w) = 0;
+  virtual bool on_flight_end(const FlightRecord& r) = 0;
+};
+
 // Runs the history; one record per flight. Throws SolverError if CVODE fails and
 // ParameterError for settings out of range.
-std::vector<FlightRecord> run_life(const HeliParams& p, const LifeSettings& s);
+std::vector<FlightRecord> run_life(const HeliParams& p, const LifeSettings& s,
+                                   LifeObserver* observer = nullptr);
 
 }  // namespace ehsa::plant
