@@ -16,7 +16,11 @@ Status FilterResistanceExtractor::configure(const FilterResistanceConfig& c,
   if (!(std::isfinite(sample_hz) && sample_hz > 0.0)) return Status::kInvalidArgument;
   if (!channel_ok(c.dp_channel) || !channel_ok(c.temp_channel)) return Status::kInvalidArgument;
   if (!detail::settle_ok(c.settle_s) || !finite_nonneg(c.min_flow_m3_s) ||
-      !finite_nonneg(c.tare_flow_m3_s) || !std::isfinite(c.min_temp_k) || c.min_samples == 0)
+      !finite_nonneg(c.tare_flow_m3_s) || !finite_nonneg(c.turbulent_coef_pa_s2_m6) ||
+      !finite_nonneg(c.walther_b) || !std::isfinite(c.walther_a) ||
+      !(std::isfinite(c.tare_viscosity_exponent) && std::fabs(c.tare_viscosity_exponent) <= 3.0) ||
+      !(finite_nonneg(c.thermal_expansion_1_k) && c.thermal_expansion_1_k < 0.01) ||
+      !std::isfinite(c.min_temp_k) || c.min_samples == 0)
     return Status::kInvalidArgument;
   if (!(c.viscosity.c_k < c.min_temp_k) || !std::isfinite(c.viscosity.a) ||
       !std::isfinite(c.viscosity.b_k))
@@ -44,6 +48,8 @@ Status FilterResistanceExtractor::configure(const FilterResistanceConfig& c,
   lp_q_ = q;
   for (std::uint32_t i = 0; i < kMaxFlowRods; ++i) speed_[i] = d[i];
   settle_samples_ = detail::settle_count(c.settle_s, sample_hz);
+  warmup_samples_ = c.flow_source == FlowSource::kFlowChannel ? 0u
+                                                              : detail::settle_count(3.0 * d[0].tau_s(), sample_hz);
   samples_ = used_ = 0;
   sum_ = 0.0;
   return Status::kOk;
@@ -59,7 +65,15 @@ double FilterResistanceExtractor::raw_flow(const core::SensorFrame& f) noexcept 
     signed_sum += q;
   }
   const double q = config_.flow_source == FlowSource::kRodSpeeds ? rectified : std::fabs(signed_sum);
-  return q + config_.tare_flow_m3_s;
+  return q + tare_at(f);
+}
+
+double FilterResistanceExtractor::tare_at(const core::SensorFrame& f) const noexcept {
+  if (config_.tare_viscosity_exponent == 0.0) return config_.tare_flow_m3_s;
+  const double r = viscosity_ratio(f.value[config_.temp_channel]);
+  // Outside the laws' range (a temperature the gate rejects anyway): the 40 C tare.
+  if (!(r > 0.0 && r < 1e300)) return config_.tare_flow_m3_s;
+  return config_.tare_flow_m3_s * std::pow(r, config_.tare_viscosity_exponent);
 }
 
 void FilterResistanceExtractor::begin(const core::SensorFrame& first) noexcept {
@@ -71,19 +85,42 @@ void FilterResistanceExtractor::begin(const core::SensorFrame& first) noexcept {
     lp_q_.reset(first.value[config_.flow_channel]);
   } else {
     for (std::uint32_t i = 0; i < config_.rod_count; ++i) speed_[i].reset(first.value[config_.rod_channel[i]]);
-    lp_q_.reset(config_.tare_flow_m3_s);
+    lp_q_.reset(tare_at(first));
   }
 }
 
 void FilterResistanceExtractor::add(const core::SensorFrame& f) noexcept {
-  lp_dp_.update_screened(f.value[config_.dp_channel]);
-  lp_q_.update_screened(raw_flow(f));
-  if (++samples_ <= settle_samples_) return;
+  const double dp_raw = f.value[config_.dp_channel];
+  const double q_raw = raw_flow(f);
+  if (warmup_samples_ > 0 && samples_ + 1 == warmup_samples_) {
+    lp_dp_.reset(dp_raw);  // the rod speeds have settled: both low-passes start here
+    lp_q_.reset(q_raw);
+  } else {
+    lp_dp_.update_screened(dp_raw);
+    lp_q_.update_screened(q_raw);
+  }
+  if (++samples_ <= settle_samples_ || samples_ < warmup_samples_) return;
   const double q = lp_q_.value();
   const double t = f.value[config_.temp_channel];
   if (!(q >= config_.min_flow_m3_s && q > 0.0) || !(t >= config_.min_temp_k)) return;
-  sum_ += std::fabs(lp_dp_.value() / q) * viscosity_ratio_to_40c(t, config_.viscosity);
+  const double ratio = viscosity_ratio(t);
+  // Beyond the density law's range (1 - alpha (T - 15 C) <= 0, far above any oil temperature)
+  // the sample is not used.
+  if (!(ratio > 0.0 && ratio < 1e300)) return;
+  const double dp = std::fabs(lp_dp_.value()) - config_.turbulent_coef_pa_s2_m6 * q * q;
+  sum_ += std::fabs(dp / q) * ratio;
   ++used_;
+}
+
+double filter_viscosity_ratio(const FilterResistanceConfig& c, double t) noexcept {
+  double r = c.walther_b > 0.0 ? walther_viscosity_ratio_to_40c(t, c.walther_a, c.walther_b)
+                               : viscosity_ratio_to_40c(t, c.viscosity);
+  if (c.thermal_expansion_1_k > 0.0) r *= density_ratio_to_40c(t, c.thermal_expansion_1_k);
+  return r;
+}
+
+double FilterResistanceExtractor::viscosity_ratio(double t) const noexcept {
+  return filter_viscosity_ratio(config_, t);
 }
 
 FeatureResult FilterResistanceExtractor::finish() const noexcept {

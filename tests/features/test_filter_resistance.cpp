@@ -144,6 +144,119 @@ TEST(FilterResistance, RodSpeedFlowIsRectifiedOrSignedAsConfigured) {
   }
 }
 
+// A moving rod from the window's first sample: its speed's derivative starts at rest, and both
+// low-passes restart once it has settled (3 tau of the 5 Hz derivative, 96 ms), so a short
+// settle already gives the ratio without a start-up transient. Before, the flow's low-pass
+// started at the tare: 0.5 s into the window it lagged the rod's flow by 60 % and the window's
+// ratio came out 30 % high. 1e-3: the derivative's own residual (e^-3 at its restart, decaying
+// with tau 32 ms) passed through the 0.5 Hz low-pass.
+TEST(FilterResistance, ARodMovingFromTheFirstSampleGivesNoStartUpTransient) {
+  FilterResistanceConfig c;
+  c.dp_channel = kDp;
+  c.temp_channel = kTemp;
+  c.flow_source = FlowSource::kRodSpeeds;
+  c.rod_count = 1;
+  c.rod_channel[0] = kRod0;
+  c.rod_area_m2[0] = 20e-4;
+  c.tare_flow_m3_s = 4.0 / 6.0e4;
+  c.min_flow_m3_s = 0.0;
+  c.settle_s = 0.5;
+  const double v = 0.05, dp = 1.0e5;  // 6 l/min through the rod plus the 4 l/min tare
+  FilterResistanceExtractor x;
+  ASSERT_EQ(x.configure(c, kHz), Status::kOk);
+  const auto r = run(x, 2000, [&](int k, SensorFrame& f) {
+    f.value[kDp] = dp;
+    f.value[kTemp] = 313.15;
+    f.value[kRod0] = -0.05 + v * k / kHz;
+  });
+  ASSERT_EQ(r.status, Status::kOk);
+  EXPECT_NEAR(r.value / (dp / (c.rod_area_m2[0] * v + c.tare_flow_m3_s)), 1.0, 1e-3);
+}
+
+// dP = a mu Q + b rho Q^2 (eq. 8): with the turbulent coefficient the feature is a mu_40 at any
+// flow (1e-12: the same arithmetic); without it, it rises with Q by b rho Q.
+TEST(FilterResistance, TheTurbulentCorrectionLeavesTheLaminarResistanceAtAnyFlow) {
+  const double a = 6.4e7, b = 4.0e10;  // the helicopter element: 80/20 at 30 l/min
+  for (double lpm : {8.0, 15.0, 30.0}) {
+    const double q = lpm / 6.0e4;
+    FilterResistanceConfig c = flow_config();
+    c.turbulent_coef_pa_s2_m6 = b;
+    FilterResistanceExtractor x, raw;
+    ASSERT_EQ(x.configure(c, kHz), Status::kOk);
+    ASSERT_EQ(raw.configure(flow_config(), kHz), Status::kOk);
+    const auto fill = [&](int, SensorFrame& f) {
+      f.value[kDp] = a * q + b * q * q;
+      f.value[kFlow] = q;
+      f.value[kTemp] = 313.15;
+    };
+    const auto r = run(x, 5000, fill);
+    const auto u = run(raw, 5000, fill);
+    ASSERT_EQ(r.status, Status::kOk);
+    EXPECT_NEAR(r.value / a, 1.0, 1e-12) << lpm;
+    EXPECT_NEAR(u.value / (a + b * q), 1.0, 1e-12) << lpm;
+  }
+}
+
+// The fluid's own laws: Walther's kinematic law equals the plant's 83282 fit (the same formula:
+// 1e-12), and the density's ratio turns it into mu_40 / mu(T) for rho = rho_0 (1 - alpha
+// (T - 15 C)) (exact). A purely viscous element whose drop follows mu(T) then reads its 40 C
+// resistance at every temperature.
+TEST(FilterResistance, TheFluidsWaltherLawAndDensityReferTheDynamicViscosity) {
+  const double wa = 8.9675, wb = 3.5662, alpha = 8.0e-4;
+  const auto nu = [&](double t) { return std::pow(10.0, std::pow(10.0, wa - wb * std::log10(t))) - 0.7; };
+  const auto rho = [&](double t) { return 845.0 * (1.0 - alpha * (t - 288.15)); };
+  FilterResistanceConfig c = flow_config();
+  c.walther_a = wa;
+  c.walther_b = wb;
+  c.thermal_expansion_1_k = alpha;
+  const double r40 = 1.0e9, q = 30.0 / 6.0e4;
+  for (double t : {253.15, 273.15, 293.15, 353.15}) {
+    EXPECT_NEAR(ehsa::features::walther_viscosity_ratio_to_40c(t, wa, wb) / (nu(313.15) / nu(t)), 1.0, 1e-12);
+    const double mu_ratio = nu(t) * rho(t) / (nu(313.15) * rho(313.15));
+    EXPECT_NEAR(ehsa::features::filter_viscosity_ratio(c, t) * mu_ratio, 1.0, 1e-12) << t;
+    FilterResistanceExtractor x;
+    ASSERT_EQ(x.configure(c, kHz), Status::kOk);
+    const auto r = run(x, 5000, [&](int, SensorFrame& f) {
+      f.value[kDp] = r40 * mu_ratio * q;
+      f.value[kFlow] = q;
+      f.value[kTemp] = t;
+    });
+    ASSERT_EQ(r.status, Status::kOk);
+    EXPECT_NEAR(r.value / r40, 1.0, 1e-12) << t;
+  }
+  // The kinematic Vogel default differs by the density alone where it fits: 2.8 % at 0 C.
+  EXPECT_NEAR(ehsa::features::density_ratio_to_40c(273.15, alpha), (1.0 - alpha * 25.0) / (1.0 + alpha * 15.0), 1e-15);
+}
+
+// The tare follows the oil as (mu_40 / mu(T))^e: with the rods at rest the estimated flow is the
+// tare at the sample's temperature (1e-9: the low-pass of a constant).
+TEST(FilterResistance, TheTareFollowsTheOilByItsExponent) {
+  FilterResistanceConfig c;
+  c.dp_channel = kDp;
+  c.temp_channel = kTemp;
+  c.flow_source = FlowSource::kRodSpeeds;
+  c.rod_count = 1;
+  c.rod_channel[0] = kRod0;
+  c.rod_area_m2[0] = 20e-4;
+  c.tare_flow_m3_s = 4.0 / 6.0e4;
+  c.tare_viscosity_exponent = 0.3;
+  c.min_flow_m3_s = 0.0;
+  const double t = 273.15, dp = 5.0e4;
+  FilterResistanceExtractor x;
+  ASSERT_EQ(x.configure(c, kHz), Status::kOk);
+  const auto r = run(x, 5000, [&](int, SensorFrame& f) {
+    f.value[kDp] = dp;
+    f.value[kTemp] = t;
+    f.value[kRod0] = 0.01;
+  });
+  ASSERT_EQ(r.status, Status::kOk);
+  const double ratio = ehsa::features::filter_viscosity_ratio(c, t);
+  const double tare = c.tare_flow_m3_s * std::pow(ratio, 0.3);
+  EXPECT_NEAR(r.value / (dp / tare * ratio), 1.0, 1e-9);
+  c.tare_viscosity_exponent = 3.5;  // beyond the accepted range
+  EXPECT_EQ(x.configure(c, kHz), Status::kInvalidArgument);
+}
+
 TEST(FilterResistance, RefusesWhatItCannotComputeAndKeepsItsConfiguration) {
   FilterResistanceExtractor x;
   ASSERT_EQ(x.configure(flow_config(), kHz), Status::kOk);
@@ -164,6 +277,15 @@ TEST(FilterResistance, RefusesWhatItCannotComputeAndKeepsItsConfiguration) {
   EXPECT_NE(x.configure(c, kHz), Status::kOk);
   c = flow_config();
   c.min_samples = 0;
+  EXPECT_EQ(x.configure(c, kHz), Status::kInvalidArgument);
+  c = flow_config();
+  c.turbulent_coef_pa_s2_m6 = -1.0;
+  EXPECT_EQ(x.configure(c, kHz), Status::kInvalidArgument);
+  c = flow_config();
+  c.thermal_expansion_1_k = 0.01;
+  EXPECT_EQ(x.configure(c, kHz), Status::kInvalidArgument);
+  c = flow_config();
+  c.walther_b = std::nan("");
   EXPECT_EQ(x.configure(c, kHz), Status::kInvalidArgument);
   // Still the first configuration: the flow channel is read.
   const auto r = run(x, 5000, [&](int, SensorFrame& f) {

@@ -35,4 +35,19 @@ inline double viscosity_ratio_to_40c(double temperature_k, const VogelFit& fit =
   return std::exp(fit.b_k / (kT40 - fit.c_k) - fit.b_k / (temperature_k - fit.c_k));
 }
 
+// Walther's law, log10 log10(nu_cSt + 0.7) = a - b log10 T (ASTM D341; the plant's 83282 fit is
+// a = 8.9675, b = 3.5662): nu(40 C) / nu(T). NaN for a non-positive temperature.
+inline double walther_viscosity_ratio_to_40c(double temperature_k, double a, double b) noexcept {
+  if (!(temperature_k > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  const auto nu_cst = [a, b](double t) { return std::pow(10.0, std::pow(10.0, a - b * std::log10(t))) - 0.7; };
+  return nu_cst(313.15) / nu_cst(temperature_k);
+}
+
+// rho(40 C) / rho(T) for rho = rho_0 (1 - alpha (T - 288.15 K)): turns a kinematic viscosity
+// ratio into the dynamic one, mu_40 / mu(T) = nu_40 / nu(T) * rho_40 / rho(T).
+inline double density_ratio_to_40c(double temperature_k, double alpha_1_k) noexcept {
+  constexpr double kRefK = 288.15;
+  return (1.0 - alpha_1_k * (313.15 - kRefK)) / (1.0 - alpha_1_k * (temperature_k - kRefK));
+}
+
 }  // namespace ehsa::features

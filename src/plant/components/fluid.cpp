@@ -11,7 +11,7 @@ constexpr double kDensityRefK = 288.15; // density reference temperature, 15 C [
 
 double kinematic_viscosity_m2_s(int fluid_type, double temp_k) {
   if (fluid_type == kFluidMil83282) {
-    const double loglog = 8.9675 - 3.5662 * std::log10(temp_k);
+    const double loglog = kWalther83282A - kWalther83282B * std::log10(temp_k);
     return (std::pow(10.0, std::pow(10.0, loglog)) - 0.7) * kCst;
   }
   return std::exp(-1.1404 + 621.95 / (temp_k - 148.59)) * kCst;

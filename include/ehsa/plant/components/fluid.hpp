@@ -10,6 +10,11 @@
 
 namespace ehsa::plant {
 
+// MIL-PRF-83282's Walther constants (below), for the features that refer to 40 C with the
+// fluid's own law.
+inline constexpr double kWalther83282A = 8.9675;
+inline constexpr double kWalther83282B = 3.5662;
+
 // Kinematic viscosity (m^2/s) at temperature T (K): 5606 Vogel fit ln(nu_cSt) = -1.1404 +
 // 621.95 / (T - 148.59); 83282 Walther fit log10(log10(nu_cSt + 0.7)) = 8.9675 - 3.5662 log10 T.
 double kinematic_viscosity_m2_s(int fluid_type, double temp_k);
