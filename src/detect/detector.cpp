@@ -41,6 +41,8 @@ Status check_config(const DetectorConfig& c, double& q_low, double& q_high,
       c.threshold_method != ThresholdMethod::kNormalFit) {
     return Status::kInvalidArgument;
   }
+  if (!(std::isfinite(c.min_relative_sd) && c.min_relative_sd >= 0.0 && c.min_relative_sd < 1.0))
+    return Status::kInvalidArgument;
 
   const double q = c.threshold_quantile;
   q_low = 0.0;
@@ -154,6 +156,13 @@ void Detector::finish_baseline() noexcept {
   if (q_high_ < 1.0) {
     threshold_high_ = empirical ? empirical_quantile_sorted(sorted_.data(), n, q_high_)
                                 : mean + normal_quantile(q_high_) * sd;
+  }
+  // The repeatability floor: the thresholds lie at least as far out as a normal of sd
+  // min_relative_sd |mean| puts them (0: off, the thresholds above unchanged).
+  if (config_.min_relative_sd > 0.0) {
+    const double floor_sd = config_.min_relative_sd * std::fabs(mean);
+    if (q_low_ > 0.0) threshold_low_ = std::min(threshold_low_, mean + normal_quantile(q_low_) * floor_sd);
+    if (q_high_ < 1.0) threshold_high_ = std::max(threshold_high_, mean + normal_quantile(q_high_) * floor_sd);
   }
   cusum_scale_ = sd > 0.0 ? sd : std::numeric_limits<double>::denorm_min();
   state_ = DetectorState::kMonitoring;

@@ -235,6 +235,54 @@ TEST_F(DetectorTest, NormalFitThresholdIsMeanPlusZTimesSd) {
   EXPECT_NEAR(lo, mean - 1.959963984540054 * sd, 1e-12);
 }
 
+// The repeatability floor: a baseline tighter than the floor gets the floor's thresholds,
+// mean +/- z_q min_relative_sd |mean| (1e-12: the same arithmetic); a wider one keeps its own
+// (the floor only widens); out-of-range floors are refused.
+TEST_F(DetectorTest, RepeatabilityFloorWidensATightBaselinesThresholdsOnly) {
+  DetectorConfig c;
+  c.direction = Direction::kTwoSided;
+  c.min_relative_sd = 0.01;
+  Detector tight;
+  ASSERT_EQ(tight.configure(c), Status::kOk);
+  Rng rng(44);
+  const std::vector<double> v = feed_baseline(tight, rng, 100.0, 0.05);  // sd 0.05 % of the mean
+  double mean = 0.0;
+  for (double x : v) mean += x;
+  mean /= static_cast<double>(v.size());
+  double lo = 0.0, hi = 0.0;
+  ASSERT_EQ(tight.threshold(lo, hi), Status::kOk);
+  EXPECT_NEAR(hi, mean + 1.959963984540054 * 0.01 * mean, 1e-9);
+  EXPECT_NEAR(lo, mean - 1.959963984540054 * 0.01 * mean, 1e-9);
+  // A value 1.5 % above the mean no longer exceeds; without the floor it does.
+  DetectorConfig off = c;
+  off.min_relative_sd = 0.0;
+  Detector plain;
+  ASSERT_EQ(plain.configure(off), Status::kOk);
+  Rng same(44);
+  (void)feed_baseline(plain, same, 100.0, 0.05);
+  double plo = 0.0, phi = 0.0;
+  ASSERT_EQ(plain.threshold(plo, phi), Status::kOk);
+  EXPECT_LT(phi, 1.015 * mean);
+  EXPECT_GT(hi, 1.015 * mean);
+  // A wide baseline (sd 5 %) keeps its empirical thresholds.
+  Detector wide, wide_plain;
+  ASSERT_EQ(wide.configure(c), Status::kOk);
+  ASSERT_EQ(wide_plain.configure(off), Status::kOk);
+  Rng r1(45), r2(45);
+  (void)feed_baseline(wide, r1, 100.0, 5.0);
+  (void)feed_baseline(wide_plain, r2, 100.0, 5.0);
+  double wlo = 0.0, whi = 0.0, wplo = 0.0, wphi = 0.0;
+  ASSERT_EQ(wide.threshold(wlo, whi), Status::kOk);
+  ASSERT_EQ(wide_plain.threshold(wplo, wphi), Status::kOk);
+  EXPECT_EQ(whi, wphi);
+  EXPECT_EQ(wlo, wplo);
+  for (double bad : {-0.1, 1.0, std::nan("")}) {
+    c.min_relative_sd = bad;
+    Detector d;
+    EXPECT_EQ(d.configure(c), Status::kInvalidArgument) << bad;
+  }
+}
+
 TEST_F(DetectorTest, RefusesNonFiniteValuesCountsThemAndKeepsState) {
   Detector d;
   ASSERT_EQ(d.configure(DetectorConfig{}), Status::kOk);

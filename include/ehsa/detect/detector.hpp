@@ -78,6 +78,12 @@ struct DetectorConfig {
   Direction direction = Direction::kRising;
   std::size_t persistence_k = 1;  ///< the condition must hold in k of the last n updates
   std::size_t persistence_n = 1;  ///< 1 <= k <= n <= kMaxPersistence
+  // Repeatability floor of the baseline's spread, relative to its mean (>= 0, < 1; 0: off).
+  // A baseline flown in one flight sees one temperature, one vibration level and one segment,
+  // not the feature's spread between flights; the threshold then lies at least as far out as
+  // mean + Phi^-1(q) * min_relative_sd * |mean| (falling: mean - ...). Set it from the
+  // feature's between-flight scatter on healthy histories.
+  double min_relative_sd = 0.0;
   // CUSUM beside the exceedance test (see the header comment); off by default.
   bool cusum_enabled = false;
   double cusum_drift = 0.5;      ///< k, reference value (baseline sd); finite, >= 0
