@@ -52,6 +52,7 @@ std::vector<FlightRecord> run_life(const HeliParams& p, const LifeSettings& s, L
     check_setting("vibration_min", s.vibration_min, 0.0, s.vibration_max, "-");
     check_setting("pool_size", static_cast<double>(s.pool.size()), 1.0, 1e6, "-");
     check_setting("transition_s", s.transition_s, 0.0, 60.0, "s");
+    check_setting("window_segment", s.window_segment, -1.0, static_cast<double>(s.pool.size()) - 1.0, "-");
   } else {
     check_setting("flight_duration_h", s.flight_duration_h, 0.01, 24.0, "FH");
   }
@@ -93,8 +94,9 @@ std::vector<FlightRecord> run_life(const HeliParams& p, const LifeSettings& s, L
                                    s.ground_temp_max_k);
       const auto pick = std::min(s.pool.size() - 1, static_cast<std::size_t>(draws.uniform() * static_cast<double>(s.pool.size())));
       r.vibration_scale = draws.uniform(s.vibration_min, s.vibration_max);
-      const PoolSegment& seg = s.pool[pick];
-      r.segment = seg.segment.name;
+      const PoolSegment& drawn = s.pool[pick];
+      r.segment = drawn.segment.name;
+      const PoolSegment& seg = s.window_segment >= 0 ? s.pool[static_cast<std::size_t>(s.window_segment)] : drawn;
       r.ambient_temp_k = r.ground_temp_k - kIsaLapseK_m * seg.altitude_m;
       mission = window_mission(previous, seg.segment, s.transition_s + s.window_s);
       previous = seg.segment;

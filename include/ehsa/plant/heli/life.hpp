@@ -66,6 +66,12 @@ struct LifeSettings {
   // an observer, each window's samples and its end are reported (LifeObserver).
   int windows_per_flight = 1;
   int install_windows = 1;
+  // The pool entry every drawn flight's windows fly (-1: the drawn segment). A feature that
+  // needs flow (the filter's, HELICOPTER.md 3.7 step 3: "segments with enough flow") reads the
+  // flight's manoeuvre; the drawn segment and its draws stay in the record. The windows' usage
+  // stands for the flight's, so the flight's wear is then the manoeuvre's: the filter's debris
+  // comes from the pump (constant sliding at constant shaft speed), the seals' wear rises.
+  int window_segment = -1;
 };
 
 struct FlightRecord {
