@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "ehsa/campaign/campaign.hpp"
+#include "ehsa/campaign/heli_campaign.hpp"
 #include "ehsa/campaign/selection.hpp"
 #include "ehsa/campaign/settings.hpp"
 #include "ehsa/campaign/shard.hpp"
@@ -28,6 +29,7 @@
 #include "ehsa/sim/bit_config.hpp"
 #include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/field_table.hpp"
+#include "ehsa/sim/heli_params_config.hpp"
 #include "ehsa/sim/params_config.hpp"
 
 int main(int argc, char** argv) {
@@ -152,6 +154,41 @@ int main(int argc, char** argv) {
   run->add_option("--history-param", history_params,
                   "override a plant parameter of one history only: degraded:ID:key=value or "
                   "healthy:ID:key=value, from flight F on with ID@F (repeatable)");
+  // Seed 001's helicopter campaign (campaign/heli_campaign.hpp): its own plant and settings.
+  ehsa::campaign::HeliCampaignConfig heli;
+  heli.jobs = cli.jobs;
+  std::string heli_out = "heli-campaign-out";
+  std::string heli_config_path;
+  std::vector<std::string> heli_params;
+  auto* heli_cmd = app.add_subcommand(
+      "heli", "seed 001's helicopter campaign: HP filter clogging, solutions 01 (F_fo1) and 02 (F_fo2)");
+  heli_cmd->add_option("--histories", heli.degraded_histories, "degraded histories (default 10)")
+      ->check(CLI::Range(0, 1000));
+  heli_cmd->add_option("--healthy", heli.healthy_histories, "healthy histories (default 10)")
+      ->check(CLI::Range(0, 1000));
+  heli_cmd->add_option("--seed", heli.seed, "campaign seed (default 1)");
+  heli_cmd->add_option("--jobs", heli.jobs, "worker threads (results do not depend on it)")
+      ->check(CLI::Range(1, 64));
+  heli_cmd->add_option("--out", heli_out, "output directory (default heli-campaign-out)");
+  heli_cmd->add_option("--acceleration", heli.acceleration,
+                       "wear multiplier of the accelerated histories (default 10)");
+  heli_cmd->add_option("--accelerated-every", heli.accelerated_every,
+                       "every n-th degraded history is accelerated (0: none; default 2)");
+  heli_cmd->add_option("--healthy-fh", heli.healthy_fh, "length of a healthy history (FH, default 150)");
+  heli_cmd->add_option("--window", heli.window_s, "feature window per flight (s, default 2)");
+  heli_cmd->add_option("--baseline", heli.baseline_windows, "detector baseline windows (default 100)");
+  heli_cmd->add_option("--broadband", heli.broadband_scale,
+                       "factor on the broadband airframe motion in the windows (default 0)");
+  heli_cmd->add_option("--particles", heli.particles, "particles per chain (default 1000)");
+  heli_cmd->add_flag("--turbulent-correction,!--no-turbulent-correction", heli.turbulent_correction,
+                     "remove the clean element's turbulent drop from the features (default on)");
+  heli_cmd->add_flag("--fluid-laws,!--no-fluid-laws", heli.fluid_laws,
+                     "refer the features to 40 C with the fluid's Walther law and density (default on)");
+  heli_cmd->add_option("--detector-floor", heli.detector_min_relative_sd,
+                       "the detectors' repeatability floor, relative sd, solutions 01 and 02");
+  heli_cmd->add_option("--config", heli_config_path,
+                       "plant parameter file (YAML); default: the built-in config/heli_reference.yaml");
+  heli_cmd->add_option("--param", heli_params, "override one plant parameter, key=value (repeatable)");
   const auto load_params = [&] {
     ehsa::plant::EhsaParams p = config_path.empty() ? ehsa::sim::load_builtin_params()
                                                     : ehsa::sim::load_params_file(config_path);
@@ -238,6 +275,42 @@ int main(int argc, char** argv) {
       }
       return 0;
     };
+    if (*heli_cmd) {
+      ehsa::plant::HeliParams p = heli_config_path.empty() ? ehsa::sim::load_builtin_heli_params()
+                                                           : ehsa::sim::load_heli_params_file(heli_config_path);
+      for (const auto& a : heli_params) ehsa::sim::apply_heli_param_override(p, a);
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = ehsa::campaign::run_heli_campaign(p, heli);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      try {
+        (void)ehsa::campaign::write_heli_campaign(r, heli, heli_out, wall);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "ehsa-campaign: error: %s\n", e.what());
+        return 4;
+      }
+      int flights = 0;
+      for (const auto& h : r.histories) flights += static_cast<int>(h.flights.size());
+      std::printf("ehsa-campaign heli: %zu histories, %d flights, %.1f s wall (%d jobs)\n", r.histories.size(),
+                  flights, wall, heli.jobs);
+      for (int s = 0; s < ehsa::campaign::kHeliSolutions; ++s) {
+        const auto k = static_cast<std::size_t>(s);
+        std::printf("%s: turbulent coefficient %.4g Pa s^2/m^6; threshold %.4g Pa s/m^3 [%.4g, %.4g]; "
+                    "F/F0 - 1 = %.3g c / (1 - c)^%.3g\n",
+                    ehsa::campaign::heli_solution_name(s), r.calibration.turbulent_coef[k], r.calibration.threshold[k],
+                    r.calibration.threshold_lower[k], r.calibration.threshold_upper[k], r.calibration.kappa[k],
+                    r.calibration.exponent[k]);
+      }
+      std::printf("\n%s\nresults: %s/summary.json\n", ehsa::campaign::heli_results_markdown(r, heli).c_str(),
+                  heli_out.c_str());
+      int failed = 0;
+      for (const auto& h : r.histories) {
+        if (!h.failed) continue;
+        ++failed;
+        std::fprintf(stderr, "ehsa-campaign: error: %s history %d: %s\n", h.degraded ? "degraded" : "healthy", h.id,
+                     h.failure_message.c_str());
+      }
+      return failed > 0 ? 3 : 0;
+    }
     if (*run) {
       const auto params = load_params();
       ehsa::campaign::CampaignConfig cc = load_settings();
