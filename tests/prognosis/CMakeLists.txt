@@ -14,3 +14,5 @@ ehsa_add_gtest(test_prognosis_ziggurat SOURCES test_ziggurat.cpp LIBS ehsa::core
 ehsa_add_gtest(test_prognosis_det_math SOURCES test_det_math.cpp LIBS ehsa::core LABELS core prognosis)
 ehsa_add_gtest(test_prognosis_shape_growth_model SOURCES test_shape_growth_model.cpp
   LIBS ehsa::core LABELS core prognosis)
+ehsa_add_gtest(test_prognosis_clog_growth_model SOURCES test_clog_growth_model.cpp
+  LIBS ehsa::core LABELS core prognosis)

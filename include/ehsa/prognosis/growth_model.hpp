@@ -30,9 +30,11 @@
 
 namespace ehsa::prognosis {
 
-// kShape: not a form of this model (configure() refuses it) but the choice of the
-// shape-estimating model, ShapeGrowthModel (shape_growth_model.hpp), for a chain.
-enum class GrowthForm : std::uint8_t { kExponential, kPowerLaw, kLinear, kShape };
+// kShape and kClogging: not forms of this model (configure() refuses them) but the choice of
+// another model for a chain: the shape-estimating ShapeGrowthModel (shape_growth_model.hpp), the
+// filter's clogging ratio ClogGrowthModel (clog_growth_model.hpp). New values go at the end: the
+// numbers are in configurations and shard files.
+enum class GrowthForm : std::uint8_t { kExponential, kPowerLaw, kLinear, kShape, kClogging };
 
 
 struct GrowthModelConfig {
@@ -86,6 +88,7 @@ class GrowthModel {
         x_next = power_law_step(x, a, dt);
         break;
       case GrowthForm::kShape:  // refused by configure(): never this model's form
+      case GrowthForm::kClogging:
         break;
     }
     const double sqrt_dt = std::sqrt(dt);
@@ -155,6 +158,7 @@ class GrowthModel {
             finish(x[i], a[i], power_law_step(x[i], a[i], dt), nx[i], na[i], x_gain, a_gain);
           break;
         case GrowthForm::kShape:  // refused by configure()
+        case GrowthForm::kClogging:
           break;
       }
     }
