@@ -337,5 +337,6 @@ void PhmEngineT<N, Model>::advance_predictions() noexcept {
 template class PhmEngineT<1>;
 template class PhmEngineT<kMaxChains>;
 template class PhmEngineT<1, prognosis::ShapeGrowthModel>;
+template class PhmEngineT<1, prognosis::ClogGrowthModel>;
 
 }  // namespace ehsa::engine

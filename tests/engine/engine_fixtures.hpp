@@ -3,6 +3,7 @@
 // of ehsa/eval/synthetic_history.hpp, and helpers to drive the engine.
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <memory>
 
 #include "ehsa/core/ehsa_channels.hpp"
@@ -25,6 +26,62 @@ inline const engine::ChannelLimits& limits(const engine::FrameChecks& k, std::ui
   const engine::ScreenedChannel* c = engine::find_channel(k, channel);
   if (c == nullptr) std::abort();
   return c->limits;
+}
+
+// Seed 001's filter chain (features::FeatureKind::kFilterResistance, F_fo1) on flight windows of
+// the helicopter's channels: filter dP, tank temperature, flow. The failure at twice the clean
+// resistance; prediction step 5 h, 200 steps.
+constexpr std::uint8_t kFilterDpChannel = 20, kTankTempChannel = 21, kFilterFlowChannel = 22;
+constexpr double kCleanFilterResistance = 1.2e9;  ///< clean filter at 40 C (Pa s/m^3)
+
+inline engine::EngineConfig filter_engine_config() {
+  engine::EngineConfig e = engine::default_engine_config();
+  const double inf = std::numeric_limits<double>::infinity();
+  // The helicopter's channels only (the EHSA's would be flagged stuck at their constant
+  // defaults); no engine-level temperature channel: the feature refers itself to 40 C.
+  e.checks.channel_count = 0;
+  e.temperature_channel = engine::kNoChannel;
+  for (std::uint8_t ch : {kFilterDpChannel, kTankTempChannel, kFilterFlowChannel}) {
+    engine::ScreenedChannel& s = e.checks.channels[e.checks.channel_count++];
+    s.channel = ch;
+    s.role = engine::ChannelRole::kRequired;
+    s.limits = engine::ChannelLimits{ch == kTankTempChannel ? 200.0 : -1e7,
+                                     ch == kTankTempChannel ? 450.0 : 1e7, inf, 0.0, 0};
+  }
+  engine::ChainConfig& c = e.chains[0];
+  c.window_phase = core::Phase::kFlight;
+  c.feature_kind = features::FeatureKind::kFilterResistance;
+  c.filter_resistance.dp_channel = kFilterDpChannel;
+  c.filter_resistance.temp_channel = kTankTempChannel;
+  c.filter_resistance.flow_channel = kFilterFlowChannel;
+  c.filter_resistance.settle_s = 1.0;
+  c.detector.direction = detect::Direction::kRising;
+  c.detector.baseline_count = 30;
+  c.detector.window = 5;
+  c.failure.units = engine::ThresholdUnits::kFeature;
+  c.failure.mean = c.failure.lower = c.failure.upper = 2.0 * kCleanFilterResistance;
+  c.prediction_dt_h = 5.0;
+  c.horizon_steps = 200;
+  e.prediction_budget = 20000;
+  return e;
+}
+
+// A flight frame of filter_engine_config()'s channels: flow q (m^3/s) through resistance res
+// (Pa s/m^3), oil at 40 C.
+inline core::SensorFrame filter_frame(std::uint64_t time_us, double usage_h, std::uint16_t window,
+                                      double res, double q) {
+  core::SensorFrame f = ehsa_frame();
+  f.channel_count = kFilterFlowChannel + 1;
+  f.valid |= core::channel_bit(kFilterDpChannel) | core::channel_bit(kTankTempChannel) |
+             core::channel_bit(kFilterFlowChannel);
+  f.time_us = time_us;
+  f.usage_h = usage_h;
+  f.phase = core::Phase::kFlight;
+  f.window_id = window;
+  f.value[kFilterFlowChannel] = q;
+  f.value[kFilterDpChannel] = res * q;
+  f.value[kTankTempChannel] = 313.15;
+  return f;
 }
 
 inline engine::EngineConfig synthetic_engine_config(std::uint64_t seed = 7) {

@@ -14,9 +14,12 @@
 //
 // The filter model is a template parameter: ChainModelTraits<Model> says how the chain's
 // configuration and the baseline build the model's prior and which state components are the
-// indicator and its growth parameter. GrowthModel (prognosis/growth_model.hpp) is the one used
-// now; a physical-state model with a non-linear measurement (seed 001's clogging ratio) adds a
-// traits specialisation and touches neither the filter nor this class.
+// indicator and its growth parameter. GrowthModel (prognosis/growth_model.hpp) is the default;
+// ShapeGrowthModel and the physical-state ClogGrowthModel (seed 001's clogging ratio, a
+// non-linear measurement) are the others. Optional members of a traits class: kIndicatorIsState
+// (default true: the indicator is state[kIndicator]; false: Model::indicator(state), whose
+// posterior the chain reports) and a model_config taking the usage since the baseline
+// completed as a fourth argument (h; 0 when unknown).
 //
 // No heap, no exceptions, no clock; configure() validates everything and may refuse.
 #include <cmath>
@@ -31,8 +34,8 @@
 #include "ehsa/features/extractor.hpp"
 #include "ehsa/features/filter_resistance.hpp"
 #include "ehsa/features/viscosity.hpp"
-#include "ehsa/features/filter_resistance.hpp"
 #include "ehsa/features/window_extractors.hpp"
+#include "ehsa/prognosis/clog_growth_model.hpp"
 #include "ehsa/prognosis/growth_model.hpp"
 #include "ehsa/prognosis/particle_filter.hpp"
 #include "ehsa/prognosis/predictor.hpp"
@@ -124,6 +127,25 @@ struct ChainConfig {
   double shape_rate_prior_rel_per_h = 0.01;    ///< prior median of r / x at detection (1/h)
   double shape_rate_prior_log_sd = 1.5;        ///< prior sd of ln r (-)
   double shape_log_rate_noise_sd_per_sqrt_h = 0.001;  ///< random walk of ln r (1/sqrt(h))
+  // The clogging model (growth_form kClogging, ClogGrowthModel; PhmClogEngine): the state is a
+  // filter's clogging ratio c and its rate a = dc/dt, the indicator h(c) = kappa c / (1 - c)^n
+  // (HELICOPTER.md sec. 3.3: F_fo1 / F_0 - 1 of a clean-filter baseline F_0, at the reference
+  // 30 l/min and 40 C; a rising feature). The prior at detection: c0 = h^-1(indicator), its sd
+  // the measurement noise through dh/dc; a0 = c0 / (usage since the baseline completed) when
+  // clog_rate_prior_from_usage and both are positive (the baseline saw a clean filter, c = 0,
+  // HELICOPTER.md sec. 4.3), with sd max(clog_rate_prior_sd_per_h, a0); otherwise
+  // clog_rate_prior_mean_per_h +/- clog_rate_prior_sd_per_h. Defaults for a filter life of
+  // 300-600 FH (c 0 -> 0.9: a = 1.5e-3 .. 3e-3 per hour). Validated only on a clogging chain.
+  double clog_kappa = 0.96;    ///< kappa (-), > 0: 0.96 for n = 1 at 30 l/min, 40 C
+  double clog_exponent = 1.0;  ///< n (-), [0, 4]: 0 a fixed-area cake, 1 the reference
+  double clog_max = 0.999;     ///< c's upper clamp (-), (-0.2, 1): keeps h finite (h(0.999) = 959)
+  bool clog_rate_prior_from_usage = true;     ///< a0 from c0 and the usage since the baseline
+  double clog_rate_prior_mean_per_h = 2e-3;   ///< a0 otherwise (1/h): 0.9 over 450 FH
+  double clog_rate_prior_sd_per_h = 2e-3;     ///< (1/h): covers 0 .. 6e-3 (lives down to 150 FH)
+  // Random walk of a: 2e-5 / sqrt(h) lets the rate drift 10 % of 2e-3 per 100 h (the debris
+  // ingress changes with the missions); c's own noise 5e-4 / sqrt(h), 1.6e-3 per 10 h.
+  double clog_rate_noise_sd_per_sqrt_h = 2e-5;  ///< (1/h per sqrt(h)), >= 0
+  double clog_noise_sd_per_sqrt_h = 5e-4;       ///< process noise on c (1/sqrt(h)), >= 0
   prognosis::FilterConfig filter{1000, prognosis::ResamplingScheme::kSystematic,
                                  prognosis::ResamplingPolicy::kWhenEssBelow, 0.5, 1, {}};
   double prediction_dt_h = 10.0;      ///< prediction step (h); the first one when adaptive
@@ -147,7 +169,10 @@ template <>
 struct ChainModelTraits<prognosis::GrowthModel> {
   static constexpr std::size_t kIndicator = prognosis::GrowthModel::kX;
   static constexpr std::size_t kGrowth = prognosis::GrowthModel::kA;
-  static bool accepts(prognosis::GrowthForm f) noexcept { return f != prognosis::GrowthForm::kShape; }
+  static constexpr bool kIndicatorIsState = true;  // ChainReport::fault_mean is state[kIndicator]
+  static bool accepts(prognosis::GrowthForm f) noexcept {
+    return f != prognosis::GrowthForm::kShape && f != prognosis::GrowthForm::kClogging;
+  }
   // x0 = the indicator at detection, sd = the measurement noise.
   static prognosis::GrowthModelConfig model_config(const ChainConfig& c, double x0,
                                                    double measurement_sd) noexcept {
@@ -171,6 +196,7 @@ template <>
 struct ChainModelTraits<prognosis::ShapeGrowthModel> {
   static constexpr std::size_t kIndicator = prognosis::ShapeGrowthModel::kX;
   static constexpr std::size_t kGrowth = prognosis::ShapeGrowthModel::kLogRate;
+  static constexpr bool kIndicatorIsState = true;
   static bool accepts(prognosis::GrowthForm f) noexcept { return f == prognosis::GrowthForm::kShape; }
   static prognosis::ShapeGrowthModelConfig model_config(const ChainConfig& c, double x0,
                                                         double measurement_sd) noexcept {
@@ -189,6 +215,51 @@ struct ChainModelTraits<prognosis::ShapeGrowthModel> {
     mc.log_rate_noise_sd_per_sqrt_time = c.shape_log_rate_noise_sd_per_sqrt_h;
     mc.shape_noise_sd_per_sqrt_time = c.shape_noise_sd_per_sqrt_h;
     mc.x_floor = measurement_sd;
+    mc.measurement_sd = measurement_sd;
+    mc.measurement_sd_relative = c.measurement_sd_relative;
+    return mc;
+  }
+};
+
+// The clogging model: c0 = h^-1(x0), its sd the indicator's measurement noise at x0 over dh/dc
+// there; the rate prior from the usage since the baseline (elapsed_h, 0: unknown) or the
+// configured one (ChainConfig, the clog_* fields). kIndicatorIsState = false: the indicator is
+// h(c), not a state component, so the chain reports the posterior of h(c) (ChainReport::
+// fault_mean, in indicator units as for every model) and kIndicator names the state it is a
+// function of. ChainReport::growth_rate_mean is the posterior mean of dc/dt (1/h).
+template <>
+struct ChainModelTraits<prognosis::ClogGrowthModel> {
+  static constexpr std::size_t kIndicator = prognosis::ClogGrowthModel::kC;
+  static constexpr bool kIndicatorIsState = false;
+  static constexpr std::size_t kGrowth = prognosis::ClogGrowthModel::kRate;
+  static bool accepts(prognosis::GrowthForm f) noexcept {
+    return f == prognosis::GrowthForm::kClogging;
+  }
+  static prognosis::ClogGrowthModelConfig model_config(const ChainConfig& c, double x0,
+                                                       double measurement_sd,
+                                                       double elapsed_h = 0.0) noexcept {
+    prognosis::ClogGrowthModelConfig mc;
+    mc.kappa = c.clog_kappa;
+    mc.exponent = c.clog_exponent;
+    mc.c_max = c.clog_max;
+    const double c0 = prognosis::clog_from_indicator(x0, mc.kappa, mc.exponent, mc.c_min, mc.c_max);
+    mc.c0_mean = c0;
+    const double slope = prognosis::clog_indicator_slope(c0, mc.kappa, mc.exponent);
+    const double sd_y =
+        prognosis::indicator_measurement_sd(measurement_sd, c.measurement_sd_relative, x0);
+    // A bad kappa or n gives a garbage slope here; configure() refuses the configuration anyway.
+    mc.c0_sd = slope > 0.0 && std::isfinite(slope) ? sd_y / slope : 0.0;
+    const double from_usage = c0 / elapsed_h;
+    if (c.clog_rate_prior_from_usage && elapsed_h > 0.0 && c0 > 0.0 && std::isfinite(from_usage)) {
+      mc.rate0_mean = from_usage;
+      // Unsure to its own size: the baseline may have seen some clogging, c0 is one noisy value.
+      mc.rate0_sd = c.clog_rate_prior_sd_per_h > from_usage ? c.clog_rate_prior_sd_per_h : from_usage;
+    } else {
+      mc.rate0_mean = c.clog_rate_prior_mean_per_h;
+      mc.rate0_sd = c.clog_rate_prior_sd_per_h;
+    }
+    mc.c_noise_sd_per_sqrt_time = c.clog_noise_sd_per_sqrt_h;
+    mc.rate_noise_sd_per_sqrt_time = c.clog_rate_noise_sd_per_sqrt_h;
     mc.measurement_sd = measurement_sd;
     mc.measurement_sd_relative = c.measurement_sd_relative;
     return mc;
@@ -275,6 +346,7 @@ class FaultChain {
   bool have_feature_time_ = false;
   double baseline_mean_ = 0.0;
   double baseline_sd_ = 0.0;
+  double baseline_usage_h_ = 0.0;  ///< usage of the feature that completed the baseline (h)
   bool baseline_ready_ = false;
   bool prognosis_active_ = false;
   bool prediction_wanted_ = false;
@@ -284,5 +356,6 @@ class FaultChain {
 using GrowthChain = FaultChain<prognosis::GrowthModel>;
 extern template class FaultChain<prognosis::GrowthModel>;
 extern template class FaultChain<prognosis::ShapeGrowthModel>;
+extern template class FaultChain<prognosis::ClogGrowthModel>;
 
 }  // namespace ehsa::engine

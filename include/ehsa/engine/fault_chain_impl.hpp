@@ -4,6 +4,8 @@
 // file in one translation unit and instantiates FaultChain<ItsModel> there.
 #include <cmath>
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 #include "ehsa/engine/fault_chain.hpp"
 
@@ -17,6 +19,30 @@ constexpr double kZ90 = 1.6448536269514722;
 constexpr double kMinMeasurementSd = 1e-6;
 
 inline bool finite_positive(double v) noexcept { return std::isfinite(v) && v > 0.0; }
+
+// The optional members of ChainModelTraits (fault_chain.hpp): kIndicatorIsState (default true)
+// and a model_config that takes the usage since the baseline.
+template <typename T, typename = void>
+struct IndicatorIsState : std::true_type {};
+template <typename T>
+struct IndicatorIsState<T, std::void_t<decltype(T::kIndicatorIsState)>>
+    : std::bool_constant<T::kIndicatorIsState> {};
+template <typename T, typename = void>
+struct TakesElapsed : std::false_type {};
+template <typename T>
+struct TakesElapsed<T, std::void_t<decltype(T::model_config(std::declval<const ChainConfig&>(),
+                                                            0.0, 0.0, 0.0))>> : std::true_type {};
+
+template <typename Traits>
+auto model_config(const ChainConfig& c, double x0, double measurement_sd,
+                  double elapsed_h) noexcept {
+  if constexpr (TakesElapsed<Traits>::value) {
+    return Traits::model_config(c, x0, measurement_sd, elapsed_h);
+  } else {
+    (void)elapsed_h;
+    return Traits::model_config(c, x0, measurement_sd);
+  }
+}
 }  // namespace chain_detail
 
 template <typename Model>
@@ -49,7 +75,7 @@ core::Status FaultChain<Model>::validate(const ChainConfig& c) noexcept {
   const double probe_sd = c.measurement_noise == MeasurementNoise::kFixed ? c.measurement_sd : 1.0;
   if (!Traits::accepts(c.growth_form)) return core::Status::kInvalidArgument;
   Model probe_model;
-  s = probe_model.configure(Traits::model_config(c, 0.0, probe_sd));
+  s = probe_model.configure(chain_detail::model_config<Traits>(c, 0.0, probe_sd, 0.0));
   if (s != core::Status::kOk) return s;
   const prognosis::FilterConfig& f = c.filter;
   if (f.particle_count == 0) return core::Status::kInvalidArgument;
@@ -85,6 +111,7 @@ void FaultChain<Model>::reset() noexcept {
   have_feature_time_ = false;
   baseline_mean_ = 0.0;
   baseline_sd_ = 0.0;
+  baseline_usage_h_ = 0.0;
   baseline_ready_ = false;
   prognosis_active_ = false;
   prediction_wanted_ = false;
@@ -154,6 +181,7 @@ core::Status FaultChain<Model>::on_feature(double usage_h, double raw_feature, d
     baseline_ready_ = true;
     baseline_mean_ = det.baseline_mean;
     baseline_sd_ = det.baseline_sd;
+    baseline_usage_h_ = usage_h;
   }
   const double indicator =
       baseline_ready_ ? to_indicator(feature) * compensation(oil_temp_k) *
@@ -219,7 +247,8 @@ core::Status FaultChain<Model>::start_prognosis(double indicator, double usage_h
     if (!(meas_sd >= chain_detail::kMinMeasurementSd))
       meas_sd = chain_detail::kMinMeasurementSd;
   }
-  s = model_.configure(Traits::model_config(config_, indicator, meas_sd));
+  s = model_.configure(chain_detail::model_config<Traits>(config_, indicator, meas_sd,
+                                                        usage_h - baseline_usage_h_));
   if (s != core::Status::kOk) return s;
   s = filter_.init(model_, config_.filter);
   if (s != core::Status::kOk) return s;
@@ -260,8 +289,23 @@ template <typename Model>
 void FaultChain<Model>::publish_filter(ChainReport& report) const noexcept {
   report.prognosis_active = prognosis_active_;
   if (!prognosis_active_) return;
-  const double m = filter_.mean(Traits::kIndicator);
-  const double sd = std::sqrt(filter_.variance(Traits::kIndicator));
+  double m = 0.0, sd = 0.0;
+  if constexpr (chain_detail::IndicatorIsState<Traits>::value) {
+    m = filter_.mean(Traits::kIndicator);
+    sd = std::sqrt(filter_.variance(Traits::kIndicator));
+  } else {
+    // The indicator is a function of the state (h(c)): its posterior moments, the filter's
+    // mean() and variance() arithmetic on model.indicator(particle).
+    const Model& model = filter_.model();
+    const std::size_t n = filter_.size();
+    for (std::size_t i = 0; i < n; ++i) m += filter_.weight(i) * model.indicator(filter_.particle(i));
+    double v = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double e = model.indicator(filter_.particle(i)) - m;
+      v += filter_.weight(i) * e * e;
+    }
+    sd = std::sqrt(v);
+  }
   report.fault_mean = m;
   report.fault_lower = m - chain_detail::kZ90 * sd;
   report.fault_upper = m + chain_detail::kZ90 * sd;

@@ -76,7 +76,9 @@ struct ChainReport {
   double fault_mean = 0.0;          ///< indicator, posterior mean
   double fault_lower = 0.0;         ///< indicator, mean - 1.645 sd (about 5 %)
   double fault_upper = 0.0;         ///< indicator, mean + 1.645 sd (about 95 %)
-  double growth_rate_mean = 0.0;    ///< growth parameter a, posterior mean (1/h for exponential)
+  double growth_rate_mean = 0.0;    ///< growth parameter a, posterior mean (1/h for exponential;
+                                    ///< ln r for the shape model, dc/dt (1/h) for the clogging
+                                    ///< model, whose fault_* are h(c): FaultChain's traits)
 
   // RUL from the last completed prediction (seed 001 sec. 6.2, Acuna & Orchard 2018).
   bool rul_valid = false;

@@ -69,7 +69,8 @@ struct EngineConfig {
 EngineConfig default_engine_config() noexcept;
 
 // Model: the chains' filter model (fault_chain.hpp); GrowthModel everywhere but where a
-// campaign asks for the shape-estimating model (ShapeGrowthModel, PhmShapeEngine).
+// campaign asks for the shape-estimating model (ShapeGrowthModel, PhmShapeEngine), and the
+// filter-clogging model (ClogGrowthModel, PhmClogEngine).
 template <std::size_t kChainCapacity, typename Model = prognosis::GrowthModel>
 class PhmEngineT {
   static_assert(kChainCapacity >= 1 && kChainCapacity <= kMaxChains,
@@ -171,8 +172,12 @@ using PhmEngine = PhmEngineT<1>;
 using MultiChainEngine = PhmEngineT<kMaxChains>;
 // One chain on the shape-estimating growth model (prognosis/shape_growth_model.hpp).
 using PhmShapeEngine = PhmEngineT<1, prognosis::ShapeGrowthModel>;
+// One chain on a filter's clogging ratio (prognosis/clog_growth_model.hpp; growth_form
+// kClogging): seed 001's helicopter filter prognosis.
+using PhmClogEngine = PhmEngineT<1, prognosis::ClogGrowthModel>;
 extern template class PhmEngineT<1>;
 extern template class PhmEngineT<kMaxChains>;
 extern template class PhmEngineT<1, prognosis::ShapeGrowthModel>;
+extern template class PhmEngineT<1, prognosis::ClogGrowthModel>;
 
 }  // namespace ehsa::engine
