@@ -16,6 +16,7 @@
 
 #include "alloc_counter.hpp"
 #include "ehsa/engine/ehsa_engine.h"
+#include "ehsa/prognosis/clog_growth_model.hpp"
 #include "engine_fixtures.hpp"
 
 using ehsa::core::SensorFrame;
@@ -209,6 +210,105 @@ TEST(PhmEngineAllocationTest, ShapeModelEngineAllocatesNothingAndRerunsBitIdenti
   exponential.chains[0].growth_form = ehsa::prognosis::GrowthForm::kExponential;
   EXPECT_EQ(shape->init(exponential), Status::kInvalidArgument);
   EXPECT_EQ(growth->init(config), Status::kInvalidArgument);
+}
+
+// The engine on the clogging model (PhmClogEngine): a filter life as flight windows of frames
+// through step() (filter resistance R0 (1 + h(c)), c = (t - 1.5 h) / 600 h after a clean
+// baseline, 2 % scatter), to detection and through prognosis with every prediction run to
+// completion, allocates nothing; a second engine fed the same frames reports bit-identical
+// results; the other engines refuse growth_form kClogging and this one every other form.
+TEST(PhmEngineAllocationTest, ClogModelEngineStepsAFilterLifeAllocatingNothing) {
+  auto config = ehsa::test::filter_engine_config();
+  eng::ChainConfig& c = config.chains[0];
+  c.growth_form = ehsa::prognosis::GrowthForm::kClogging;
+  const double r0 = ehsa::test::kCleanFilterResistance;
+  c.failure.mean = c.failure.lower = c.failure.upper = r0 * (1.0 + 0.96 * 0.9 / 0.1);
+  c.measurement_sd_relative = 0.02;
+  struct Totals {
+    std::size_t frames = 0, updates = 0, predictions = 0;
+    bool alarm = false;
+  };
+  auto run = [&](std::vector<eng::ChainReport>& out, Totals& n, ehsa::test::AllocStats* stats) {
+    auto engine = std::make_unique<eng::PhmClogEngine>();
+    ASSERT_EQ(engine->init(config), Status::kOk);
+    eng::HealthReport r;
+    out.clear();
+    out.reserve(400);
+    ehsa::core::Rng rng(4, 1);
+    std::uint64_t t_us = 0;
+    std::uint16_t id = 0;
+    ehsa::test::AllocScope scope;
+    Eigen::internal::set_is_malloc_allowed(false);
+    for (double t = 0.05; t < 530.0; t += (t < 1.5 ? 0.05 : 3.0)) {
+      const double clog = t > 1.5 ? (t - 1.5) / 600.0 : 0.0;
+      const double res =
+          r0 * (1.0 + ehsa::prognosis::clog_indicator(clog, 0.96, 1.0)) * (1.0 + 0.02 * rng.normal());
+      const double q = (25.0 + 5.0 * rng.uniform()) / 6.0e4;
+      ++id;
+      for (int i = 0; i < 2000; ++i) {
+        (void)engine->step(ehsa::test::filter_frame(t_us += 1000, t, id, res, q), r);
+        ++n.frames;
+      }
+      (void)engine->end_window(r);
+      while (r.status & eng::kHealthPredictionPending) (void)engine->continue_prediction(r);
+      if (r.chains[0].rul_valid && std::isfinite(r.chains[0].rul_median_h)) ++n.predictions;
+      n.alarm = n.alarm || r.chains[0].alarm;
+      out.push_back(r.chains[0]);
+    }
+    n.updates = engine->filter().update_count();
+    Eigen::internal::set_is_malloc_allowed(true);
+    const auto st = scope.stop();
+    if (stats != nullptr) *stats = st;
+  };
+  ASSERT_TRUE(ehsa::test::alloc_counter_self_test());
+  std::vector<eng::ChainReport> a, b;
+  Totals na, nb;
+  ehsa::test::AllocStats stats;
+  run(a, na, &stats);
+  EXPECT_EQ(stats.allocations, 0u) << stats.bytes << " bytes";
+  EXPECT_EQ(stats.frees, 0u);
+  EXPECT_GE(na.frames, 300000u);
+  EXPECT_TRUE(na.alarm);
+  EXPECT_GE(na.updates, 150u);  // the filter ran from detection (c < 0.1) to the end
+  EXPECT_GE(na.predictions, 150u);
+  run(b, nb, nullptr);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_TRUE(ehsa::test::chain_results_bit_identical(a[i], b[i])) << "window " << i;
+  // The fault the chain reports is h(c) (indicator units, like the threshold: 8.64 at EoL),
+  // not c: late in life it is far above 1.
+  EXPECT_GT(a.back().fault_mean, 5.0);
+  // kClogging runs only on this engine; this engine runs only kClogging.
+  auto clog = std::make_unique<eng::PhmClogEngine>();
+  auto growth = std::make_unique<eng::PhmEngine>();
+  auto shape = std::make_unique<eng::PhmShapeEngine>();
+  EXPECT_EQ(growth->init(config), Status::kInvalidArgument);
+  EXPECT_EQ(shape->init(config), Status::kInvalidArgument);
+  auto other = config;
+  for (const auto f : {ehsa::prognosis::GrowthForm::kExponential, ehsa::prognosis::GrowthForm::kLinear,
+                       ehsa::prognosis::GrowthForm::kPowerLaw, ehsa::prognosis::GrowthForm::kShape}) {
+    other.chains[0].growth_form = f;
+    EXPECT_EQ(clog->init(other), Status::kInvalidArgument);
+  }
+  // The clog_* fields are validated at init() (through the model).
+  auto bad = [&](auto change) {
+    auto b2 = config;
+    change(b2.chains[0]);
+    return clog->init(b2);
+  };
+  EXPECT_EQ(bad([](eng::ChainConfig& k) { k.clog_kappa = 0.0; }), Status::kInvalidArgument);
+  EXPECT_EQ(bad([](eng::ChainConfig& k) { k.clog_kappa = std::nan(""); }), Status::kNotFinite);
+  EXPECT_EQ(bad([](eng::ChainConfig& k) { k.clog_exponent = 4.5; }), Status::kInvalidArgument);
+  EXPECT_EQ(bad([](eng::ChainConfig& k) { k.clog_max = 1.0; }), Status::kInvalidArgument);
+  EXPECT_EQ(bad([](eng::ChainConfig& k) { k.clog_rate_prior_sd_per_h = -1.0; }),
+            Status::kInvalidArgument);
+  EXPECT_EQ(bad([](eng::ChainConfig& k) { k.clog_rate_prior_mean_per_h = std::numeric_limits<double>::infinity(); }),
+            Status::kNotFinite);
+  EXPECT_EQ(bad([](eng::ChainConfig& k) { k.clog_noise_sd_per_sqrt_h = -1.0; }),
+            Status::kInvalidArgument);
+  EXPECT_EQ(bad([](eng::ChainConfig& k) { k.clog_rate_noise_sd_per_sqrt_h = -1.0; }),
+            Status::kInvalidArgument);
+  EXPECT_EQ(bad([](eng::ChainConfig&) {}), Status::kOk);
 }
 
 // The C API's step path (ehsa_engine_step, ehsa_engine_step_feature,
