@@ -32,7 +32,7 @@ sensor_check:                     # dP transducer zero from the BIT's approach a
 
 # The life-history campaign (ehsa-campaign run).
 campaign:
-  growth_form: exponential        # fault indicator growth law; one of exponential, power_law, linear, shape (the shape estimated with the state: EVALUATION.md)
+  growth_form: exponential        # fault indicator growth law; one of exponential, power_law, linear, shape (the shape estimated with the state: EVALUATION.md); clogging (a filter's clogging ratio, PhmClogEngine) parses but the campaign refuses it
   growth_rate_prior_mean_per_h: 0.0  # prior mean of the growth rate (1/h); valid [-1, 1]
   growth_rate_prior_sd_per_h: 0.02   # broad: the filter learns the rate (1/h); valid [0, 1]
   prediction_dt_h: 5.0            # prediction step (h); valid [0.001, 1e4]

@@ -411,6 +411,11 @@ CampaignResult run_campaign(const plant::EhsaParams& base, const CampaignConfig&
       c.degraded_histories + c.healthy_histories == 0)
     throw std::invalid_argument("campaign: need at least one history");
   if (c.jobs < 1) throw std::invalid_argument("campaign: --jobs must be >= 1");
+  // The clogging model is a filter's (seed 001), not the EHSA's leakage: no engine here runs it.
+  if (c.engine.campaign.growth_form == prognosis::GrowthForm::kClogging)
+    throw std::invalid_argument("campaign: growth_form 'clogging' models a filter's clogging "
+                                "ratio (PhmClogEngine); the campaign's leakage chain runs "
+                                "exponential, power_law, linear or shape");
   if (c.shard_count < 1 || c.shard_index < 0 || c.shard_index >= c.shard_count)
     throw std::invalid_argument("campaign: shard index must be in [0, shard count)");
   for (const HistoryOverride& o : c.history_overrides) {

@@ -110,6 +110,11 @@ class Engine {
             "engine configuration refused: growth_form 'shape' (chain " + std::to_string(k) +
             ") runs on the shape-estimating engine, which this module does not wrap; "
             "run it with ehsa-campaign");
+      else if (c.chains[k].growth_form == ehsa::prognosis::GrowthForm::kClogging)
+        throw std::invalid_argument(
+            "engine configuration refused: growth_form 'clogging' (chain " + std::to_string(k) +
+            ") runs on the filter-clogging engine (PhmClogEngine), which this module does not "
+            "wrap");
     const Status s = engine_->init(c);
     if (s != Status::kOk)
       throw std::invalid_argument(std::string("engine configuration refused: ") +

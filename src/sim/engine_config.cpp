@@ -56,7 +56,10 @@ FieldTable engine_field_table(EngineSettings& s) {
   t.add_real("sensor_check.limit_pa", f.sensor_check_limit_pa, 1.0, 1e9, "Pa");
 
   CampaignEngineSettings& c = s.campaign;
-  add_enum(t, "campaign.growth_form", c.growth_form, {"exponential", "power_law", "linear", "shape"});
+  // In GrowthForm's order: "clogging" (a filter's clogging ratio, PhmClogEngine) parses, and
+  // the campaign and the Python module refuse it (they run the EHSA's leakage chain).
+  add_enum(t, "campaign.growth_form", c.growth_form,
+           {"exponential", "power_law", "linear", "shape", "clogging"});
   t.add_real("campaign.growth_rate_prior_mean_per_h", c.growth_rate_prior_mean_per_h, -1.0, 1.0,
              "1/h");
   t.add_real("campaign.growth_rate_prior_sd_per_h", c.growth_rate_prior_sd_per_h, 0.0, 1.0,

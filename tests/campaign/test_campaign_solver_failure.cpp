@@ -280,5 +280,18 @@ TEST(CampaignErrorTest, EngineRefusingTheConfigurationIsAnInvalidArgumentBeforeA
   EXPECT_THROW((void)run_campaign(plant::EhsaParams{}, c), std::invalid_argument);
 }
 
+// The filter-clogging model parses as a growth form but is not the EHSA's: refused by name,
+// before the threshold sweep.
+TEST(CampaignErrorTest, GrowthFormCloggingIsRefusedByName) {
+  CampaignConfig c = small_config(2, 1);
+  c.engine.campaign.growth_form = prognosis::GrowthForm::kClogging;
+  try {
+    (void)run_campaign(plant::EhsaParams{}, c);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("growth_form 'clogging'"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace ehsa::campaign

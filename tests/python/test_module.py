@@ -167,6 +167,9 @@ def test_bad_settings_raise_value_errors_naming_the_key():
     # The shape-estimating model runs on its own engine, which the module does not wrap.
     with pytest.raises(ValueError, match="growth_form 'shape'"):
         ehsa_phm.Engine.campaign(settings={"engine": {"campaign": {"growth_form": "shape"}}})
+    # So does the filter-clogging model (seed 001's filter, not the EHSA).
+    with pytest.raises(ValueError, match="growth_form 'clogging'"):
+        ehsa_phm.Engine.campaign(settings={"engine": {"campaign": {"growth_form": "clogging"}}})
 
 
 SMALL = {"campaign": {"degraded_histories": 2, "healthy_histories": 1, "threshold_samples": 4,
