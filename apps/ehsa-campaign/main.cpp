@@ -184,8 +184,15 @@ int main(int argc, char** argv) {
                      "remove the clean element's turbulent drop from the features (default on)");
   heli_cmd->add_flag("--fluid-laws,!--no-fluid-laws", heli.fluid_laws,
                      "refer the features to 40 C with the fluid's Walther law and density (default on)");
+  std::string heli_growth = "clogging";
+  heli_cmd->add_option("--growth", heli_growth,
+                       "filter model: clogging (the clogging ratio through h(c), default) or exponential "
+                       "(the indicator's growth)")
+      ->check(CLI::IsMember({"clogging", "exponential"}));
   heli_cmd->add_option("--detector-floor", heli.detector_min_relative_sd,
                        "the detectors' repeatability floor, relative sd, solutions 01 and 02");
+  bool heli_plots = true;
+  heli_cmd->add_flag("!--no-plots", heli_plots, "skip the PNG plots");
   heli_cmd->add_option("--config", heli_config_path,
                        "plant parameter file (YAML); default: the built-in config/heli_reference.yaml");
   heli_cmd->add_option("--param", heli_params, "override one plant parameter, key=value (repeatable)");
@@ -214,6 +221,16 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
+    // The PNG plots of an output directory by one of the plot scripts.
+    const auto plot = [](const std::string& script, const std::string& dir) {
+      // Debian's interpreter first: its python3-matplotlib is what .ci/install-deps installs.
+      const std::string py = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+      const std::string cmd = py + " '" + script + "' '" + dir + "' > /dev/null 2>&1";
+      if (std::system(cmd.c_str()) != 0)
+        std::fprintf(stderr, "ehsa-campaign: plots skipped (python3 with matplotlib needed: %s)\n", script.c_str());
+      else
+        std::printf("\nplots: %s/*.png\n", dir.c_str());
+    };
     // summary.json, CSVs, the table and the plots of a whole campaign's result (a run, or
     // the merge of its shards): the same bytes either way.
     const auto publish = [&](const ehsa::campaign::CampaignResult& r,
@@ -246,17 +263,7 @@ int main(int argc, char** argv) {
                   r.threshold.threshold.lower, r.threshold.threshold.upper,
                   r.threshold.healthy_mean, r.threshold.healthy_sd);
       std::printf("%s", ehsa::campaign::results_markdown(r, cc).c_str());
-      if (plots) {
-        const std::string script = EHSA_PLOT_SCRIPT;
-        // Debian's interpreter first: its python3-matplotlib is what .ci/install-deps installs.
-        const std::string py = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
-        const std::string cmd = py + " '" + script + "' '" + out_dir + "' > /dev/null 2>&1";
-        if (std::system(cmd.c_str()) != 0)
-          std::fprintf(stderr, "ehsa-campaign: plots skipped (python3 with matplotlib needed: %s)\n",
-                       script.c_str());
-        else
-          std::printf("\nplots: %s/*.png\n", out_dir.c_str());
-      }
+      if (plots) plot(EHSA_PLOT_SCRIPT, out_dir);
       std::printf("results: %s/summary.json\n", out_dir.c_str());
       if (r.aggregate.failed_histories > 0) {
         std::fflush(stdout);
@@ -279,6 +286,8 @@ int main(int argc, char** argv) {
       ehsa::plant::HeliParams p = heli_config_path.empty() ? ehsa::sim::load_builtin_heli_params()
                                                            : ehsa::sim::load_heli_params_file(heli_config_path);
       for (const auto& a : heli_params) ehsa::sim::apply_heli_param_override(p, a);
+      heli.growth_form = heli_growth == "clogging" ? ehsa::prognosis::GrowthForm::kClogging
+                                                   : ehsa::prognosis::GrowthForm::kExponential;
       const auto t0 = std::chrono::steady_clock::now();
       const auto r = ehsa::campaign::run_heli_campaign(p, heli);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -288,10 +297,14 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "ehsa-campaign: error: %s\n", e.what());
         return 4;
       }
-      int flights = 0;
-      for (const auto& h : r.histories) flights += static_cast<int>(h.flights.size());
-      std::printf("ehsa-campaign heli: %zu histories, %d flights, %.1f s wall (%d jobs)\n", r.histories.size(),
-                  flights, wall, heli.jobs);
+      int flights = 0, relief = 0;
+      for (const auto& h : r.histories) {
+        flights += static_cast<int>(h.flights.size());
+        relief += h.relief_windows;
+      }
+      std::printf("ehsa-campaign heli: %zu histories, %d flights, %.1f s wall (%d jobs); plant check: %d windows "
+                  "with HS01's relief valve open\n",
+                  r.histories.size(), flights, wall, heli.jobs, relief);
       for (int s = 0; s < ehsa::campaign::kHeliSolutions; ++s) {
         const auto k = static_cast<std::size_t>(s);
         std::printf("%s: turbulent coefficient %.4g Pa s^2/m^6; threshold %.4g Pa s/m^3 [%.4g, %.4g]; "
@@ -300,8 +313,9 @@ int main(int argc, char** argv) {
                     r.calibration.threshold_lower[k], r.calibration.threshold_upper[k], r.calibration.kappa[k],
                     r.calibration.exponent[k]);
       }
-      std::printf("\n%s\nresults: %s/summary.json\n", ehsa::campaign::heli_results_markdown(r, heli).c_str(),
-                  heli_out.c_str());
+      std::printf("\n%s\n", ehsa::campaign::heli_results_markdown(r, heli).c_str());
+      if (heli_plots) plot(EHSA_HELI_PLOT_SCRIPT, heli_out);
+      std::printf("results: %s/summary.json\n", heli_out.c_str());
       int failed = 0;
       for (const auto& h : r.histories) {
         if (!h.failed) continue;

@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +21,8 @@
 #include "ehsa/plant/heli/life.hpp"
 #include "ehsa/plant/heli/mission.hpp"
 #include "ehsa/plant/heli/slow_states.hpp"
+#include "ehsa/plant/components/debris.hpp"
+#include "ehsa/prognosis/pump_wear.hpp"
 #include "parallel.hpp"
 
 namespace ehsa::campaign {
@@ -31,6 +34,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kT40 = 313.15;
+constexpr double kReliefWindowLimitM3S = 0.5 / 60000.0;  // 0.5 l/min
 
 void check(bool ok, const char* key, double v, const char* limit) {
   if (ok) return;
@@ -59,6 +63,8 @@ void check_config(const HeliCampaignConfig& c) {
   check(c.pump_wear_log_sd >= 0.0 && c.pump_wear_log_sd <= 2.0, "pump_wear_log_sd", c.pump_wear_log_sd, "[0, 2]");
   check(c.capacity_spread >= 0.0 && c.capacity_spread < 0.9, "capacity_spread", c.capacity_spread, "[0, 0.9)");
   check(c.seal_wear_rel_sd >= 0.0 && c.seal_wear_rel_sd <= 2.0, "seal_wear_rel_sd", c.seal_wear_rel_sd, "[0, 2]");
+  check(c.growth_form != prognosis::GrowthForm::kShape, "growth_form", static_cast<double>(c.growth_form),
+        "clogging, exponential, power_law or linear");
   check(c.particles >= 10 && c.particles <= engine::kMaxParticles, "particles", static_cast<double>(c.particles),
         "10 .. the engine's capacity");
 }
@@ -120,9 +126,14 @@ ReferenceWindow reference_features(const plant::HeliParams& base, const HeliCamp
   for (auto& s : p.condition.system) s.oil_temp_k = kT40;
   p.condition.system[0].hp_clogging = clogging;
   plant::HeliPlant plant(p, c.seed ^ 0xca1ULL);
-  plant::MissionSegment seg = segment;
-  seg.ramp_s = 0.0;
-  const plant::HeliMission mission{{seg}};
+  // From the plant's rest state at the hover trim into the segment over a 0.5 s raised cosine
+  // (a step of the trim at t = 0 once left HS01 at full delivery with its relief valve open for
+  // the whole window, c = 0.883).
+  plant::MissionSegment rest = plant::reference_segment_pool().front().segment, seg = segment;
+  rest.duration_s = 0.0;
+  seg.duration_s = 1e9;
+  seg.ramp_s = 0.5;
+  const plant::HeliMission mission{{rest, seg}};
   std::array<features::FilterResistanceExtractor, kHeliSolutions> x;
   for (int s = 0; s < kHeliSolutions; ++s) {
     features::FilterResistanceConfig fc =
@@ -130,8 +141,8 @@ ReferenceWindow reference_features(const plant::HeliParams& base, const HeliCamp
     if (!flow_gate) fc.min_flow_m3_s = 0.0;  // the ground calibration over the pool's low flows too
     (void)x[static_cast<std::size_t>(s)].configure(fc, 1.0 / p.controller.sample_period_s);
   }
-  // 1 s of flight before the window (the loops' start-up), then 4 windows' worth of samples.
-  const long pre = std::lround(1.0 / p.controller.sample_period_s);
+  // 1.5 s of flight before the window (the ramp and the loops' start-up), then 4 windows' worth.
+  const long pre = std::lround(1.5 / p.controller.sample_period_s);
   const long n = pre + std::lround(4.0 * c.window_s / p.controller.sample_period_s);
   plant::HeliInputs in;
   in.fuel_temp_k = kT40;
@@ -200,8 +211,9 @@ template <class Engine>
 class EngineFeed final : public plant::LifeObserver {
  public:
   EngineFeed(std::array<std::unique_ptr<Engine>, kHeliSolutions>& engines, HeliHistoryResult& out,
-             std::array<ScoredSeries, kHeliSolutions>& series, double c_eol)
-      : engines_(engines), out_(out), series_(series), c_eol_(c_eol) {}
+             std::array<ScoredSeries, kHeliSolutions>& series, double c_eol, double window_s,
+             const HeliPumpWearEstimate& pump_wear)
+      : engines_(engines), out_(out), series_(series), c_eol_(c_eol), window_s_(window_s), pump_wear_(pump_wear) {}
 
   void on_sample(const plant::HeliPlant& plant, const plant::HeliInputs& in, const plant::HeliSensorFrame& s,
                  const plant::LifeWindow& w, bool first) override {
@@ -209,6 +221,7 @@ class EngineFeed final : public plant::LifeObserver {
       ++window_id_;
       if (w.window == 0) start_flight(plant, w);
     }
+    relief_sum_m3_ += plant.truth().system[0].relief_m3_s * plant.params().controller.sample_period_s;
     plant::HeliFrameContext ctx;
     // The usage clock runs through the flight: its windows are spread over it.
     ctx.usage_h = w.usage_h + w.duration_h * static_cast<double>(w.window) / static_cast<double>(w.windows);
@@ -219,6 +232,11 @@ class EngineFeed final : public plant::LifeObserver {
   }
 
   void on_window_end(const plant::LifeWindow& w) override {
+    // A plant check: HS01's relief valve passes nothing in normal operation (its cracking is
+    // above the compensator's dead-head); a window with more than 0.5 l/min through it on
+    // average is counted (the feature of such a window sees a wrong flow split).
+    if (relief_sum_m3_ > kReliefWindowLimitM3S * window_duration_s(w)) ++out_.relief_windows;
+    relief_sum_m3_ = 0.0;
     for (std::size_t k = 0; k < engines_.size(); ++k) {
       engine::HealthReport& r = reports_[k];
       (void)engines_[k]->end_window(r);
@@ -228,6 +246,17 @@ class EngineFeed final : public plant::LifeObserver {
       while (r.status & engine::kHealthPredictionPending) (void)engines_[k]->continue_prediction(r);
       row_.alarm[k] = ch.alarm;
       row_.indicator_mean[k] = ch.prognosis_active ? ch.fault_mean : kNaN;
+      if constexpr (std::is_same_v<Engine, engine::PhmClogEngine>) {
+        if (ch.prognosis_active) {
+          const auto& f = engines_[k]->filter();
+          row_.clog_mean[k] = f.mean(prognosis::ClogGrowthModel::kC);
+          row_.clog_sd[k] = std::sqrt(f.variance(prognosis::ClogGrowthModel::kC));
+          const HeliPumpWearEstimate& e = pump_wear_;
+          const double hp = prognosis::filter_deposit_m3(e.packing, e.capacity_m3, row_.clog_mean[k]);
+          prognosis::PumpWearTerms t{hp, hp * e.lp_share / e.hp_share, 0.0, 0.0, e.fines_share};
+          row_.pump_worn_estimate_m3[k] = prognosis::pump_wear_volume_m3(t);
+        }
+      }
       const double usage = w.usage_h + w.duration_h * static_cast<double>(w.window) / static_cast<double>(w.windows);
       if (ch.rul_valid && ch.rul_reference_usage_h == usage && engines_[k]->predictor().done() &&
           w.window == w.windows - 1) {
@@ -269,6 +298,7 @@ class EngineFeed final : public plant::LifeObserver {
     row_.ambient_temp_k = plant.condition().temp_k[0];
     for (std::size_t k = 0; k < kHeliSolutions; ++k) {
       row_.feature[k] = row_.indicator_mean[k] = kNaN;
+      row_.clog_mean[k] = row_.clog_sd[k] = row_.pump_worn_estimate_m3[k] = kNaN;
       row_.rul_median_h[k] = row_.rul_lower_h[k] = row_.rul_upper_h[k] = kNaN;
     }
   }
@@ -276,7 +306,11 @@ class EngineFeed final : public plant::LifeObserver {
   std::array<std::unique_ptr<Engine>, kHeliSolutions>& engines_;
   HeliHistoryResult& out_;
   std::array<ScoredSeries, kHeliSolutions>& series_;
+  double window_duration_s(const plant::LifeWindow&) const noexcept { return window_s_; }
   double c_eol_;
+  double window_s_ = 0.0;
+  double relief_sum_m3_ = 0.0;
+  HeliPumpWearEstimate pump_wear_;
   std::array<engine::HealthReport, kHeliSolutions> reports_{};
   HeliFlightRow row_{};
   std::uint16_t window_id_ = 0;
@@ -284,8 +318,8 @@ class EngineFeed final : public plant::LifeObserver {
 
 template <class Engine>
 HeliHistoryResult run_heli_history(const plant::HeliParams& base, const HeliCampaignConfig& c,
-                                   const std::array<engine::EngineConfig, kHeliSolutions>& ec, bool degraded,
-                                   int id) {
+                                   const std::array<engine::EngineConfig, kHeliSolutions>& ec,
+                                   const HeliPumpWearEstimate& pump_wear, bool degraded, int id) {
   HeliHistoryResult out;
   out.id = id;
   out.degraded = degraded;
@@ -325,7 +359,7 @@ HeliHistoryResult run_heli_history(const plant::HeliParams& base, const HeliCamp
   ls.replace_hp_clogging = 10.0;  // the history ends at the element's end of life
   ls.install_windows = c.baseline_windows;
   ls.window_segment = c.window_segment;
-  EngineFeed<Engine> feed(engines, out, series, c.c_eol);
+  EngineFeed<Engine> feed(engines, out, series, c.c_eol, c.window_s, pump_wear);
   try {
     (void)plant::run_life(p, ls, &feed);
   } catch (const std::exception& e) {
@@ -487,7 +521,10 @@ engine::EngineConfig heli_engine_config(const HeliCampaignConfig& c, const HeliC
   ch.failure.lower = cal.threshold_lower[s];
   ch.failure.upper = cal.threshold_upper[s];
   ch.failure.sd = 0.25 * (cal.threshold_upper[s] - cal.threshold_lower[s]);
-  ch.growth_form = prognosis::GrowthForm::kExponential;
+  ch.growth_form = c.growth_form;
+  // The clogging model's measurement law h(c), as the calibration measured it.
+  ch.clog_kappa = cal.kappa[s];
+  ch.clog_exponent = std::clamp(cal.exponent[s], 0.0, 4.0);
   ch.growth_rate_prior_mean = 0.0;
   ch.growth_rate_prior_sd = c.growth_rate_prior_sd;
   ch.growth_noise_sd_per_sqrt_h = c.growth_noise_sd_per_sqrt_h;
@@ -509,10 +546,20 @@ HeliCampaignResult run_heli_campaign(const plant::HeliParams& p, const HeliCampa
   r.calibration = calibrate_heli_features(p, c);
   for (int s = 0; s < kHeliSolutions; ++s) {
     r.engine_config[static_cast<std::size_t>(s)] = heli_engine_config(c, r.calibration, p, s);
-    auto probe = std::make_unique<engine::PhmEngine>();
-    if (const core::Status st = probe->init(r.engine_config[static_cast<std::size_t>(s)]); st != core::Status::kOk)
+    const core::Status st = c.growth_form == prognosis::GrowthForm::kClogging
+                                ? std::make_unique<engine::PhmClogEngine>()->init(r.engine_config[static_cast<std::size_t>(s)])
+                                : std::make_unique<engine::PhmEngine>()->init(r.engine_config[static_cast<std::size_t>(s)]);
+    if (st != core::Status::kOk)
       throw std::invalid_argument(std::string("heli campaign: the engine refuses the ") + heli_solution_name(s) +
                                   " configuration: " + core::to_string(st));
+  }
+  {
+    const plant::DebrisTable t = plant::make_debris_table(p.debris.hp, p.debris.lp, p.debris.seal, p.debris.pump);
+    r.pump_wear.hp_share = t.pump.hp;
+    r.pump_wear.lp_share = t.pump.lp;
+    r.pump_wear.fines_share = t.pump.fines;
+    r.pump_wear.packing = p.hp_filter.packing;
+    r.pump_wear.capacity_m3 = p.hp_filter.capacity_m3;
   }
   const int n = c.degraded_histories + c.healthy_histories;
   r.histories.resize(static_cast<std::size_t>(n));
@@ -521,13 +568,37 @@ HeliCampaignResult run_heli_campaign(const plant::HeliParams& p, const HeliCampa
       const bool degraded = i < c.degraded_histories;
       const int id = degraded ? i : i - c.degraded_histories;
       r.histories[static_cast<std::size_t>(i)] =
-          run_heli_history<engine::PhmEngine>(p, c, r.engine_config, degraded, id);
+          c.growth_form == prognosis::GrowthForm::kClogging
+              ? run_heli_history<engine::PhmClogEngine>(p, c, r.engine_config, r.pump_wear, degraded, id)
+              : run_heli_history<engine::PhmEngine>(p, c, r.engine_config, r.pump_wear, degraded, id);
     }
   });
   for (std::size_t s = 0; s < kHeliSolutions; ++s) {
     std::vector<ScoredHistory> scored;
     for (const auto& h : r.histories) scored.push_back({h.failed, h.degraded, h.eol_h, h.metrics[s]});
     r.aggregate[s] = aggregate_scored(scored);
+  }
+  // The pump-wear estimate against truth at three points of each degraded life.
+  for (std::size_t s = 0; s < kHeliSolutions; ++s) {
+    for (std::size_t q = 0; q < kPumpWearPoints; ++q) {
+      double sum = 0.0, sum_abs = 0.0;
+      int n_ok = 0;
+      for (const auto& h : r.histories) {
+        if (!h.degraded || h.failed || !std::isfinite(h.eol_h)) continue;
+        const double t = kPumpWearLifeFractions[q] * h.eol_h;
+        const HeliFlightRow* best = nullptr;
+        for (const auto& row : h.flights)
+          if (row.usage_h <= t && std::isfinite(row.pump_worn_estimate_m3[s]) && row.pump_worn_m3 > 0.0) best = &row;
+        if (best == nullptr) continue;
+        const double e = best->pump_worn_estimate_m3[s] / best->pump_worn_m3 - 1.0;
+        sum += e;
+        sum_abs += std::fabs(e);
+        ++n_ok;
+      }
+      r.pump_wear_error_mean[s][q] = n_ok > 0 ? sum / n_ok : kNaN;
+      r.pump_wear_error_abs[s][q] = n_ok > 0 ? sum_abs / n_ok : kNaN;
+      r.pump_wear_histories[s][q] = n_ok;
+    }
   }
   for (const auto& h : r.histories) {
     if (h.degraded || h.failed) continue;
@@ -565,6 +636,20 @@ std::string heli_results_markdown(const HeliCampaignResult& r, const HeliCampaig
                 c.metrics.alpha_lambda_alpha, c.metrics.lambda, c.metrics.beta, a.alpha_lambda_passed,
                 a.alpha_lambda_evaluated, z.alpha_lambda_passed, z.alpha_lambda_evaluated);
   o << b;
+  {
+    std::string cells[kHeliSolutions];
+    for (std::size_t s = 0; s < kHeliSolutions; ++s) {
+      for (std::size_t q = 0; q < kPumpWearPoints; ++q) {
+        char e[64];
+        std::snprintf(e, sizeof e, "%s%+.1f %%", q ? " / " : "", 100.0 * r.pump_wear_error_mean[s][q]);
+        cells[s] += std::isfinite(r.pump_wear_error_mean[s][q]) ? e : (q ? " / -" : "-");
+      }
+    }
+    std::snprintf(b, sizeof b,
+                  "| IVHM pump worn volume (eq. 23), mean error at 50 / 75 / 95 %% of life | - | %s | - | %s |\n",
+                  cells[0].c_str(), cells[1].c_str());
+    o << b;
+  }
   std::snprintf(b, sizeof b,
                 "| healthy: histories with a false alarm; flights raising one / monitored flights | - | %d of %d; %d / %d "
                 "| - | %d of %d; %d / %d |\n",
@@ -589,7 +674,8 @@ std::vector<std::string> write_heli_campaign(const HeliCampaignResult& r, const 
     open("heli_histories.csv", f);
     f << "population,id,acceleration,eol_h,usage_h,true_rul_h,clogging,pump_worn_m3,ambient_temp_k";
     for (int s = 1; s <= kHeliSolutions; ++s)
-      for (const char* col : {"feature", "alarm", "indicator_mean", "rul_median_h", "rul_lower_h", "rul_upper_h"})
+      for (const char* col : {"feature", "alarm", "indicator_mean", "rul_median_h", "rul_lower_h", "rul_upper_h",
+                              "clog_mean", "clog_sd", "pump_worn_estimate_m3"})
         f << ",s0" << s << '_' << col;
     f << '\n';
     for (const auto& h : r.histories) {
@@ -599,7 +685,8 @@ std::vector<std::string> write_heli_campaign(const HeliCampaignResult& r, const 
           << num(row.pump_worn_m3) << ',' << num(row.ambient_temp_k);
         for (std::size_t s = 0; s < kHeliSolutions; ++s)
           f << ',' << num(row.feature[s]) << ',' << (row.alarm[s] ? 1 : 0) << ',' << num(row.indicator_mean[s]) << ','
-            << num(row.rul_median_h[s]) << ',' << num(row.rul_lower_h[s]) << ',' << num(row.rul_upper_h[s]);
+            << num(row.rul_median_h[s]) << ',' << num(row.rul_lower_h[s]) << ',' << num(row.rul_upper_h[s]) << ','
+            << num(row.clog_mean[s]) << ',' << num(row.clog_sd[s]) << ',' << num(row.pump_worn_estimate_m3[s]);
         f << '\n';
       }
     }
@@ -620,6 +707,7 @@ std::vector<std::string> write_heli_campaign(const HeliCampaignResult& r, const 
     cfg["baseline_windows"] = c.baseline_windows;
     cfg["broadband_scale"] = c.broadband_scale;
     cfg["particles"] = c.particles;
+    cfg["growth_form"] = c.growth_form == prognosis::GrowthForm::kClogging ? "clogging" : "indicator growth model";
     cfg["metrics"] = {{"alpha", c.metrics.alpha_lambda_alpha}, {"lambda", c.metrics.lambda},
                       {"beta", c.metrics.beta}, {"horizon_alpha", c.metrics.horizon_alpha}};
     doc["config"] = cfg;
@@ -638,10 +726,18 @@ std::vector<std::string> write_heli_campaign(const HeliCampaignResult& r, const 
                                     {"threshold_upper", r.calibration.threshold_upper[k]}};
     }
     doc["calibration"] = cal;
-    for (int s = 0; s < kHeliSolutions; ++s)
-      doc[heli_solution_name(s)] = aggregate_json(r.aggregate[static_cast<std::size_t>(s)],
-                                                  r.healthy_flights_with_new_alarm[static_cast<std::size_t>(s)],
-                                                  r.healthy_monitored_flights);
+    for (int s = 0; s < kHeliSolutions; ++s) {
+      const auto k = static_cast<std::size_t>(s);
+      Json a = aggregate_json(r.aggregate[k], r.healthy_flights_with_new_alarm[k], r.healthy_monitored_flights);
+      Json pw = Json::array();
+      for (std::size_t q = 0; q < kPumpWearPoints; ++q)
+        pw.push_back({{"life_fraction", kPumpWearLifeFractions[q]},
+                      {"mean_error", real(r.pump_wear_error_mean[k][q])},
+                      {"mean_abs_error", real(r.pump_wear_error_abs[k][q])},
+                      {"histories", r.pump_wear_histories[k][q]}});
+      a["pump_wear_estimate"] = pw;
+      doc[heli_solution_name(s)] = a;
+    }
     Json hs = Json::array();
     for (const auto& h : r.histories) {
       Json j;
@@ -650,6 +746,7 @@ std::vector<std::string> write_heli_campaign(const HeliCampaignResult& r, const 
       j["acceleration"] = h.acceleration;
       j["eol_h"] = real(h.eol_h);
       j["flights"] = h.flights.size();
+      j["relief_windows"] = h.relief_windows;
       j["failed"] = h.failed;
       if (h.failed) j["failure"] = h.failure_message;
       for (int s = 0; s < kHeliSolutions; ++s) {

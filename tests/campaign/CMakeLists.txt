@@ -31,6 +31,14 @@ add_test(NAME campaign.ShardsMergeToTheUnshardedRun COMMAND test_campaign_shards
 set_tests_properties(campaign.ShardsMergeToTheUnshardedRun PROPERTIES
   LABELS "campaign;e2e" TIMEOUT 900)
 
+# The helicopter campaign (seed 001): one short accelerated history and one healthy one, with one
+# and with two jobs (one process: the fixture runs both once).
+add_executable(test_heli_campaign test_heli_campaign.cpp)
+target_link_libraries(test_heli_campaign PRIVATE ehsa::campaign GTest::gtest GTest::gtest_main)
+ehsa_target_defaults(test_heli_campaign)
+add_test(NAME campaign.HeliShortCampaign COMMAND test_heli_campaign)
+set_tests_properties(campaign.HeliShortCampaign PROPERTIES LABELS "campaign;e2e" TIMEOUT 900)
+
 if(NOT TARGET ehsa-campaign)
   return()
 endif()

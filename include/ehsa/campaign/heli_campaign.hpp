@@ -18,8 +18,7 @@
 // first flight whose end clogging reaches c_eol; t_EoL interpolated in flight hours). Healthy
 // histories keep every wear at 0 (no debris: the element stays clean) for healthy_fh.
 //
-// Not yet here (issue 11): the F_Aw1 seal chains, the non-linear h(c) filter model (the
-// engines run the growth model on the indicator F / F_0 - 1), the IVHM pump-wear fusion,
+// Not yet here (issue 11): the F_Aw1 seal chains, the IVHM pump-wear fusion,
 // element replacements inside a history, and more than one window per flight.
 #include <array>
 #include <cstdint>
@@ -83,7 +82,10 @@ struct HeliCampaignConfig {
   double pump_wear_log_sd = 0.3;  ///< ln of the pump wear coefficient's factor
   double capacity_spread = 0.1;   ///< HP element dirt capacity factor in [1 - s, 1 + s]
   double seal_wear_rel_sd = 0.2;  ///< seal wear coefficient factor, normal (clipped at 0)
-  // Chains.
+  // Chains. kClogging: the particle filter on the physical clogging ratio and its rate, seen
+  // through the calibrated h(c) (PhmClogEngine, HELICOPTER.md 4.4); otherwise the growth model on
+  // the indicator F / F_0 - 1 (PhmEngine).
+  prognosis::GrowthForm growth_form = prognosis::GrowthForm::kClogging;
   std::size_t particles = 1000;
   double growth_rate_prior_sd = 0.1;         ///< (1/h) the accelerated lives grow at ~0.1/h
   double growth_noise_sd_per_sqrt_h = 2e-3;  ///< (1/h per sqrt(h))
@@ -118,6 +120,10 @@ struct HeliFlightRow {
   std::array<double, kHeliSolutions> feature{};  ///< last window's feature (NaN: none)
   std::array<bool, kHeliSolutions> alarm{};
   std::array<double, kHeliSolutions> indicator_mean{};  ///< filter posterior (NaN before detection)
+  // The clogging model's posterior of c (mean, sd; NaN before detection or with the indicator
+  // model) and the IVHM pump-wear estimate from it (eq. 23; see HeliCampaignResult).
+  std::array<double, kHeliSolutions> clog_mean{}, clog_sd{};
+  std::array<double, kHeliSolutions> pump_worn_estimate_m3{};
   std::array<double, kHeliSolutions> rul_median_h{}, rul_lower_h{}, rul_upper_h{};  ///< NaN: none new
 };
 
@@ -131,16 +137,36 @@ struct HeliHistoryResult {
   std::array<HistoryMetrics, kHeliSolutions> metrics{};
   int monitored_flights = 0;     ///< flights after the baseline (false alarms per flight)
   std::array<int, kHeliSolutions> alarm_raised{};  ///< 1 if the latched alarm was raised
+  int relief_windows = 0;        ///< plant check: windows with HS01's relief valve open (> 0.5 l/min)
   bool failed = false;
   std::string failure_message;
 };
 
+// The IVHM pump-wear estimate of seed 001 (eq. 22-23, HELICOPTER.md 4.6), from the filter chain:
+//   V_w,HPF = phi_pack V_cap c^ (the element's nominal capacity: the history's own is drawn
+//   +/- capacity_spread and unknown to the estimator); V_w,LPF from the model split of 3.2 (the
+//   pump debris's LP share over its HP share, times V_w,HPF: there is no LP feature yet);
+//   V_w,TMR = 0 (no seal chain yet; the seals supply about 2 % of a filter life, 3.6); o(V_w)
+//   the pump debris's fines fraction. Then V_w,p = (V_w,HPF + V_w,LPF) / (1 - f_p).
+inline constexpr std::size_t kPumpWearPoints = 3;
+inline constexpr double kPumpWearLifeFractions[kPumpWearPoints] = {0.5, 0.75, 0.95};
+
+struct HeliPumpWearEstimate {
+  double hp_share = 0.0, lp_share = 0.0, fines_share = 0.0;  ///< of the pump's debris (3.2)
+  double packing = 0.0, capacity_m3 = 0.0;                    ///< phi_pack, nominal V_cap
+};
+
 struct HeliCampaignResult {
   HeliCalibration calibration;
+  HeliPumpWearEstimate pump_wear;
   std::array<engine::EngineConfig, kHeliSolutions> engine_config{};
   std::vector<HeliHistoryResult> histories;  ///< degraded first, then healthy, by id
   std::array<AggregateMetrics, kHeliSolutions> aggregate{};
   std::array<int, kHeliSolutions> healthy_flights_with_new_alarm{};
+  // The pump-wear estimate's relative error (estimate / truth - 1) at the last flight before
+  // each fraction of a degraded life, over the histories that had an estimate there.
+  std::array<std::array<double, kPumpWearPoints>, kHeliSolutions> pump_wear_error_mean{}, pump_wear_error_abs{};
+  std::array<std::array<int, kPumpWearPoints>, kHeliSolutions> pump_wear_histories{};
   int healthy_monitored_flights = 0;
 };
 

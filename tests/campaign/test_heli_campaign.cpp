@@ -1,0 +1,126 @@
+// The helicopter campaign (campaign/heli_campaign.hpp) on a short campaign: one strongly
+// accelerated degraded history and one short healthy one, run once with one job and once with
+// two. It checks the calibration against HELICOPTER.md 3.3's closed form, that both solutions
+// detect the clogging before the seed's figures and predict a RUL, that the healthy history
+// stays quiet, and that the results do not depend on the number of jobs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "ehsa/campaign/heli_campaign.hpp"
+#include "ehsa/plant/heli/params.hpp"
+
+namespace {
+
+using ehsa::campaign::HeliCampaignConfig;
+using ehsa::campaign::HeliCampaignResult;
+
+HeliCampaignConfig short_campaign(int jobs) {
+  HeliCampaignConfig c;
+  c.degraded_histories = 1;
+  c.healthy_histories = 1;
+  c.seed = 7;
+  c.jobs = jobs;
+  c.acceleration = 20.0;  // end of life near 16 FH: about ten flights after the baseline
+  c.accelerated_every = 1;
+  c.healthy_fh = 6.0;
+  c.baseline_windows = 20;
+  c.window_s = 1.5;
+  c.particles = 300;
+  return c;
+}
+
+struct Runs {
+  HeliCampaignResult one, two;
+  std::string csv_one, csv_two;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+const Runs& runs() {
+  static const Runs r = [] {
+    Runs out;
+    const ehsa::plant::HeliParams p;
+    const auto dir = std::filesystem::temp_directory_path() / "ehsa_heli_campaign_test";
+    out.one = ehsa::campaign::run_heli_campaign(p, short_campaign(1));
+    (void)ehsa::campaign::write_heli_campaign(out.one, short_campaign(1), (dir / "one").string(), 0.0);
+    out.two = ehsa::campaign::run_heli_campaign(p, short_campaign(2));
+    (void)ehsa::campaign::write_heli_campaign(out.two, short_campaign(2), (dir / "two").string(), 0.0);
+    out.csv_one = read_file((dir / "one" / "heli_histories.csv").string());
+    out.csv_two = read_file((dir / "two" / "heli_histories.csv").string());
+    return out;
+  }();
+  return r;
+}
+
+// HELICOPTER.md 3.3 (n = 1): dP_f / dP_clean - 1 = 0.963 c / (1 - c) at 30 l/min and 40 C for the
+// whole clean drop. The campaign's feature removes the clean element's turbulent share (20 % at
+// 30 l/min, the element's laminar fraction 0.8), and the cake is laminar, so the feature's law is
+// kappa = 0.963 / 0.8 = 1.20 with n = 1. 3 %: the calibration flies the manoeuvre's flows
+// (10-16 l/min, not 30) through the sensed channels (noise, ADC, the orifice map) and fits eight
+// points; F_fo2's flow estimate adds its tare and area errors (5 %).
+TEST(HeliCampaign, TheCalibratedFeatureLawIsTheClosedForm) {
+  const auto& cal = runs().one.calibration;
+  EXPECT_NEAR(cal.kappa[0], 0.963 / 0.8, 0.03 * 1.2);
+  EXPECT_NEAR(cal.exponent[0], 1.0, 0.03);
+  EXPECT_NEAR(cal.kappa[1], 0.963 / 0.8, 0.05 * 1.2);
+  EXPECT_NEAR(cal.exponent[1], 1.0, 0.05);
+  // The turbulent coefficient is the element's b rho: 0.2 x 0.5 bar / (30 l/min)^2 = 4.0e10
+  // (config/heli_reference.yaml), measured as the clean feature's slope against the mean flow
+  // over the three pool segments (4-12 l/min). 10 %: a three-point fit over flows that vary
+  // within each window, two of them near the 4 l/min tare (measured 3.7e10 with this test's
+  // 1.5 s windows, 3.94-3.98e10 with the campaign's 2 s).
+  EXPECT_NEAR(cal.turbulent_coef[0], 4.0e10, 0.10 * 4.0e10);
+  // The failure threshold in feature units rises monotonically across the hazard zone.
+  for (int s = 0; s < 2; ++s) {
+    EXPECT_LT(cal.threshold_lower[static_cast<std::size_t>(s)], cal.threshold[static_cast<std::size_t>(s)]);
+    EXPECT_LT(cal.threshold[static_cast<std::size_t>(s)], cal.threshold_upper[static_cast<std::size_t>(s)]);
+  }
+}
+
+TEST(HeliCampaign, BothSolutionsDetectEarlierThanTheSeedAndPredict) {
+  const auto& r = runs().one;
+  ASSERT_EQ(r.histories.size(), 2u);
+  const auto& d = r.histories[0];
+  ASSERT_FALSE(d.failed) << d.failure_message;
+  ASSERT_TRUE(std::isfinite(d.eol_h));
+  for (int s = 0; s < 2; ++s) {
+    const auto& m = d.metrics[static_cast<std::size_t>(s)];
+    EXPECT_TRUE(m.detected) << s;
+    // The seed's solutions detect at 54 % and 57 % clogging.
+    EXPECT_LT(m.leak_fraction_at_detection, 0.54) << s;
+    EXPECT_GT(m.predictions, 0) << s;
+  }
+  const auto& h = r.histories[1];
+  ASSERT_FALSE(h.failed) << h.failure_message;
+  EXPECT_FALSE(std::isfinite(h.eol_h));
+  EXPECT_GT(h.monitored_flights, 0);
+  for (int s = 0; s < 2; ++s) EXPECT_FALSE(h.metrics[static_cast<std::size_t>(s)].false_alarm) << s;
+}
+
+TEST(HeliCampaign, ResultsDoNotDependOnTheNumberOfJobs) {
+  ASSERT_FALSE(runs().csv_one.empty());
+  EXPECT_EQ(runs().csv_one, runs().csv_two);
+}
+
+TEST(HeliCampaign, RefusesSettingsOutOfRangeNamingTheKey) {
+  HeliCampaignConfig c = short_campaign(1);
+  c.c_eol = 1.2;
+  try {
+    (void)ehsa::campaign::run_heli_campaign(ehsa::plant::HeliParams{}, c);
+    FAIL() << "accepted c_eol 1.2";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("c_eol"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
