@@ -49,7 +49,7 @@ Status FilterResistanceExtractor::configure(const FilterResistanceConfig& c,
   for (std::uint32_t i = 0; i < kMaxFlowRods; ++i) speed_[i] = d[i];
   settle_samples_ = detail::settle_count(c.settle_s, sample_hz);
   warmup_samples_ = c.flow_source == FlowSource::kFlowChannel ? 0u
-                                                              : detail::settle_count(3.0 * d[0].tau_s(), sample_hz);
+                                                              : detail::settle_count(5.0 * d[0].tau_s(), sample_hz);
   samples_ = used_ = 0;
   sum_ = 0.0;
   return Status::kOk;

@@ -145,11 +145,12 @@ TEST(FilterResistance, RodSpeedFlowIsRectifiedOrSignedAsConfigured) {
 }
 
 // A moving rod from the window's first sample: its speed's derivative starts at rest, and both
-// low-passes restart once it has settled (3 tau of the 5 Hz derivative, 96 ms), so a short
+// low-passes restart once it has settled (5 tau of the 5 Hz derivative, 160 ms), so a short
 // settle already gives the ratio without a start-up transient. Before, the flow's low-pass
-// started at the tare: 0.5 s into the window it lagged the rod's flow by 60 % and the window's
-// ratio came out 30 % high. 1e-3: the derivative's own residual (e^-3 at its restart, decaying
-// with tau 32 ms) passed through the 0.5 Hz low-pass.
+// started at the tare and lagged the rod's flow through the window: the ratio came out about a
+// third too high. 1e-3: the derivative's residual at its restart (e^-5 of the speed) decays
+// with tau 32 ms, and the 0.5 Hz low-pass spreads it over the window: 4.9e-4 measured with 5 tau
+// (2.8e-3 with 3 tau).
 TEST(FilterResistance, ARodMovingFromTheFirstSampleGivesNoStartUpTransient) {
   FilterResistanceConfig c;
   c.dp_channel = kDp;

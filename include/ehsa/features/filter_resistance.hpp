@@ -18,10 +18,10 @@
 // conditioned Q at or above min_flow_m3_s (at low flow the orifice's dP is in the noise) and T
 // at or above min_temp_k (the cold-oil lockout of the filter indicator). With the rod-speed
 // sources the rod derivatives start at rest at the window's first sample; after their start-up
-// (3 time constants of speed_bandwidth_hz) both low-passes restart from the current dP_f and
+// (5 time constants of speed_bandwidth_hz) both low-passes restart from the current dP_f and
 // flow estimate, so their ratio carries no start-up transient (started from the tare, the flow's
-// low-pass lagged a moving rod's flow and the ratio of the first seconds came out several times
-// too high). The viscosity law is
+// low-pass lagged a moving rod's flow and a 2 s window's ratio came out about a third too
+// high). The viscosity law is
 // the fluid's own (kVogelMil83282 for the helicopter's oil). Allocation-free, no exceptions.
 #include <cstdint>
 
@@ -105,7 +105,7 @@ class FilterResistanceExtractor {
   signal::LowPass2 lp_dp_{};
   signal::LowPass2 lp_q_{};
   signal::Derivative speed_[kMaxFlowRods]{};
-  std::uint32_t warmup_samples_ = 0;  ///< rod sources: the derivatives' start-up (3 tau)
+  std::uint32_t warmup_samples_ = 0;  ///< rod sources: the derivatives' start-up (5 tau)
 };
 
 }  // namespace ehsa::features
