@@ -307,7 +307,7 @@ int main(int argc, char** argv) {
                   r.histories.size(), flights, wall, heli.jobs, relief);
       for (int s = 0; s < ehsa::campaign::kHeliSolutions; ++s) {
         const auto k = static_cast<std::size_t>(s);
-        std::printf("%s: turbulent coefficient %.4g Pa s^2/m^6; threshold %.4g Pa s/m^3 [%.4g, %.4g]; "
+        std::printf("%s: turbulent coefficient %.4g Pa s^2/m^6 (data sheet); threshold %.4g Pa s/m^3 [%.4g, %.4g]; "
                     "F/F0 - 1 = %.3g c / (1 - c)^%.3g\n",
                     ehsa::campaign::heli_solution_name(s), r.calibration.turbulent_coef[k], r.calibration.threshold[k],
                     r.calibration.threshold_lower[k], r.calibration.threshold_upper[k], r.calibration.kappa[k],

@@ -15,6 +15,7 @@
 #include "ehsa/core/heli_channels.hpp"
 #include "ehsa/core/rng.hpp"
 #include "ehsa/features/filter_resistance.hpp"
+#include "ehsa/plant/components/filter.hpp"
 #include "ehsa/plant/components/fluid.hpp"
 #include "ehsa/plant/heli/heli_frame.hpp"
 #include "ehsa/plant/heli/heli_plant.hpp"
@@ -121,11 +122,11 @@ struct ReferenceWindow {
 ReferenceWindow reference_features(const plant::HeliParams& base, const HeliCampaignConfig& c, double tare,
                                    double tare_exponent, const std::array<double, kHeliSolutions>& turbulent,
                                    double clogging,
-                                   const plant::MissionSegment& segment, bool flow_gate = true) {
+                                   const plant::MissionSegment& segment, bool flow_gate, std::uint64_t repeat) {
   plant::HeliParams p = window_params(base, c);
   for (auto& s : p.condition.system) s.oil_temp_k = kT40;
   p.condition.system[0].hp_clogging = clogging;
-  plant::HeliPlant plant(p, c.seed ^ 0xca1ULL);
+  plant::HeliPlant plant(p, (c.seed ^ 0xca1ULL) + 0x9e3779b97f4a7c15ULL * repeat);
   // From the plant's rest state at the hover trim into the segment over a 0.5 s raised cosine
   // (a step of the trim at t = 0 once left HS01 at full delivery with its relief valve open for
   // the whole window, c = 0.883).
@@ -169,10 +170,10 @@ ReferenceWindow reference_features(const plant::HeliParams& base, const HeliCamp
 }
 
 // HS01's HP flow with the commands held at the forward-flight trim, clean element, oil at temp_k.
-double tare_flow(const plant::HeliParams& base, const HeliCampaignConfig& c, double temp_k) {
+double tare_flow_once(const plant::HeliParams& base, const HeliCampaignConfig& c, double temp_k, std::uint64_t repeat) {
   plant::HeliParams p = window_params(base, c);
   for (auto& s : p.condition.system) s.oil_temp_k = temp_k;
-  plant::HeliPlant plant(p, c.seed ^ 0x7a4eULL);
+  plant::HeliPlant plant(p, (c.seed ^ 0x7a4eULL) + 0x9e3779b97f4a7c15ULL * repeat);
   const plant::HeliScenario sc = plant::heli_scenario("forward-flight");
   plant::HeliInputs in;
   in.command = sc.mission.segments.front().trim;
@@ -188,6 +189,30 @@ double tare_flow(const plant::HeliParams& base, const HeliCampaignConfig& c, dou
     ++used;
   }
   return sum / static_cast<double>(used);
+}
+
+// Each calibration quantity is the median of three runs on their own noise and load streams:
+// one run of seed 2's calibration once came out far off (F_fo2's clean feature, kappa 6.4 for
+// the closed form's 1.2), where a single window on the plant decided the whole chain's law.
+constexpr std::uint64_t kCalibrationRepeats = 3;
+double median3(double a, double b, double c) { return std::max(std::min(a, b), std::min(std::max(a, b), c)); }
+
+double tare_flow(const plant::HeliParams& base, const HeliCampaignConfig& c, double temp_k) {
+  double v[kCalibrationRepeats];
+  for (std::uint64_t r = 0; r < kCalibrationRepeats; ++r) v[r] = tare_flow_once(base, c, temp_k, r);
+  return median3(v[0], v[1], v[2]);
+}
+
+ReferenceWindow reference_median(const plant::HeliParams& base, const HeliCampaignConfig& c, double tare,
+                                 double tare_exponent, const std::array<double, kHeliSolutions>& turbulent,
+                                 double clogging, const plant::MissionSegment& segment, bool flow_gate = true) {
+  ReferenceWindow w[kCalibrationRepeats];
+  for (std::uint64_t r = 0; r < kCalibrationRepeats; ++r)
+    w[r] = reference_features(base, c, tare, tare_exponent, turbulent, clogging, segment, flow_gate, r);
+  ReferenceWindow out;
+  out.mean_flow_m3_s = median3(w[0].mean_flow_m3_s, w[1].mean_flow_m3_s, w[2].mean_flow_m3_s);
+  for (std::size_t s = 0; s < kHeliSolutions; ++s) out.feature[s] = median3(w[0].feature[s], w[1].feature[s], w[2].feature[s]);
+  return out;
 }
 
 // Per-history draws (3.7 step 1), its own stream: fixed order pump, capacity, seals.
@@ -425,29 +450,35 @@ HeliCalibration calibrate_heli_features(const plant::HeliParams& p, const HeliCa
     const double ratio = features::filter_viscosity_ratio(extractor_config(c, 0.0, 0.0, 0.0, p, 1), t0);
     cal.tare_viscosity_exponent = std::log(tare_flow(p, c, t0) / cal.tare_flow_m3_s) / std::log(ratio);
   }
-  // The clean element's turbulent coefficient: the uncorrected feature's slope against the flow
-  // over the segment pool (F = a mu_40 + b rho Q at 40 C), least squares.
+  // The clean element's turbulent coefficient from its data sheet (the clean drop at the rated
+  // flow and its laminar share: eq. 8's b rho = (1 - f_lam) dP_clean / Q_ref^2), for both
+  // solutions. Cross-check on the plant: solution 01's uncorrected clean feature against the
+  // flow over the segment pool (F = a mu_40 + b rho Q at 40 C, least squares). Solution 02 has
+  // no flow sensor to measure it with: its own fit over the pool's low flows (4-5 l/min, the
+  // tare's level) once came out at 2.8 times the data sheet and broke its calibration.
   const std::vector<plant::PoolSegment> pool = plant::reference_segment_pool();
   if (c.turbulent_correction) {
-    for (int s = 0; s < kHeliSolutions; ++s) {
-      double sq = 0.0, sf = 0.0, sqq = 0.0, sqf = 0.0;
-      for (const auto& seg : pool) {
-        const ReferenceWindow w = reference_features(p, c, cal.tare_flow_m3_s, cal.tare_viscosity_exponent, {0.0, 0.0}, 0.0, seg.segment, false);
-        const double f = w.feature[static_cast<std::size_t>(s)], q = w.mean_flow_m3_s;
-        sq += q;
-        sf += f;
-        sqq += q * q;
-        sqf += q * f;
-      }
-      const double m = static_cast<double>(pool.size());
-      cal.turbulent_coef[static_cast<std::size_t>(s)] = std::max(0.0, (m * sqf - sq * sf) / (m * sqq - sq * sq));
+    const plant::FilterParams& hp = p.hp_filter;
+    const double b = (1.0 - hp.clean_laminar_fraction) * hp.clean_dp_pa / (hp.clean_ref_flow_m3_s * hp.clean_ref_flow_m3_s);
+    cal.turbulent_coef = {b, b};
+    double sq = 0.0, sf = 0.0, sqq = 0.0, sqf = 0.0;
+    for (const auto& seg : pool) {
+      const ReferenceWindow w = reference_median(p, c, cal.tare_flow_m3_s, cal.tare_viscosity_exponent, {0.0, 0.0},
+                                                 0.0, seg.segment, false);
+      const double f = w.feature[0], q = w.mean_flow_m3_s;
+      sq += q;
+      sf += f;
+      sqq += q * q;
+      sqf += q * f;
     }
+    const double m = static_cast<double>(pool.size());
+    cal.turbulent_coef_measured = (m * sqf - sq * sf) / (m * sqq - sq * sq);
   }
   cal.clogging = {0.0, 0.2, 0.4, 0.6, 0.8, c.hazard_c_lower, c.c_eol, c.hazard_c_upper};
   // The windows' segment (forward flight when the windows fly the drawn segments).
   const plant::MissionSegment& reference = pool[static_cast<std::size_t>(c.window_segment >= 0 ? c.window_segment : 1)].segment;
   for (double cl : cal.clogging) {
-    const ReferenceWindow w = reference_features(p, c, cal.tare_flow_m3_s, cal.tare_viscosity_exponent, cal.turbulent_coef, cl, reference);
+    const ReferenceWindow w = reference_median(p, c, cal.tare_flow_m3_s, cal.tare_viscosity_exponent, cal.turbulent_coef, cl, reference);
     for (int s = 0; s < kHeliSolutions; ++s)
       cal.feature[static_cast<std::size_t>(s)].push_back(w.feature[static_cast<std::size_t>(s)]);
   }
@@ -715,6 +746,7 @@ std::vector<std::string> write_heli_campaign(const HeliCampaignResult& r, const 
     cal["tare_flow_m3_s"] = r.calibration.tare_flow_m3_s;
     cal["tare_viscosity_exponent"] = r.calibration.tare_viscosity_exponent;
     cal["turbulent_coef_pa_s2_m6"] = r.calibration.turbulent_coef;
+    cal["turbulent_coef_measured_01_pa_s2_m6"] = real(r.calibration.turbulent_coef_measured);
     cal["clogging"] = r.calibration.clogging;
     for (int s = 0; s < kHeliSolutions; ++s) {
       const auto k = static_cast<std::size_t>(s);

@@ -74,12 +74,15 @@ TEST(HeliCampaign, TheCalibratedFeatureLawIsTheClosedForm) {
   EXPECT_NEAR(cal.exponent[0], 1.0, 0.03);
   EXPECT_NEAR(cal.kappa[1], 0.963 / 0.8, 0.05 * 1.2);
   EXPECT_NEAR(cal.exponent[1], 1.0, 0.05);
-  // The turbulent coefficient is the element's b rho: 0.2 x 0.5 bar / (30 l/min)^2 = 4.0e10
-  // (config/heli_reference.yaml), measured as the clean feature's slope against the mean flow
-  // over the three pool segments (4-12 l/min). 10 %: a three-point fit over flows that vary
-  // within each window, two of them near the 4 l/min tare (measured 3.7e10 with this test's
-  // 1.5 s windows, 3.94-3.98e10 with the campaign's 2 s).
-  EXPECT_NEAR(cal.turbulent_coef[0], 4.0e10, 0.10 * 4.0e10);
+  // The turbulent coefficient is the element's data sheet's b rho: 0.2 x 0.5 bar / (30 l/min)^2
+  // = 4.0e10 (config/heli_reference.yaml; the same arithmetic: 1e-12). Its cross-check on the
+  // plant, solution 01's clean feature against the mean flow over the three pool segments
+  // (4-12 l/min): 10 %, a three-point fit over flows that vary within each window, two of them
+  // near the 4 l/min tare (measured 3.7e10 with this test's 1.5 s windows, 3.94-4.03e10 with the
+  // campaign's 2 s).
+  EXPECT_NEAR(cal.turbulent_coef[0] / 4.0e10, 1.0, 1e-12);
+  EXPECT_EQ(cal.turbulent_coef[1], cal.turbulent_coef[0]);
+  EXPECT_NEAR(cal.turbulent_coef_measured, 4.0e10, 0.10 * 4.0e10);
   // The failure threshold in feature units rises monotonically across the hazard zone.
   for (int s = 0; s < 2; ++s) {
     EXPECT_LT(cal.threshold_lower[static_cast<std::size_t>(s)], cal.threshold[static_cast<std::size_t>(s)]);

@@ -66,7 +66,7 @@ struct HeliCampaignConfig {
   // with no effect on the filter's dP beyond its noise (see the README's campaign section).
   double broadband_scale = 0.0;
   // Remove the clean element's turbulent drop from the feature (FilterResistanceConfig::
-  // turbulent_coef_pa_s2_m6), its coefficient measured on the plant over the segment pool.
+  // turbulent_coef_pa_s2_m6), its coefficient from the element's data sheet.
   bool turbulent_correction = true;
   // Refer the feature to 40 C with the fluid's own Walther law and density (the dynamic
   // viscosity of eq. 19) instead of the kinematic Vogel fit (FilterResistanceConfig).
@@ -98,14 +98,15 @@ struct HeliCampaignConfig {
 // The failure threshold in feature units and the feature's law in the clogging, measured on the
 // plant at reference conditions (forward flight, 40 C, clean pump) for HS01 at each clogging of
 // `clogging`, through the same extractors as the engines (with the turbulent correction, its
-// coefficient from the clean element's feature against the flow over the segment pool):
+// coefficient from the element's data sheet, cross-checked on the plant):
 //   F / F_0 - 1 = kappa c / (1 - c)^n   (HELICOPTER.md 3.3; n = 1, kappa ~ 0.96 at 30 l/min)
 // fitted by least squares on ln(F / F_0 - 1) - ln c = ln kappa - n ln(1 - c). The tare of F_fo2
 // is HS01's HP flow with the commands held (a ground calibration at rest).
 struct HeliCalibration {
   double tare_flow_m3_s = 0.0;
   double tare_viscosity_exponent = 0.0;                 ///< F_fo2's tare (mu_40 / mu)^e; 0: off
-  std::array<double, kHeliSolutions> turbulent_coef{};  ///< b rho (Pa s^2/m^6); 0: off
+  std::array<double, kHeliSolutions> turbulent_coef{};  ///< b rho (Pa s^2/m^6), the data sheet's; 0: off
+  double turbulent_coef_measured = std::numeric_limits<double>::quiet_NaN();  ///< cross-check on the plant (01)
   std::vector<double> clogging;
   std::array<std::vector<double>, kHeliSolutions> feature;  ///< Pa s/m^3 at 40 C
   std::array<double, kHeliSolutions> kappa{}, exponent{};
