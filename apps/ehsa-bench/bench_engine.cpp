@@ -155,7 +155,7 @@ void BM_ClogEngineFeatureStep(benchmark::State& state) {
   ehsa::engine::EngineConfig config = ehsa::engine::default_engine_config();
   config.checks.channel_count = 0;
   config.temperature_channel = ehsa::engine::kNoChannel;
-  for (std::uint8_t ch : {0, 1, 2}) {
+  for (const std::uint8_t ch : {std::uint8_t{0}, std::uint8_t{1}, std::uint8_t{2}}) {
     ehsa::engine::ScreenedChannel& s = config.checks.channels[config.checks.channel_count++];
     s.channel = ch;
     s.role = ehsa::engine::ChannelRole::kRequired;

@@ -147,12 +147,13 @@ ReferenceWindow reference_features(const plant::HeliParams& base, const HeliCamp
   const long n = pre + std::lround(4.0 * c.window_s / p.controller.sample_period_s);
   plant::HeliInputs in;
   in.fuel_temp_k = kT40;
-  double q_sum = 0.0;
+  double q_sum = 0.0, relief_sum = 0.0;
   for (long k = 0; k < n; ++k) {
     in.command = mission.command(static_cast<double>(k) * p.controller.sample_period_s);
     const plant::HeliSensorFrame s = plant.step(in);
     if (k < pre) continue;
     q_sum += plant.truth().system[0].hp_flow_m3_s;
+    relief_sum += plant.truth().system[0].relief_m3_s;
     const core::SensorFrame f = plant::to_sensor_frame(s, plant::stroke_commands(plant.model(), in.command),
                                                        plant::HeliFrameContext{});
     for (auto& e : x) {
@@ -162,9 +163,12 @@ ReferenceWindow reference_features(const plant::HeliParams& base, const HeliCamp
   }
   ReferenceWindow out;
   out.mean_flow_m3_s = q_sum / static_cast<double>(n - pre);
+  // The plant check: a run with HS01's relief valve open is no reference (NaN: the median
+  // leaves it out).
+  const bool relief_open = relief_sum / static_cast<double>(n - pre) > kReliefWindowLimitM3S;
   for (int s = 0; s < kHeliSolutions; ++s) {
     const auto r = x[static_cast<std::size_t>(s)].finish();
-    out.feature[static_cast<std::size_t>(s)] = r.status == core::Status::kOk ? r.value : kNaN;
+    out.feature[static_cast<std::size_t>(s)] = r.status == core::Status::kOk && !relief_open ? r.value : kNaN;
   }
   return out;
 }
@@ -180,14 +184,18 @@ double tare_flow_once(const plant::HeliParams& base, const HeliCampaignConfig& c
   in.loads_on = false;  // on the ground at rest
   in.fuel_temp_k = temp_k;
   const long n = std::lround(3.0 / p.controller.sample_period_s);
-  double sum = 0.0;
+  double sum = 0.0, relief = 0.0;
   long used = 0;
   for (long k = 0; k < n; ++k) {
     (void)plant.step(in);
     if (k < 2 * n / 3) continue;
     sum += plant.truth().system[0].hp_flow_m3_s;
+    relief += plant.truth().system[0].relief_m3_s;
     ++used;
   }
+  // The plant check: with HS01's relief valve open the measurement is not the tare (the state
+  // of include/ehsa/plant/README.md; on seed 2 it turned a 4 l/min tare at 0 C into 27 l/min).
+  if (relief / static_cast<double>(used) > kReliefWindowLimitM3S) return kNaN;
   return sum / static_cast<double>(used);
 }
 
@@ -195,7 +203,15 @@ double tare_flow_once(const plant::HeliParams& base, const HeliCampaignConfig& c
 // one run of seed 2's calibration once came out far off (F_fo2's clean feature, kappa 6.4 for
 // the closed form's 1.2), where a single window on the plant decided the whole chain's law.
 constexpr std::uint64_t kCalibrationRepeats = 3;
-double median3(double a, double b, double c) { return std::max(std::min(a, b), std::min(std::max(a, b), c)); }
+// The median of the finite values among three (NaN: a run the plant check rejected).
+double median3(double a, double b, double c) {
+  const bool fa = std::isfinite(a), fb = std::isfinite(b), fc = std::isfinite(c);
+  if (fa && fb && fc) return std::max(std::min(a, b), std::min(std::max(a, b), c));
+  if (fa && fb) return 0.5 * (a + b);
+  if (fa && fc) return 0.5 * (a + c);
+  if (fb && fc) return 0.5 * (b + c);
+  return fa ? a : (fb ? b : (fc ? c : kNaN));
+}
 
 double tare_flow(const plant::HeliParams& base, const HeliCampaignConfig& c, double temp_k) {
   double v[kCalibrationRepeats];
@@ -444,11 +460,16 @@ const char* heli_solution_name(int solution) { return solution == 0 ? "solution-
 HeliCalibration calibrate_heli_features(const plant::HeliParams& p, const HeliCampaignConfig& c) {
   HeliCalibration cal;
   cal.tare_flow_m3_s = tare_flow(p, c, kT40);
+  if (!std::isfinite(cal.tare_flow_m3_s))
+    throw std::runtime_error("heli campaign: every tare measurement at 40 C had HS01's relief valve open");
   // The tare's change with the oil: measured at rest at 0 C too, as a power of mu_40 / mu(T).
   if (c.tare_temperature) {
     const double t0 = 273.15;
     const double ratio = features::filter_viscosity_ratio(extractor_config(c, 0.0, 0.0, 0.0, p, 1), t0);
-    cal.tare_viscosity_exponent = std::log(tare_flow(p, c, t0) / cal.tare_flow_m3_s) / std::log(ratio);
+    const double e = std::log(tare_flow(p, c, t0) / cal.tare_flow_m3_s) / std::log(ratio);
+    // Between a turbulent tare (0: null flows through sharp edges) and a laminar one (1: leaks);
+    // outside, the measurement is not the tare's (0 when none was valid).
+    cal.tare_viscosity_exponent = std::isfinite(e) ? std::clamp(e, 0.0, 1.0) : 0.0;
   }
   // The clean element's turbulent coefficient from its data sheet (the clean drop at the rated
   // flow and its laminar share: eq. 8's b rho = (1 - f_lam) dP_clean / Q_ref^2), for both
@@ -573,8 +594,14 @@ engine::EngineConfig heli_engine_config(const HeliCampaignConfig& c, const HeliC
 
 HeliCampaignResult run_heli_campaign(const plant::HeliParams& p, const HeliCampaignConfig& c) {
   check_config(c);
+  return run_heli_campaign(p, c, calibrate_heli_features(p, c));
+}
+
+HeliCampaignResult run_heli_campaign(const plant::HeliParams& p, const HeliCampaignConfig& c,
+                                     const HeliCalibration& calibration) {
+  check_config(c);
   HeliCampaignResult r;
-  r.calibration = calibrate_heli_features(p, c);
+  r.calibration = calibration;
   for (int s = 0; s < kHeliSolutions; ++s) {
     r.engine_config[static_cast<std::size_t>(s)] = heli_engine_config(c, r.calibration, p, s);
     const core::Status st = c.growth_form == prognosis::GrowthForm::kClogging

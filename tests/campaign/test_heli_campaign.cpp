@@ -53,7 +53,9 @@ const Runs& runs() {
     const auto dir = std::filesystem::temp_directory_path() / "ehsa_heli_campaign_test";
     out.one = ehsa::campaign::run_heli_campaign(p, short_campaign(1));
     (void)ehsa::campaign::write_heli_campaign(out.one, short_campaign(1), (dir / "one").string(), 0.0);
-    out.two = ehsa::campaign::run_heli_campaign(p, short_campaign(2));
+    // The calibration runs before the histories, on the calling thread; the second run reuses
+    // the first one's, so the comparison is the histories' under one and two jobs.
+    out.two = ehsa::campaign::run_heli_campaign(p, short_campaign(2), out.one.calibration);
     (void)ehsa::campaign::write_heli_campaign(out.two, short_campaign(2), (dir / "two").string(), 0.0);
     out.csv_one = read_file((dir / "one" / "heli_histories.csv").string());
     out.csv_two = read_file((dir / "two" / "heli_histories.csv").string());

@@ -178,6 +178,10 @@ engine::EngineConfig heli_engine_config(const HeliCampaignConfig& c, const HeliC
 // Throws std::invalid_argument for settings out of range, before anything runs; a history
 // stopped by a solver error is recorded as failed and the others go on.
 HeliCampaignResult run_heli_campaign(const plant::HeliParams& p, const HeliCampaignConfig& c);
+// The same with a calibration already made (calibrate_heli_features with the same plant and
+// settings: the histories then give the same results as the call above).
+HeliCampaignResult run_heli_campaign(const plant::HeliParams& p, const HeliCampaignConfig& c,
+                                     const HeliCalibration& calibration);
 // summary.json, heli_histories.csv and results.md in out_dir; returns the paths written.
 std::vector<std::string> write_heli_campaign(const HeliCampaignResult& r, const HeliCampaignConfig& c,
                                              const std::string& out_dir, double wall_s);
