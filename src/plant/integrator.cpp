@@ -12,9 +12,12 @@
 #endif
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "ehsa/plant/cvode_kernels.hpp"
 
@@ -342,6 +345,28 @@ void CvodeIntegrator::advance_to(double t_stop) {
   realtype t_ret = t_;
   const int flag = CVode(mem, t_stop, impl_->y.get(), &t_ret, CV_NORMAL);
   t_ = t_ret;
+  if (flag < 0) {
+    // Name the state that limits the step: the largest weighted local error estimate
+    // (CVodeGetEstLocalErrors x CVodeGetErrWeights) and the last step size, so a failure report
+    // points at a component, not only at a time. The failure path may allocate.
+    const sunindextype n = static_cast<sunindextype>(x_.size());
+    std::vector<double> ele(x_.size()), ewt(x_.size());
+    N_Vector ve = N_VMake_Serial(n, ele.data(), impl_->ctx.get());
+    N_Vector vw = N_VMake_Serial(n, ewt.data(), impl_->ctx.get());
+    realtype h_last = 0.0;
+    if (ve && vw && CVodeGetEstLocalErrors(mem, ve) == CV_SUCCESS && CVodeGetErrWeights(mem, vw) == CV_SUCCESS &&
+        CVodeGetLastStep(mem, &h_last) == CV_SUCCESS) {
+      std::size_t worst = 0;
+      for (std::size_t i = 1; i < ele.size(); ++i)
+        if (std::fabs(ele[i] * ewt[i]) > std::fabs(ele[worst] * ewt[worst])) worst = i;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "; last step %.3g s, largest weighted local error at state %zu (%.3g)",
+                    h_last, worst, ele[worst] * ewt[worst]);
+      impl_->last_message += buf;
+    }
+    if (ve) N_VDestroy(ve);
+    if (vw) N_VDestroy(vw);
+  }
   check(flag, "CVode");
   t_ = t_stop;  // CV_TSTOP_RETURN lands on t_stop exactly
 }

@@ -207,10 +207,23 @@ TEST(PumpTest, CavitatingControlChamberNeitherPullsTheYokeNorFallsFurther) {
   // Unfloored, the negative pressure pulls the yoke towards (and past) its full-stroke stop.
   EXPECT_LT(raw[1], dx[1] - 0.9 * std::fabs(pc) * arm / p.yoke_inertia_kg_m2);
   // Pressure: unfloored it falls; floored, the outflow's effect is gated down by 2.5e-5 (the
-  // gate at -100 p_m) and the inflow selector adds nothing: at least 1e4 times slower.
+  // gate at -100 p_m), the inflow selector adds nothing, and the vapour pin pulls the state back
+  // at soft_pos(-P_c, p_m) / tau: the rate is the pin's within the gated outflow (1e-4 of raw).
   ASSERT_LT(raw[2], 0.0);
-  EXPECT_LE(dx[2], 0.0);
-  EXPECT_GT(dx[2], 1e-4 * raw[2]);
+  const double pin = 0.5 * (-pc + std::sqrt(pc * pc + pm * pm)) / kCavitationPinS;
+  EXPECT_GT(dx[2], 0.0);
+  EXPECT_NEAR(dx[2], pin, 1e-4 * std::fabs(raw[2]));
+  // A state driven far below (the -2e10 Pa a campaign history reached without the pin) comes
+  // back at least at |P_c| / tau (the compensator's inflow at 25 MPa adds to it): to the floor's
+  // neighbourhood in a few tau, not in the ~1e4 s of the floor's refill alone.
+  const double far[3] = {0.0, 0.0, -2.0e10};
+  double dx_far[3];
+  pump_rhs(p, open, kDensity, kBeta, far, 2.5e7, kCase, dx_far, pm);
+  EXPECT_GE(dx_far[2], 2.0e10 / kCavitationPinS);
+  // Compensator closed (p_out below its cracking): the drain's back-flow alone refills, and the
+  // pin is still the floor of the rate.
+  pump_rhs(p, open, kDensity, kBeta, far, 1.0e6, kCase, dx_far, pm);
+  EXPECT_GE(dx_far[2], 2.0e10 / kCavitationPinS);
   // Well above the floor (10 bar) it changes nothing but the soft floor's own error:
   // p_m^2 / (4 P_c) = 25 Pa on 10 bar in the torque, a 1e-4 gate error in the flow.
   const double normal[3] = {0.1, 0.5, 1.0e6};

@@ -133,6 +133,14 @@ CompensatorFlows<T> compensator_flows(const PumpParams& p, double open_pressure_
 // Width of the inflow selector of a cavitating control chamber (m^3/s): 1e-2 .. 1e-3 of its
 // compensator flows (1e-5 .. 1e-4).
 inline constexpr double kCavitationFlowWidthM3S = 1.0e-7;
+// Time constant of the vapour pin below (s). It acts only where P_c < 0, a state with no
+// physical meaning (a liquid chamber cavitates at its vapour pressure, ~0), so its value does not
+// shape any physical transient; 10 ms is faster than the yoke (~50 ms). With 1 ms the first
+// campaign history it was tried on failed later in a TRA friction transient (CV_TOO_MUCH_WORK at
+// 20000 steps in one sample; the step limiter was the TRA rod speed, not P_c), a path the 10 ms
+// pin did not take: the history is chaotic in round-off, so that is luck, not proof (see
+// include/ehsa/plant/README.md, open states).
+inline constexpr double kCavitationPinS = 1.0e-2;
 struct PumpState {
   enum : int { kDestroke = 0, kDestrokeRate, kControlPressure, kCount };
 };
@@ -166,6 +174,16 @@ void pump_rhs(const PumpParams& p, double open_pressure_pa, double density, cons
     const double pm = cavitation_floor_pa, e = cavitation_floor_pa;
     const T gate = (soft_pos(pc, e) - soft_pos(pc - pm, e)) / pm;
     q_net = gate * q_net + (1.0 - gate) * soft_pos(q_net, kCavitationFlowWidthM3S);
+    // The vapour pins a cavitating chamber near its vapour pressure: a state below zero is
+    // pulled back at 1 / kCavitationPinS. Without it a numerical undershoot of P_c (at the start
+    // of a history, the trim ramp from the plant's rest state) had no way back but the floor's
+    // slow refill (beta(p_m) / V q, ~1e6 Pa/s), and the error control, relative to |P_c|, let it
+    // drift to -2e10 Pa: HS01 at full delivery on its relief valve for the first 31 s of a
+    // campaign history (16 of its 100 baseline windows). The pull is soft_pos(-P_c, p_m) / tau:
+    // p_m / (2 tau) at 0, 2.5 Pa / tau at 10 MPa, which a 1e-13 m^3/s flow balances (the
+    // operating point does not move).
+    dx[S::kControlPressure] = beta / volume * q_net + soft_pos(-pc, pm) * (1.0 / kCavitationPinS);
+    return;
   }
   dx[S::kControlPressure] = beta / volume * q_net;
 }
