@@ -24,6 +24,7 @@
 #include "ehsa/plant/heli/slow_states.hpp"
 #include "ehsa/plant/components/debris.hpp"
 #include "ehsa/prognosis/pump_wear.hpp"
+#include "heli_windows.hpp"
 #include "parallel.hpp"
 
 namespace ehsa::campaign {
@@ -35,7 +36,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kT40 = 313.15;
-constexpr double kReliefWindowLimitM3S = 0.5 / 60000.0;  // 0.5 l/min
+using detail::extractor_config;
+using detail::kReliefWindowLimitM3S;
+using detail::window_params;
 
 void check(bool ok, const char* key, double v, const char* limit) {
   if (ok) return;
@@ -68,49 +71,6 @@ void check_config(const HeliCampaignConfig& c) {
         "clogging, exponential, power_law or linear");
   check(c.particles >= 10 && c.particles <= engine::kMaxParticles, "particles", static_cast<double>(c.particles),
         "10 .. the engine's capacity");
-}
-
-// HS01's extractor of one solution (the engine's chain uses the same configuration).
-features::FilterResistanceConfig extractor_config(const HeliCampaignConfig& c, double tare_m3_s, double tare_exponent,
-                                                  double turbulent, const plant::HeliParams& p, int solution) {
-  features::FilterResistanceConfig f;
-  f.tare_viscosity_exponent = solution == 0 ? 0.0 : tare_exponent;
-  f.turbulent_coef_pa_s2_m6 = turbulent;
-  f.dp_channel = hc::system_channel(0, hc::kFilterDp);
-  f.temp_channel = hc::system_channel(0, hc::kOilTemp);
-  f.settle_s = c.settle_s;
-  f.min_flow_m3_s = c.min_flow_m3_s;
-  if (solution == 0) {
-    f.flow_source = features::FlowSource::kFlowChannel;
-    f.flow_channel = hc::system_channel(0, hc::kFlow);
-  } else {
-    f.flow_source = features::FlowSource::kRodSpeeds;
-    f.rod_count = plant::kHeliActuators;
-    for (int j = 0; j < plant::kHeliActuators; ++j) {
-      f.rod_channel[j] = hc::actuator_channel(j, hc::kRod);
-      f.rod_area_m2[j] = j < 3 ? p.mra.area_m2 : p.tra.area_m2;
-    }
-    f.tare_flow_m3_s = tare_m3_s;
-  }
-  // The plant's fluid (HELICOPTER.md 7: 83282 by default): its Vogel fit, and with fluid_laws its
-  // data sheet's own laws (Walther for 83282; 5606's is the Vogel fit) and thermal expansion.
-  const bool mil83282 = p.fluid.type == plant::kFluidMil83282;
-  f.viscosity = mil83282 ? features::kVogelMil83282 : features::VogelFit{};
-  if (c.fluid_laws) {
-    if (mil83282) {
-      f.walther_a = plant::kWalther83282A;
-      f.walther_b = plant::kWalther83282B;
-    }
-    f.thermal_expansion_1_k = p.fluid.thermal_expansion_1_k;
-  }
-  return f;
-}
-
-// The plant's parameters for the campaign's windows: the broadband frame motion scaled.
-plant::HeliParams window_params(const plant::HeliParams& p, const HeliCampaignConfig& c) {
-  plant::HeliParams q = p;
-  q.rotor.broadband_sd_m *= c.broadband_scale;
-  return q;
 }
 
 // Both solutions' features over 4 windows' worth of one pool segment at HS01 clogging c, 40 C,
