@@ -32,6 +32,7 @@
 
 #include "engine_fixtures.hpp"
 #include "ehsa/core/rng.hpp"
+#include "ehsa/eval/synthetic_clog.hpp"
 #include "ehsa/eval/synthetic_history.hpp"
 
 namespace {
@@ -169,6 +170,44 @@ std::vector<std::string> frame_lines() {
   return lines;
 }
 
+// Lines of the clogging engine's run (ehsa/eval/synthetic_clog.hpp, shared with the Cortex-M7
+// image): one per window, its inputs, calls, report and the filter's posterior of c.
+struct ClogLines {
+  std::vector<std::string> lines;
+  ehsa::eval::SyntheticClogRun run;
+  double last_true_clog = 0.0, last_clog_mean = 0.0;
+  double mid_true_rul_h = 0.0, mid_rul_median_h = 0.0;  ///< at the first window from c = 0.5
+};
+ClogLines clog_lines() {
+  ClogLines out;
+  const ehsa::eval::SyntheticClogConfig config;
+  const double eol_h = config.baseline_windows * config.baseline_step_h +
+                       config.failure_clog * config.life_h;
+  auto engine = std::make_unique<ehsa::engine::PhmClogEngine>();
+  HealthReport r;
+  struct Sink {
+    std::vector<Field> fields;
+    void field_u(const char* name, std::uint64_t v) { fields.push_back(integer(name, v)); }
+    void field_r(const char* name, double x) { fields.push_back(real(name, x)); }
+  };
+  out.run = ehsa::eval::run_synthetic_clog(
+      *engine, config, r, [](ehsa::eval::SyntheticClogCall, auto&& call) { return call(); },
+      [&](std::uint32_t k, const ehsa::eval::SyntheticClogWindow& w,
+          const ehsa::eval::SyntheticClogStep& st, const ehsa::engine::PhmClogEngine& e,
+          const HealthReport& rep) {
+        Sink sink;
+        ehsa::eval::synthetic_clog_fields(w, st, e, rep, sink);
+        out.lines.push_back(join("clog " + std::to_string(k), sink.fields));
+        out.last_true_clog = w.clog;
+        out.last_clog_mean = e.filter().mean(ehsa::prognosis::ClogGrowthModel::kC);
+        if (out.mid_true_rul_h == 0.0 && w.clog >= 0.5 && rep.chains[0].rul_valid) {
+          out.mid_true_rul_h = eol_h - w.usage_h;
+          out.mid_rul_median_h = rep.chains[0].rul_median_h;
+        }
+      });
+  return out;
+}
+
 std::vector<std::string> rng_lines() {
   std::vector<std::string> lines;
   const std::uint64_t seeds[][2] = {{1, 0}, {7, 0x5e11}, {0xdeadbeefULL, 3}};
@@ -270,4 +309,29 @@ TEST(DeterminismVectorsTest, EngineReportsOnBitFramesMatchTheRecordedBits) {
   for (const auto& l : lines) features += l.find(" feature_new=1") != std::string::npos;
   EXPECT_EQ(features, 6u) << "every BIT run must complete a feature, or the vectors miss it";
   compare_or_record("determinism_frames.txt", kHeader, lines);
+}
+
+// Seed 001's filter-clogging engine (PhmClogEngine) on a synthetic filter life of flight-window
+// frames (ehsa/eval/synthetic_clog.hpp): the F_fo1 extractor with its viscosity reference, the
+// detector to its alarm, the filter's updates on the h(c) likelihood, the RUL predictions to
+// c = 0.9. The Cortex-M7 image prints the same lines (.ci/embedded compares them).
+TEST(DeterminismVectorsTest, ClogEngineReportsOnFilterFramesMatchTheRecordedBits) {
+  const ClogLines c = clog_lines();
+  ASSERT_TRUE(c.run.initialized) << "the clog engine refused the scenario's configuration";
+  EXPECT_EQ(c.run.frames_refused, 0u);
+  EXPECT_EQ(c.run.windows, 119u);  // 30 baseline windows, 89 flights to c = 0.89
+  EXPECT_EQ(c.run.features, c.run.windows) << "every window must give its feature";
+  // The alarm after the 30 clean windows, before c = 0.1 (flight 10); it starts the filter, every
+  // later window updates it, and every one of these windows completes its own prediction, so
+  // the vectors cover the prior, the updates and the RUL.
+  ASSERT_GE(c.run.first_alarm_window, 30);
+  EXPECT_LT(c.run.first_alarm_window, 40);
+  const std::uint32_t from_alarm = c.run.windows - static_cast<std::uint32_t>(c.run.first_alarm_window);
+  EXPECT_EQ(c.run.filter_updates, from_alarm - 1u);
+  EXPECT_EQ(c.run.predictions, from_alarm);
+  // The chain's results make sense: c tracked to the end, the RUL at c = 0.5 within 20 %.
+  EXPECT_NEAR(c.last_clog_mean, c.last_true_clog, 0.025);
+  ASSERT_GT(c.mid_true_rul_h, 0.0);
+  EXPECT_NEAR(c.mid_rul_median_h / c.mid_true_rul_h, 1.0, 0.2);
+  compare_or_record("determinism_clog.txt", kHeader, c.lines);
 }
