@@ -1,20 +1,27 @@
 // Minimal bare-metal image for a Cortex-M7 (cmake/toolchains/cortex-m7.cmake): the PHM engine
-// in the reference configuration (N = 1000 particles, eval::synthetic_engine_config(7)) in
-// static storage, driven by an engine step loop:
+// in the reference configuration (N = 1000 particles, eval::synthetic_engine_config(7)) and seed
+// 001's filter-clogging engine (PhmClogEngine, N = 500, eval::synthetic_clog_engine_config()),
+// each in static storage, driven by engine step loops:
 //   1. six BIT runs of 2001 frames through PhmEngine::step (conditioning, pressure gain),
 //   2. re-init, then the whole synthetic feature history (history seed 3, up to its end of
 //      life) through step_feature with each pending RUL prediction run to completion (PF
 //      update plus prediction slices);
-//   3. the same history again with resampling after every update (the filter's worst case),
+//   3. the clogging engine on the synthetic filter life of ehsa/eval/synthetic_clog.hpp: 119
+//      flight windows of 2000 frames through step() and end_window() (F_fo1, detector, the
+//      filter on c and its rate), each window's prediction run to completion;
+//   4. the history of 2. again with resampling after every update (the filter's worst case),
 //      for the cost figures only.
 // Every engine call is counted in instructions (cycle_counter.h: SysTick under qemu's
 // -icount shift=0, calibrated on a loop of known length) and the "cost" lines report, per kind
 // of call, the largest and mean counts, the longest call against the configuration's cycle
 // budget (call_budget.hpp), the cost model's coefficients as measured here against the values
-// the configuration assumes, and how many calls the longest prediction took.
-// Every line of tests/golden/determinism_{frames,engine_h3_f7}.txt (recorded on x86-64 with
-// glibc) is printed through semihosting in exactly that format: the frame reports, and per
-// feature the history point ("in") and the report ("out"), so .ci/embedded compares the whole
+// the configuration assumes, and how many calls the longest prediction took; the "cost clog"
+// lines the same per-kind counts and the longest call of the clogging engine (whose
+// configuration has no cycle budget).
+// Every line of tests/golden/determinism_{frames,engine_h3_f7,clog}.txt (recorded on x86-64
+// with glibc) is printed through semihosting in exactly that format: the frame reports, per
+// feature the history point ("in") and the report ("out"), and per clogging window its line
+// ("clog", the fields of eval::synthetic_clog_fields()), so .ci/embedded compares the whole
 // vectors, line for line, the target's bits with the host's (newlib's libm instead of glibc's).
 // No heap, no stdio, no exceptions: the link map is checked for malloc/free/new/delete and the
 // unwinder by .ci/embedded.
@@ -26,6 +33,8 @@
 #include "ehsa/core/ehsa_channels.hpp"
 #include "ehsa/core/rng.hpp"
 #include "ehsa/engine/phm_engine.hpp"
+// The clogging scenario (configuration, frames, driver and line fields), allocation-free.
+#include "ehsa/eval/synthetic_clog.hpp"
 // Only the header's configuration and closed forms (synthetic_engine_config,
 // SyntheticHistoryConfig, synthetic_eol_h); its std::vector generator is not used here.
 #include "ehsa/eval/synthetic_history.hpp"
@@ -35,19 +44,29 @@
 namespace {
 
 using ehsa::engine::HealthReport;
+using ehsa::engine::PhmClogEngine;
 using ehsa::engine::PhmEngine;
 
 // A trivially destructible engine needs no atexit registration (nothing of the C library's
 // exit machinery is linked); this is what lets it live in .bss.
 static_assert(std::is_trivially_destructible_v<PhmEngine>, "engine must not need atexit");
+static_assert(std::is_trivially_destructible_v<PhmClogEngine>, "engine must not need atexit");
 PhmEngine g_engine;
+PhmClogEngine g_clog_engine;
 
-// Line buffer and formatting without stdio (newlib's printf family may allocate).
+// Line buffer and formatting without stdio (newlib's printf family may allocate). A line that
+// does not fit (with its '\n' and '\0') is cut and fails the run (g_line_cut) rather than
+// silently differ from the golden file.
 char g_line[1024];
 std::size_t g_len = 0;
+bool g_line_cut = false;
 
+void put_char(char c) {
+  if (g_len + 2 < sizeof g_line) g_line[g_len++] = c;
+  else g_line_cut = true;
+}
 void put(const char* s) {
-  while (*s != '\0' && g_len + 1 < sizeof g_line) g_line[g_len++] = *s++;
+  while (*s != '\0') put_char(*s++);
 }
 void put_u(std::uint64_t v) {
   char buf[24];
@@ -56,14 +75,14 @@ void put_u(std::uint64_t v) {
     buf[n++] = static_cast<char>('0' + v % 10);
     v /= 10;
   } while (v != 0);
-  while (n > 0 && g_len + 1 < sizeof g_line) g_line[g_len++] = buf[--n];
+  while (n > 0) put_char(buf[--n]);
 }
 void put_hex(double x) {
   std::uint64_t b = 0;
   std::memcpy(&b, &x, sizeof b);
   for (int k = 15; k >= 0; --k) {
     const unsigned d = static_cast<unsigned>((b >> (4 * k)) & 0xFu);
-    if (g_len + 1 < sizeof g_line) g_line[g_len++] = static_cast<char>(d < 10 ? '0' + d : 'a' + d - 10);
+    put_char(static_cast<char>(d < 10 ? '0' + d : 'a' + d - 10));
   }
 }
 void field_u(const char* name, std::uint64_t v) {
@@ -244,8 +263,44 @@ bool run_features(HealthReport& r, bool resample_every_update) {
   return predictions > 0;  // the vectors must cover prognosis
 }
 
-void print_cost(const char* kind, const CallCost& c) {
-  put("cost call kind=");
+// The clogging engine on the synthetic filter life, as clog_lines() in
+// test_determinism_vectors.cpp runs it (same driver, same fields), every call timed.
+CallCost g_clog_cost[3];  // by eval::SyntheticClogCall
+std::uint64_t g_clog_update_max = 0;  // the longest end_window() that updated the filter
+
+bool run_clog() {
+  HealthReport r;  // a fresh report, as the test's
+  struct Sink {
+    void field_u(const char* name, std::uint64_t v) const { ::field_u(name, v); }
+    void field_r(const char* name, double x) const { ::field_r(name, x); }
+  };
+  const auto run = ehsa::eval::run_synthetic_clog(
+      g_clog_engine, ehsa::eval::SyntheticClogConfig{}, r,
+      [&](ehsa::eval::SyntheticClogCall kind, auto&& call) {
+        const std::uint32_t t0 = ehsa_cycles_now();
+        const ehsa::core::Status s = call();
+        const std::uint64_t insns = ehsa_cycles_elapsed(t0, ehsa_cycles_now()) * g_insns_per_tick;
+        g_clog_cost[static_cast<int>(kind)].add(insns);
+        if (kind == ehsa::eval::SyntheticClogCall::kEndWindow && r.chains[0].feature_new &&
+            r.chains[0].prognosis_active && insns > g_clog_update_max)
+          g_clog_update_max = insns;
+        return s;
+      },
+      [&](std::uint32_t k, const ehsa::eval::SyntheticClogWindow& w,
+          const ehsa::eval::SyntheticClogStep& st, const PhmClogEngine& e, const HealthReport& rep) {
+        put("clog ");
+        put_u(k);
+        Sink sink;
+        ehsa::eval::synthetic_clog_fields(w, st, e, rep, sink);
+        flush();
+      });
+  // The vectors must cover detection and prognosis (the test checks the same run in detail).
+  return run.initialized && run.frames_refused == 0 && run.first_alarm_window >= 0 &&
+         run.filter_updates > 0 && run.predictions > 0;
+}
+
+void print_cost(const char* kind, const CallCost& c, const char* tag = "cost call kind=") {
+  put(tag);
   put(kind);
   field_u("calls", c.calls);
   field_u("max_insns", c.max_insns);
@@ -294,6 +349,24 @@ void print_costs() {
   flush();
 }
 
+void print_clog_costs() {
+  print_cost("step", g_clog_cost[0], "cost clog kind=");
+  print_cost("end_window", g_clog_cost[1], "cost clog kind=");
+  print_cost("continue_prediction", g_clog_cost[2], "cost clog kind=");
+  std::uint64_t longest = 0;
+  for (const CallCost& c : g_clog_cost)
+    if (c.max_insns > longest) longest = c.max_insns;
+  const ehsa::engine::EngineConfig& c = g_clog_engine.config();
+  put("cost clog_longest");
+  field_u("insns", longest);
+  field_u("updating_end_window_insns", g_clog_update_max);
+  field_u("call_cycle_budget", c.call_cycle_budget);
+  field_u("prediction_budget_in_use", g_clog_engine.prediction_budget_in_use());
+  field_u("particles", c.chains[0].filter.particle_count);
+  field_u("engine_bytes", sizeof(PhmClogEngine));
+  flush();
+}
+
 }  // namespace
 
 int main() {
@@ -306,9 +379,15 @@ int main() {
   g_insns_per_tick = (2000000u + ticks / 2) / ticks;
   if (!run_frames(r)) return 1;
   if (!run_features(r, false)) return 1;
+  if (!run_clog()) return 1;
   g_vectors = false;
   if (!run_features(r, true)) return 1;
   print_costs();
+  print_clog_costs();
+  if (g_line_cut) {
+    ehsa_semihost_write0("ehsa-baremetal: a line did not fit its buffer\n");
+    return 1;
+  }
   ehsa_semihost_write0("ehsa-baremetal: done\n");
   return 0;
 }
