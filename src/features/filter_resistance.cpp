@@ -50,13 +50,29 @@ Status FilterResistanceExtractor::configure(const FilterResistanceConfig& c,
   settle_samples_ = detail::settle_count(c.settle_s, sample_hz);
   warmup_samples_ = c.flow_source == FlowSource::kFlowChannel ? 0u
                                                               : detail::settle_count(5.0 * d[0].tau_s(), sample_hz);
+  sample_period_s_ = 1.0 / sample_hz;
+  // A frame more than 1.5 sample periods after the previous one follows dropped frames.
+  gap_limit_us_ = static_cast<std::uint64_t>(1.5e6 / sample_hz);
   samples_ = used_ = 0;
   sum_ = 0.0;
   return Status::kOk;
 }
 
 double FilterResistanceExtractor::raw_flow(const core::SensorFrame& f) noexcept {
+  const bool gap = f.time_us > last_time_us_ && f.time_us - last_time_us_ > gap_limit_us_;
+  last_time_us_ = f.time_us;
   if (config_.flow_source == FlowSource::kFlowChannel) return f.value[config_.flow_channel];
+  if (gap) {
+    // Frames were dropped (the engine's screen refuses a frame whose filter dP saturates its
+    // range, as in cold oil near the element's end of life): the backward difference would take
+    // the position change over the gap for one sample's and read the speed that many times too
+    // high (F_fo2 came out 43 % low at c = 0.9 and 0 C). Each speed is held across the gap: the
+    // derivative restarts on the ramp of its last speed through the new position.
+    for (std::uint32_t i = 0; i < config_.rod_count; ++i) {
+      const double v = speed_[i].value();
+      speed_[i].reset(f.value[config_.rod_channel[i]] - v * sample_period_s_, v);
+    }
+  }
   double rectified = 0.0, signed_sum = 0.0;
   for (std::uint32_t i = 0; i < config_.rod_count; ++i) {
     speed_[i].update_screened(f.value[config_.rod_channel[i]]);
@@ -79,6 +95,7 @@ double FilterResistanceExtractor::tare_at(const core::SensorFrame& f) const noex
 void FilterResistanceExtractor::begin(const core::SensorFrame& first) noexcept {
   samples_ = used_ = 0;
   sum_ = 0.0;
+  last_time_us_ = first.time_us;
   // Filters start at the window's first sample (no start-up transient from zero).
   lp_dp_.reset(first.value[config_.dp_channel]);
   if (config_.flow_source == FlowSource::kFlowChannel) {

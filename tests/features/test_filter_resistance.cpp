@@ -174,6 +174,50 @@ TEST(FilterResistance, ARodMovingFromTheFirstSampleGivesNoStartUpTransient) {
   EXPECT_NEAR(r.value / (dp / (c.rod_area_m2[0] * v + c.tare_flow_m3_s)), 1.0, 1e-3);
 }
 
+// Frames dropped inside the window (the engine's screen refuses a frame whose filter dP is out
+// of its range): the rod speeds are held across the gap. Differenced over a 50-sample gap, one
+// sample's speed would read 50 times the rod's, and through the 0.5 Hz low-pass this one gap
+// takes the window's feature 1.9 % low (many gaps, as in cold oil at c = 0.9 on the plant: 43 %);
+// held, the feature is the gap-free one within 1e-3.
+TEST(FilterResistance, DroppedFramesDoNotReadAsARodSpeedStep) {
+  FilterResistanceConfig c;
+  c.dp_channel = kDp;
+  c.temp_channel = kTemp;
+  c.flow_source = FlowSource::kRodSpeeds;
+  c.rod_count = 1;
+  c.rod_channel[0] = kRod0;
+  c.rod_area_m2[0] = 20e-4;
+  c.tare_flow_m3_s = 4.0 / 6.0e4;
+  c.min_flow_m3_s = 0.0;
+  c.settle_s = 0.5;
+  const double v = 0.05, dp = 1.0e5;
+  const auto fill = [&](int k, SensorFrame& f) {
+    f.time_us = static_cast<std::uint64_t>(k) * 1000u;
+    f.value[kDp] = dp;
+    f.value[kTemp] = 313.15;
+    f.value[kRod0] = -0.05 + v * k / kHz;
+  };
+  const auto feature = [&](int gap_from, int gap_to) {
+    FilterResistanceExtractor x;
+    EXPECT_EQ(x.configure(c, kHz), Status::kOk);
+    SensorFrame f;
+    f.channel_count = 8;
+    fill(0, f);
+    x.begin(f);
+    for (int k = 0; k < 2000; ++k) {
+      if (k >= gap_from && k < gap_to) continue;  // dropped before the extractor
+      fill(k, f);
+      x.add(f);
+    }
+    return x.finish();
+  };
+  const auto whole = feature(0, 0), gapped = feature(1000, 1050);
+  ASSERT_EQ(whole.status, Status::kOk);
+  ASSERT_EQ(gapped.status, Status::kOk);
+  EXPECT_NEAR(gapped.value / whole.value, 1.0, 1e-3);
+  EXPECT_NEAR(whole.value / (dp / (c.rod_area_m2[0] * v + c.tare_flow_m3_s)), 1.0, 1e-3);
+}
+
 // dP = a mu Q + b rho Q^2 (eq. 8): with the turbulent coefficient the feature is a mu_40 at any
 // flow (1e-12: the same arithmetic); without it, it rises with Q by b rho Q.
 TEST(FilterResistance, TheTurbulentCorrectionLeavesTheLaminarResistanceAtAnyFlow) {

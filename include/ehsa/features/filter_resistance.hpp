@@ -21,7 +21,8 @@
 // (5 time constants of speed_bandwidth_hz) both low-passes restart from the current dP_f and
 // flow estimate, so their ratio carries no start-up transient (started from the tare, the flow's
 // low-pass lagged a moving rod's flow and a 2 s window's ratio came out about a third too
-// high). The viscosity law is
+// high). Frames more than 1.5 sample periods apart (time_us) follow dropped frames: the rod
+// speeds are held across the gap, not differenced over it. The viscosity law is
 // the fluid's own (kVogelMil83282 for the helicopter's oil). Allocation-free, no exceptions.
 #include <cstdint>
 
@@ -106,6 +107,9 @@ class FilterResistanceExtractor {
   signal::LowPass2 lp_q_{};
   signal::Derivative speed_[kMaxFlowRods]{};
   std::uint32_t warmup_samples_ = 0;  ///< rod sources: the derivatives' start-up (5 tau)
+  double sample_period_s_ = 0.0;
+  std::uint64_t gap_limit_us_ = 0;    ///< frames further apart follow dropped frames
+  std::uint64_t last_time_us_ = 0;
 };
 
 }  // namespace ehsa::features
