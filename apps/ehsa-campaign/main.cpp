@@ -19,10 +19,12 @@
 
 #include "ehsa/campaign/campaign.hpp"
 #include "ehsa/campaign/heli_campaign.hpp"
+#include "ehsa/campaign/heli_selection.hpp"
 #include "ehsa/campaign/selection.hpp"
 #include "ehsa/campaign/settings.hpp"
 #include "ehsa/campaign/shard.hpp"
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <unistd.h>
@@ -191,6 +193,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"clogging", "exponential"}));
   heli_cmd->add_option("--detector-floor", heli.detector_min_relative_sd,
                        "the detectors' repeatability floor, relative sd, solutions 01 and 02");
+  bool heli_select = false;
+  ehsa::campaign::HeliSelectionConfig heli_selection;
+  heli_cmd->add_flag("--select", heli_select,
+                     "rank the HP-filter feature candidates on the plant (campaign/heli_selection.hpp) instead of "
+                     "running histories: writes ranking.md and selection_points.csv");
+  heli_cmd->add_option("--select-runs", heli_selection.runs, "plant runs per clogging level and temperature (default 2)")
+      ->check(CLI::Range(1, 100));
   bool heli_plots = true;
   heli_cmd->add_flag("!--no-plots", heli_plots, "skip the PNG plots");
   heli_cmd->add_option("--config", heli_config_path,
@@ -288,6 +297,34 @@ int main(int argc, char** argv) {
       for (const auto& a : heli_params) ehsa::sim::apply_heli_param_override(p, a);
       heli.growth_form = heli_growth == "clogging" ? ehsa::prognosis::GrowthForm::kClogging
                                                    : ehsa::prognosis::GrowthForm::kExponential;
+      if (heli_select) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto r = ehsa::campaign::run_heli_selection(p, heli, heli_selection);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const std::string table = ehsa::campaign::heli_ranking_markdown(r);
+        try {
+          std::filesystem::create_directories(heli_out);
+          std::ofstream md(heli_out + "/ranking.md");
+          md << table;
+          std::ofstream csv(heli_out + "/selection_points.csv");
+          csv << "clogging,oil_temp_k,confounder,run,window";
+          for (const auto& n : r.names) csv << "," << n;
+          csv << "\n";
+          csv.precision(9);
+          for (const auto& pt : r.points) {
+            csv << pt.clogging << "," << pt.oil_temp_k << "," << pt.confounder << "," << pt.run << "," << pt.window;
+            for (double v : pt.values) csv << "," << v;
+            csv << "\n";
+          }
+          if (!md || !csv) throw std::runtime_error("cannot write " + heli_out + "/ranking.md or selection_points.csv");
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "ehsa-campaign: error: %s\n", e.what());
+          return 4;
+        }
+        std::printf("ehsa-campaign heli --select: %zu points, %.1f s wall (%d jobs)\n\n%s\nresults: %s/ranking.md\n",
+                    r.points.size(), wall, heli.jobs, table.c_str(), heli_out.c_str());
+        return 0;
+      }
       const auto t0 = std::chrono::steady_clock::now();
       const auto r = ehsa::campaign::run_heli_campaign(p, heli);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "ehsa/campaign/heli_campaign.hpp"
+#include "ehsa/campaign/heli_selection.hpp"
 #include "ehsa/plant/heli/params.hpp"
 
 namespace {
@@ -125,6 +126,78 @@ TEST(HeliCampaign, RefusesSettingsOutOfRangeNamingTheKey) {
     FAIL() << "accepted c_eol 1.2";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("c_eol"), std::string::npos) << e.what();
+  }
+}
+
+// The feature selection (campaign/heli_selection.hpp) on a short sweep, on the campaign's
+// calibration: 3 clogging levels x 0 and 40 C, one run of two windows each, and the confounders.
+const ehsa::campaign::HeliSelectionResult& selection() {
+  static const ehsa::campaign::HeliSelectionResult r = [] {
+    ehsa::campaign::HeliSelectionConfig s;
+    s.clogging = {0.0, 0.45, 0.9};
+    s.temps_k = {273.15, 313.15};
+    s.runs = 1;
+    s.windows_per_run = 2;
+    return ehsa::campaign::run_heli_selection(ehsa::plant::HeliParams{}, short_campaign(2), s, runs().one.calibration);
+  }();
+  return r;
+}
+
+const ehsa::campaign::HeliCandidateScore& candidate(const std::string& name) {
+  for (const auto& c : selection().ranking)
+    if (c.base.name == name) return c;
+  ADD_FAILURE() << "no candidate " << name;
+  return selection().ranking.front();
+}
+
+// Mean of candidate f over the clean points at clogging c and temperature t.
+double level_mean(std::size_t f, double c, double t) {
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& p : selection().points) {
+    if (p.confounder != 0 || p.clogging != c || p.oil_temp_k != t || !std::isfinite(p.values[f])) continue;
+    sum += p.values[f];
+    ++n;
+  }
+  return n > 0 ? sum / n : std::nan("");
+}
+
+// Seed 001's feature, with the campaign's corrections, is the clogging's: rank correlation and
+// monotone level means; referred to 40 C it moves by under 2 % of its clean-to-end-of-life span
+// in 0 C oil, and neither a worn pump (2 um) nor four worn HS01 piston seals (2.7 mm^3 each) move
+// it by 2 % (the sweep on seed 101 measured 0.000 for all three). The filter dP alone is worse
+// referred (it keeps the flow's and the turbulent share's dependence), so it ranks below.
+TEST(HeliSelection, FFo1IsTheCloggingsAndIsolatedFromTemperatureAndWear) {
+  const auto& f = candidate("F_fo1");
+  // 3 levels of 4 tied points: a perfect ordering's rank correlation is 0.946 with the ties.
+  EXPECT_GT(f.base.spearman, 0.94);
+  EXPECT_EQ(f.base.monotonicity, 1.0);
+  EXPECT_LT(f.confusion_temp, 0.02);
+  EXPECT_LT(f.confusion_pump, 0.02);
+  EXPECT_LT(f.confusion_seal, 0.02);
+  EXPECT_GT(f.base.score, candidate("dP_f-40C").base.score);
+  for (std::size_t k = 1; k < selection().ranking.size(); ++k)
+    EXPECT_GE(selection().ranking[k - 1].base.score, selection().ranking[k].base.score);
+  EXPECT_EQ(selection().names.size(), selection().ranking.size());
+}
+
+// At c = 0.9 in 0 C oil the 10 bar filter-dP transducer saturates at the manoeuvre's flow peaks:
+// the frames it invalidates are left out (as the engine's screen does), so F_fo1 still reads the
+// 40 C value within 2 % (the sweep measured -0.4 %; fed the clipped readings it read 9 % low).
+TEST(HeliSelection, ASaturatedFilterDpInColdOilIsLeftOutNotReadAsALowerDrop) {
+  const double cold = level_mean(0, 0.9, 273.15), warm = level_mean(0, 0.9, 313.15);
+  ASSERT_TRUE(std::isfinite(cold) && std::isfinite(warm));
+  EXPECT_NEAR(cold / warm, 1.0, 0.02);
+}
+
+TEST(HeliSelection, RefusesSettingsOutOfRangeNamingTheKey) {
+  ehsa::campaign::HeliSelectionConfig s;
+  s.temps_k = {273.15};  // no 40 C reference
+  try {
+    (void)ehsa::campaign::run_heli_selection(ehsa::plant::HeliParams{}, short_campaign(1), s, runs().one.calibration);
+    FAIL() << "accepted a sweep without 40 C";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("temperatures"), std::string::npos) << e.what();
   }
 }
 
