@@ -1,6 +1,7 @@
 #include "ehsa/features/filter_resistance.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace ehsa::features {
 
@@ -51,6 +52,8 @@ Status FilterResistanceExtractor::configure(const FilterResistanceConfig& c,
   warmup_samples_ = c.flow_source == FlowSource::kFlowChannel ? 0u
                                                               : detail::settle_count(5.0 * d[0].tau_s(), sample_hz);
   sample_period_s_ = 1.0 / sample_hz;
+  nu40_cst_ = c.walther_b > 0.0 ? walther_nu_cst(313.15, c.walther_a, c.walther_b) : 0.0;
+  memo_temp_k_ = std::numeric_limits<double>::quiet_NaN();
   // A frame more than 1.5 sample periods after the previous one follows dropped frames.
   gap_limit_us_ = static_cast<std::uint64_t>(1.5e6 / sample_hz);
   samples_ = used_ = 0;
@@ -137,7 +140,15 @@ double filter_viscosity_ratio(const FilterResistanceConfig& c, double t) noexcep
 }
 
 double FilterResistanceExtractor::viscosity_ratio(double t) const noexcept {
-  return filter_viscosity_ratio(config_, t);
+  // One evaluation per sample: the rod sources' tare and the ratio's referral ask for the same
+  // temperature (the bit pattern decides; NaN never matches, and is recomputed).
+  if (t == memo_temp_k_) return memo_ratio_;
+  double r = config_.walther_b > 0.0 ? walther_viscosity_ratio_to_40c(t, config_.walther_a, config_.walther_b, nu40_cst_)
+                                     : viscosity_ratio_to_40c(t, config_.viscosity);
+  if (config_.thermal_expansion_1_k > 0.0) r *= density_ratio_to_40c(t, config_.thermal_expansion_1_k);
+  memo_temp_k_ = t;
+  memo_ratio_ = r;
+  return r;
 }
 
 FeatureResult FilterResistanceExtractor::finish() const noexcept {

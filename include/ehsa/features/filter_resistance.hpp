@@ -25,6 +25,7 @@
 // speeds are held across the gap, not differenced over it. The viscosity law is
 // the fluid's own (kVogelMil83282 for the helicopter's oil). Allocation-free, no exceptions.
 #include <cstdint>
+#include <limits>
 
 #include "ehsa/core/sensor_frame.hpp"
 #include "ehsa/core/status.hpp"
@@ -110,6 +111,9 @@ class FilterResistanceExtractor {
   double sample_period_s_ = 0.0;
   std::uint64_t gap_limit_us_ = 0;    ///< frames further apart follow dropped frames
   std::uint64_t last_time_us_ = 0;
+  double nu40_cst_ = 0.0;             ///< Walther's nu(40 C), computed at configure()
+  mutable double memo_temp_k_ = std::numeric_limits<double>::quiet_NaN();  ///< the last temperature's mu_40 / mu(T)
+  mutable double memo_ratio_ = 0.0;
 };
 
 }  // namespace ehsa::features

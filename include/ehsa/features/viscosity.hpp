@@ -37,10 +37,17 @@ inline double viscosity_ratio_to_40c(double temperature_k, const VogelFit& fit =
 
 // Walther's law, log10 log10(nu_cSt + 0.7) = a - b log10 T (ASTM D341; the plant's 83282 fit is
 // a = 8.9675, b = 3.5662): nu(40 C) / nu(T). NaN for a non-positive temperature.
-inline double walther_viscosity_ratio_to_40c(double temperature_k, double a, double b) noexcept {
+// Walther's nu (cSt) at temperature_k.
+inline double walther_nu_cst(double temperature_k, double a, double b) noexcept {
+  return std::pow(10.0, std::pow(10.0, a - b * std::log10(temperature_k))) - 0.7;
+}
+// The same ratio on a nu(40 C) computed once (walther_nu_cst(313.15, a, b)): the same result.
+inline double walther_viscosity_ratio_to_40c(double temperature_k, double a, double b, double nu40_cst) noexcept {
   if (!(temperature_k > 0.0)) return std::numeric_limits<double>::quiet_NaN();
-  const auto nu_cst = [a, b](double t) { return std::pow(10.0, std::pow(10.0, a - b * std::log10(t))) - 0.7; };
-  return nu_cst(313.15) / nu_cst(temperature_k);
+  return nu40_cst / walther_nu_cst(temperature_k, a, b);
+}
+inline double walther_viscosity_ratio_to_40c(double temperature_k, double a, double b) noexcept {
+  return walther_viscosity_ratio_to_40c(temperature_k, a, b, walther_nu_cst(313.15, a, b));
 }
 
 // rho(40 C) / rho(T) for rho = rho_0 (1 - alpha (T - 288.15 K)): turns a kinematic viscosity
