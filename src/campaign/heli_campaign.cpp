@@ -236,7 +236,7 @@ class EngineFeed final : public plant::LifeObserver {
     // A plant check: HS01's relief valve passes nothing in normal operation (its cracking is
     // above the compensator's dead-head); a window with more than 0.5 l/min through it on
     // average is counted (the feature of such a window sees a wrong flow split).
-    if (relief_sum_m3_ > kReliefWindowLimitM3S * window_duration_s(w)) ++out_.relief_windows;
+    if (relief_sum_m3_ > kReliefWindowLimitM3S * window_s_) ++out_.relief_windows;
     relief_sum_m3_ = 0.0;
     for (std::size_t k = 0; k < engines_.size(); ++k) {
       engine::HealthReport& r = reports_[k];
@@ -307,7 +307,6 @@ class EngineFeed final : public plant::LifeObserver {
   std::array<std::unique_ptr<Engine>, kHeliSolutions>& engines_;
   HeliHistoryResult& out_;
   std::array<ScoredSeries, kHeliSolutions>& series_;
-  double window_duration_s(const plant::LifeWindow&) const noexcept { return window_s_; }
   double c_eol_;
   double window_s_ = 0.0;
   double relief_sum_m3_ = 0.0;
