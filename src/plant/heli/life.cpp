@@ -52,6 +52,7 @@ std::vector<FlightRecord> run_life(const HeliParams& p, const LifeSettings& s, L
     check_setting("vibration_min", s.vibration_min, 0.0, s.vibration_max, "-");
     check_setting("pool_size", static_cast<double>(s.pool.size()), 1.0, 1e6, "-");
     check_setting("transition_s", s.transition_s, 0.0, 60.0, "s");
+    check_setting("startup_s", s.startup_s, 0.0, 60.0, "s");
     check_setting("window_segment", s.window_segment, -1.0, static_cast<double>(s.pool.size()) - 1.0, "-");
   } else {
     check_setting("flight_duration_h", s.flight_duration_h, 0.01, 24.0, "FH");
@@ -125,7 +126,7 @@ std::vector<FlightRecord> run_life(const HeliParams& p, const LifeSettings& s, L
     // are flown first and counted once (usage scale 1 times the acceleration: they happen once,
     // not all flight long);
     // then each window sample stands for (flight duration / window) of the flight's usage.
-    const long transition = s.drawn_flights ? std::lround(s.transition_s / dt) : 0;
+    const long transition = s.drawn_flights ? std::lround((s.transition_s + (f == 0 ? s.startup_s : 0.0)) / dt) : 0;
     LifeWindow lw;
     lw.flight = f;
     lw.after_install = installed;

@@ -81,8 +81,8 @@ TEST(HeliLifeTest, DrawnFlightsFollowTheirDrawsAndStreams) {
     EXPECT_LT(std::abs(r.ledger_balance_m3), 1e-13 * r.ledger_produced_m3);
   }
   EXPECT_NEAR(fh, 6.0, 1e-12);
-  // The flown hours plus each flight's transition, counted once.
-  const double flown_s = 6.0 * 3600.0 + static_cast<double>(a.size()) * s.transition_s;
+  // The flown hours plus each flight's transition and the first flight's start-up, counted once.
+  const double flown_s = 6.0 * 3600.0 + static_cast<double>(a.size()) * s.transition_s + s.startup_s;
   EXPECT_NEAR(a.back().pump_worn_m3 / (pump_rate_m3_s(p) * flown_s), 1.0, 1e-12);
   // Same history: the same bits; another history: other draws.
   const std::vector<FlightRecord> b = run_life(p, s);
