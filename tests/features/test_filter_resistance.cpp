@@ -29,6 +29,19 @@ FilterResistanceConfig flow_config() {
   return c;
 }
 
+// F_fo2 on one rod of 20 cm^2 with a 4 l/min tare.
+FilterResistanceConfig one_rod_config() {
+  FilterResistanceConfig c;
+  c.dp_channel = kDp;
+  c.temp_channel = kTemp;
+  c.flow_source = FlowSource::kRodSpeeds;
+  c.rod_count = 1;
+  c.rod_channel[0] = kRod0;
+  c.rod_area_m2[0] = 20e-4;
+  c.tare_flow_m3_s = 4.0 / 6.0e4;
+  return c;
+}
+
 // Runs n samples; fill(k, frame) sets the channels of sample k.
 template <class Fill>
 ehsa::features::FeatureResult run(FilterResistanceExtractor& x, int n, Fill fill) {
@@ -152,14 +165,7 @@ TEST(FilterResistance, RodSpeedFlowIsRectifiedOrSignedAsConfigured) {
 // with tau 32 ms, and the 0.5 Hz low-pass spreads it over the window: 4.9e-4 measured with 5 tau
 // (2.8e-3 with 3 tau).
 TEST(FilterResistance, ARodMovingFromTheFirstSampleGivesNoStartUpTransient) {
-  FilterResistanceConfig c;
-  c.dp_channel = kDp;
-  c.temp_channel = kTemp;
-  c.flow_source = FlowSource::kRodSpeeds;
-  c.rod_count = 1;
-  c.rod_channel[0] = kRod0;
-  c.rod_area_m2[0] = 20e-4;
-  c.tare_flow_m3_s = 4.0 / 6.0e4;
+  FilterResistanceConfig c = one_rod_config();
   c.min_flow_m3_s = 0.0;
   c.settle_s = 0.5;
   const double v = 0.05, dp = 1.0e5;  // 6 l/min through the rod plus the 4 l/min tare
@@ -180,14 +186,7 @@ TEST(FilterResistance, ARodMovingFromTheFirstSampleGivesNoStartUpTransient) {
 // takes the window's feature 1.9 % low (many gaps, as in cold oil at c = 0.9 on the plant: 43 %);
 // held, the feature is the gap-free one within 1e-3.
 TEST(FilterResistance, DroppedFramesDoNotReadAsARodSpeedStep) {
-  FilterResistanceConfig c;
-  c.dp_channel = kDp;
-  c.temp_channel = kTemp;
-  c.flow_source = FlowSource::kRodSpeeds;
-  c.rod_count = 1;
-  c.rod_channel[0] = kRod0;
-  c.rod_area_m2[0] = 20e-4;
-  c.tare_flow_m3_s = 4.0 / 6.0e4;
+  FilterResistanceConfig c = one_rod_config();
   c.min_flow_m3_s = 0.0;
   c.settle_s = 0.5;
   const double v = 0.05, dp = 1.0e5;
@@ -276,14 +275,7 @@ TEST(FilterResistance, TheFluidsWaltherLawAndDensityReferTheDynamicViscosity) {
 // The tare follows the oil as (mu_40 / mu(T))^e: with the rods at rest the estimated flow is the
 // tare at the sample's temperature (1e-9: the low-pass of a constant).
 TEST(FilterResistance, TheTareFollowsTheOilByItsExponent) {
-  FilterResistanceConfig c;
-  c.dp_channel = kDp;
-  c.temp_channel = kTemp;
-  c.flow_source = FlowSource::kRodSpeeds;
-  c.rod_count = 1;
-  c.rod_channel[0] = kRod0;
-  c.rod_area_m2[0] = 20e-4;
-  c.tare_flow_m3_s = 4.0 / 6.0e4;
+  FilterResistanceConfig c = one_rod_config();
   c.tare_viscosity_exponent = 0.3;
   c.min_flow_m3_s = 0.0;
   const double t = 273.15, dp = 5.0e4;
