@@ -87,14 +87,7 @@ ReferenceWindow reference_features(const plant::HeliParams& base, const HeliCamp
   for (auto& s : p.condition.system) s.oil_temp_k = kT40;
   p.condition.system[0].hp_clogging = clogging;
   plant::HeliPlant plant(p, (c.seed ^ 0xca1ULL) + 0x9e3779b97f4a7c15ULL * repeat);
-  // From the plant's rest state at the hover trim into the segment over a 0.5 s raised cosine
-  // (a step of the trim at t = 0 once left HS01 at full delivery with its relief valve open for
-  // the whole window, c = 0.883).
-  plant::MissionSegment rest = plant::reference_segment_pool().front().segment, seg = segment;
-  rest.duration_s = 0.0;
-  seg.duration_s = 1e9;
-  seg.ramp_s = 0.5;
-  const plant::HeliMission mission{{rest, seg}};
+  const plant::HeliMission mission = detail::ramped_into(segment);
   std::array<features::FilterResistanceExtractor, kHeliSolutions> x;
   for (int s = 0; s < kHeliSolutions; ++s) {
     features::FilterResistanceConfig fc =
@@ -102,8 +95,8 @@ ReferenceWindow reference_features(const plant::HeliParams& base, const HeliCamp
     if (!flow_gate) fc.min_flow_m3_s = 0.0;  // the ground calibration over the pool's low flows too
     (void)x[static_cast<std::size_t>(s)].configure(fc, 1.0 / p.controller.sample_period_s);
   }
-  // 1.5 s of flight before the window (the ramp and the loops' start-up), then 4 windows' worth.
-  const long pre = std::lround(1.5 / p.controller.sample_period_s);
+  // The settling flight before the window, then 4 windows' worth.
+  const long pre = std::lround(detail::kReferenceSettleS / p.controller.sample_period_s);
   const long n = pre + std::lround(4.0 * c.window_s / p.controller.sample_period_s);
   plant::HeliInputs in;
   in.fuel_temp_k = kT40;

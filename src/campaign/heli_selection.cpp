@@ -67,8 +67,8 @@ struct RunSpec {
   int confounder = 0, run = 0;
 };
 
-// One plant run: from the hover trim into the campaign's window segment over a 0.5 s raised
-// cosine, 1.5 s of flight, then windows_per_run campaign windows, each a point.
+// One plant run: the reference flight into the campaign's window segment (detail::ramped_into),
+// then windows_per_run campaign windows, each a point.
 std::vector<HeliSelectionPoint> run_point(const plant::HeliParams& base, const HeliCampaignConfig& c,
                                           const HeliSelectionConfig& s, const HeliCalibration& cal,
                                           const RunSpec& spec, std::uint64_t stream) {
@@ -80,12 +80,8 @@ std::vector<HeliSelectionPoint> run_point(const plant::HeliParams& base, const H
     for (auto& a : p.condition.actuator) a.piston_a_worn_m3 = s.seal_worn_m3;
   plant::HeliPlant plant(p, (c.seed ^ 0x5e1ecULL) + 0x9e3779b97f4a7c15ULL * stream);
   const std::vector<plant::PoolSegment> pool = plant::reference_segment_pool();
-  plant::MissionSegment rest = pool.front().segment;
-  plant::MissionSegment seg = pool[static_cast<std::size_t>(c.window_segment >= 0 ? c.window_segment : 1)].segment;
-  rest.duration_s = 0.0;
-  seg.duration_s = 1e9;
-  seg.ramp_s = 0.5;
-  const plant::HeliMission mission{{rest, seg}};
+  const plant::HeliMission mission =
+      detail::ramped_into(pool[static_cast<std::size_t>(c.window_segment >= 0 ? c.window_segment : 1)].segment);
   const auto configs = candidate_configs(c, cal, p);
   std::array<features::FilterResistanceExtractor, kExtractors> x;
   const double hz = 1.0 / p.controller.sample_period_s;
@@ -95,7 +91,7 @@ std::vector<HeliSelectionPoint> run_point(const plant::HeliParams& base, const H
                                   heli_candidate_names()[k] + ")");
   }
   const double dt = p.controller.sample_period_s;
-  const long pre = std::lround(1.5 / dt), window = std::lround(c.window_s / dt),
+  const long pre = std::lround(detail::kReferenceSettleS / dt), window = std::lround(c.window_s / dt),
              settle = std::lround(c.settle_s / dt);
   plant::HeliInputs in;
   in.fuel_temp_k = spec.temp_k;
@@ -138,8 +134,8 @@ std::vector<HeliSelectionPoint> run_point(const plant::HeliParams& base, const H
     // The plant check of the campaign: a window with HS01's relief valve open scores nothing.
     const bool relief_open = relief / static_cast<double>(window) > detail::kReliefWindowLimitM3S;
     for (std::size_t e = 0; e < kExtractors; ++e) {
-      const auto r = started[e] ? x[e].finish() : features::FeatureResult{};
-      pt.values.push_back(started[e] && r.status == core::Status::kOk && !relief_open ? r.value : kNaN);
+      const auto r = started[e] ? x[e].finish() : features::FeatureResult{};  // default: kNotReady
+      pt.values.push_back(r.status == core::Status::kOk && !relief_open ? r.value : kNaN);
     }
     pt.values.push_back(dp_n > 0 && !relief_open ? dp_sum / static_cast<double>(dp_n) : kNaN);
     out.push_back(std::move(pt));

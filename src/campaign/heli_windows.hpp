@@ -7,6 +7,8 @@
 #include "ehsa/core/heli_channels.hpp"
 #include "ehsa/features/filter_resistance.hpp"
 #include "ehsa/plant/components/fluid.hpp"
+#include "ehsa/plant/heli/life.hpp"
+#include "ehsa/plant/heli/mission.hpp"
 #include "ehsa/plant/heli/params.hpp"
 
 namespace ehsa::campaign::detail {
@@ -60,6 +62,20 @@ inline plant::HeliParams window_params(const plant::HeliParams& p, const HeliCam
   // As the life (plant/heli/life.cpp): the cap bounds a sample's cost, not its result.
   q.integrator.max_steps_per_sample = std::max(q.integrator.max_steps_per_sample, 20000);
   return q;
+}
+
+// The reference runs' flight (calibration, feature selection): from the plant's rest state at
+// the pool's hover trim into `segment` over a 0.5 s raised cosine, the segment held after (a
+// step of the trim at t = 0 once left HS01 at full delivery with its relief valve open for the
+// whole run), with kReferenceSettleS of flight before any window (the ramp and the loops'
+// start-up).
+inline constexpr double kReferenceSettleS = 1.5;
+inline plant::HeliMission ramped_into(const plant::MissionSegment& segment) {
+  plant::MissionSegment rest = plant::reference_segment_pool().front().segment, seg = segment;
+  rest.duration_s = 0.0;
+  seg.duration_s = 1e9;
+  seg.ramp_s = 0.5;
+  return plant::HeliMission{{rest, seg}};
 }
 
 }  // namespace ehsa::campaign::detail
