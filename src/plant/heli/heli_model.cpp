@@ -312,7 +312,15 @@ std::vector<double> HeliModel::state_scale() const {
     double* v = s.data() + L::system(k);
     v[PumpState::kDestroke] = p_.pump.max_angle_rad;
     v[PumpState::kDestrokeRate] = 10.0;
-    v[PumpState::kControlPressure] = 2e7;
+    // The control chamber's absolute tolerance (abs_tol_fraction x this scale) must resolve the
+    // cavitation gate of pump_rhs, whose width is the fluid's min_pressure_pa (p_m): with the
+    // pressures' 2e7 Pa scale it was 20 kPa against p_m = 10 kPa, and at start-up, with the
+    // spool shut and P_c draining to the case, the error control let P_c step through the gate
+    // into the cavitated region and drift there to -2e10 Pa, the yoke on its full-stroke stop and
+    // HS01 on its relief valve (29 of 120 campaign start-ups, seeds 1-6, 4 s each, had P_c < 0;
+    // 16 opened the relief valve). At p_m / 5 (2 kPa): none of the 120, and 2.6 % fewer steps.
+    v[PumpState::kControlPressure] =
+        std::min(2e7, 0.2 * p_.fluid.min_pressure_pa / std::max(p_.integrator.abs_tol_fraction, 1e-300));
     for (int i = HydraulicSystemState::kOutlet; i <= HydraulicSystemState::kSupply; ++i) v[i] = 2e7;
     v[HydraulicSystemState::kReturn] = 1e6;
     v[HydraulicSystemState::kReservoir] = 1e-3;

@@ -6,6 +6,7 @@
 // through the driver as their own closed forms say.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include "ehsa/plant/components/fluid.hpp"
 #include "ehsa/plant/errors.hpp"
 #include "ehsa/plant/heli/heli_plant.hpp"
+#include "ehsa/plant/heli/life.hpp"
 #include "ehsa/plant/heli/mission.hpp"
 #include "ehsa/plant/heli/slow_states.hpp"
 
@@ -345,4 +347,47 @@ TEST(HeliPlantTest, LoopsOnTheSensedStrokesTrackWithinTheSensorError) {
     // constant, so the sensed loop tracks within 3 % of the true-stroke loop (< 1 % measured).
     EXPECT_NEAR(sensed.track_rms[js], truth.track_rms[js], 0.03 * truth.track_rms[js]) << j;
   }
+}
+
+// The pump's control-chamber pressure P_c at a campaign history's start-up: the plant's rest
+// state, the pool's hover trim blended over 50 ms into the manoeuvre's turn, loads and
+// vibration on, 7 C oil (the first flight of seed 4's healthy history 0, where HS01 once sat on
+// its relief valve). With the compensator's spool shut P_c drains to the case; it must not pass
+// below zero, where only the vapour pin acts (pump.hpp) and the yoke sits on its full-stroke
+// stop with the relief valve open. Before the control chamber's absolute tolerance resolved the
+// cavitation gate (heli_model.cpp, state_scale) 4 of these 8 seeds went below zero within the
+// 0.5 s, to -1.1e7 .. -1.6e8 Pa (in the campaign such a dive reached -2e10 Pa). Bounds: P_c >= 0 (the exact solution stays above the case pressure, ~3 bar, minus the
+// 2 kPa tolerance); relief flow after 0.2 s below 0.5 l/min, the campaign's relief-window limit
+// (closed: ~1e-12 m^3/s).
+TEST(HeliPlantTest, StartUpControlPressureStaysOutOfTheCavitatedRegion) {
+  HeliParams p;
+  p.integrator.max_steps_per_sample = 20000;  // as the life (life.cpp)
+  const std::vector<PoolSegment> pool = reference_segment_pool();
+  MissionSegment from = pool.front().segment, to = pool[2].segment;
+  from.duration_s = 0.0;
+  to.duration_s = 10.0;
+  to.ramp_s = 0.05;
+  const HeliMission mission{{from, to}};
+  const double dt = p.controller.sample_period_s;
+  int dived = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    HeliPlant plant(p, seed);
+    for (int k = 0; k < kHeliSystems; ++k) plant.set_oil_temperature(k, 280.4);
+    plant.commit_condition();
+    HeliInputs in;
+    in.loads_on = true;
+    in.fuel_temp_k = 280.4;
+    double min_pc = 1e300, max_relief = 0.0;
+    for (long i = 0; i < 500; ++i) {
+      in.command = mission.command(static_cast<double>(i) * dt);
+      plant.step(in);
+      for (int k = 0; k < kHeliSystems; ++k)
+        min_pc = std::min(min_pc, plant.state()[static_cast<std::size_t>(HeliLayout::system(k) + PumpState::kControlPressure)]);
+      if (i >= 200) max_relief = std::max(max_relief, plant.truth().system[0].relief_m3_s);
+    }
+    if (min_pc < 0.0 || max_relief > 0.5 / 60000.0) ++dived;
+    EXPECT_GE(min_pc, 0.0) << "seed " << seed;
+    EXPECT_LT(max_relief, 0.5 / 60000.0) << "seed " << seed;
+  }
+  EXPECT_EQ(dived, 0);
 }

@@ -63,8 +63,9 @@ struct LifeSettings {
   // unobserved, its usage counted once as the transition's: the plant leaves its rest state
   // (pressurised, at the first segment's trim, loads off) for the flight. Flown observed, that
   // start-up put HS01's control chamber below zero and its pump on the relief valve for 0.6 s of
-  // the first baseline window (seed 4, history 0). It shortens the episode, not its cause: in
-  // another history the undershoot outlived the 1 s (include/ehsa/plant/README.md).
+  // the first baseline window (seed 4, history 0). The cause, P_c's absolute tolerance wider
+  // than its cavitation gate, is fixed in HeliModel::state_scale (include/ehsa/plant/README.md);
+  // the start-up stays, so that no window sees the loops leave the rest state.
   double startup_s = 1.0;
   // Feature windows (HELICOPTER.md 3.7 step 3): each flight's fast-plant time is this many
   // windows of window_s, back to back, the flight's usage spread over all of them; the first
