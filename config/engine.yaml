@@ -9,7 +9,7 @@
 
 # The BIT feature front end, the same for every use of the leakage BIT.
 feature:
-  regression: spool_on_pressure   # fit x_s on dP: the spool opening per unit pressure, 1/K_p, rises with leakage
+  regression: spool_on_pressure   # fit x_s on dP: the spool opening per unit pressure, 1/K_p, rises with leakage (also pressure_on_spool, spool_on_pressure_and_speed)
   spool_band_m: 1.0e-3            # the pressure levels set the spool: no window on it (m); valid [1e-7, 0.01]
   max_rod_speed_m_s: 2.0e-3       # rod on the stop: faster samples are skipped (m/s); valid [1e-6, 1]
   min_samples: 200                # fewer accepted samples give no feature; valid [3, 1e6]

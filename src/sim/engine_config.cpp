@@ -36,7 +36,7 @@ FieldTable engine_field_table(EngineSettings& s) {
   EngineFrontSettings& f = s.front;
   // Names in the order of features::GainRegression, detect::Direction, prognosis::GrowthForm.
   add_enum(t, "feature.regression", f.feature_regression,
-           {"spool_on_pressure", "pressure_on_spool"});
+           {"spool_on_pressure", "pressure_on_spool", "spool_on_pressure_and_speed"});
   t.add_real("feature.spool_band_m", f.feature_spool_band_m, 1e-7, 1e-2, "m");
   t.add_real("feature.max_rod_speed_m_s", f.feature_max_rod_speed_m_s, 1e-6, 1.0, "m/s");
   t.add_integer("feature.min_samples", f.feature_min_samples, 3, 1e6);

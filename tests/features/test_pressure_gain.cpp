@@ -168,3 +168,110 @@ TEST_F(PressureGainTest, RejectsAnEmptyPressureWindow) {
   c.max_dp_rate_pa_s = 0.0;
   EXPECT_EQ(f_.configure(c), Status::kInvalidArgument);
 }
+
+// In flight (kSpoolOnPressureAndSpeed): the valve feeds the leak paths and the moving piston,
+// x_s = x0 + a dP + b v, and the rod speed follows the load, so v correlates with dP. A 0.7 Hz
+// load sweep drives dP; v is 0.6 of it (normalised) plus a 1.9 Hz manoeuvre. a = 1.2e-12 m/Pa
+// ((K_c + k)/K_q of the tail-rotor valve in flight), b = 8.3e-4 s (A/K_q, 10 cm^2 over K_q ~ 1.2
+// m^2/s), as the plant's tail-rotor actuator gives them. Without noise the fit returns a and b to
+// round-off (1e-9 relative: centred sums over 6000 samples); the one-regressor slope on the same
+// samples is off by b cov(v, dP)/var(dP) = 1.2e-12 m/Pa, more than the whole leak signal at
+// failure (which moves a by ~60 %).
+namespace {
+struct FlightSample {
+  double xs, dp, v;
+};
+FlightSample flight_sample(int i, double a, double b, double noise_m, Rng* rng) {
+  const double t = 1e-3 * i;
+  const double load = std::sin(2.0 * M_PI * 0.7 * t);
+  const double dp = 4e6 + 2e6 * load;                                       // Pa
+  const double v = 5e-3 * (0.6 * load + 0.8 * std::sin(2.0 * M_PI * 1.9 * t));  // m/s
+  const double xs = 3e-6 + a * dp + b * v + (rng ? noise_m * rng->normal() : 0.0);
+  return {xs, dp, v};
+}
+PressureGainConfig flight_config() {
+  PressureGainConfig c;
+  c.regression = ehsa::features::GainRegression::kSpoolOnPressureAndSpeed;
+  c.spool_band_m = 1e-3;
+  c.max_rod_speed_m_s = 0.1;
+  return c;
+}
+}  // namespace
+
+TEST_F(PressureGainTest, InFlightFitSeparatesTheLeakTermFromTheRodSpeed) {
+  const double a = 1.2e-12, b = 8.3e-4;
+  PressureGainFeature one, two;
+  PressureGainConfig c1 = flight_config();
+  c1.regression = ehsa::features::GainRegression::kSpoolOnPressure;
+  ASSERT_EQ(one.configure(c1), Status::kOk);
+  ASSERT_EQ(two.configure(flight_config()), Status::kOk);
+  one.begin(0.0);
+  two.begin(0.0);
+  for (int i = 0; i < 6000; ++i) {
+    const FlightSample s = flight_sample(i, a, b, 0.0, nullptr);
+    ASSERT_EQ(one.add(s.xs, s.dp, s.v), Status::kOk);
+    ASSERT_EQ(two.add(s.xs, s.dp, s.v), Status::kOk);
+  }
+  double a_two = 0.0, b_two = 0.0, a_one = 0.0, b_one = -1.0;
+  ASSERT_EQ(two.finish(a_two, b_two), Status::kOk);
+  EXPECT_NEAR(a_two, a, 1e-9 * a);
+  EXPECT_NEAR(b_two, b, 1e-9 * b);
+  ASSERT_EQ(one.finish(a_one, b_one), Status::kOk);
+  EXPECT_EQ(b_one, 0.0);  // no speed term in the one-regressor fit
+  EXPECT_GT(std::fabs(a_one - a), 0.6 * a);
+}
+
+// Spool noise 0.5 um (the LVDT's order after the 5 Hz low-pass): the estimate is within 4 of its
+// standard errors, sigma / (sqrt(n) sd(dP) sqrt(1 - r^2)), computed from the same samples.
+TEST_F(PressureGainTest, InFlightFitIsWithinItsStandardError) {
+  const double a = 1.2e-12, b = 8.3e-4, sigma = 0.5e-6;
+  Rng rng(17);
+  PressureGainFeature f;
+  ASSERT_EQ(f.configure(flight_config()), Status::kOk);
+  f.begin(0.0);
+  const int n = 6000;
+  double sp = 0, sv = 0, spp = 0, svv = 0, spv = 0;
+  for (int i = 0; i < n; ++i) {
+    const FlightSample s = flight_sample(i, a, b, sigma, &rng);
+    ASSERT_EQ(f.add(s.xs, s.dp, s.v), Status::kOk);
+    sp += s.dp;
+    sv += s.v;
+    spp += s.dp * s.dp;
+    svv += s.v * s.v;
+    spv += s.dp * s.v;
+  }
+  const double vp = spp / n - (sp / n) * (sp / n), vv = svv / n - (sv / n) * (sv / n),
+               cv = spv / n - (sp / n) * (sv / n);
+  const double r2 = cv * cv / (vp * vv);
+  const double se = sigma / (std::sqrt(static_cast<double>(n)) * std::sqrt(vp) * std::sqrt(1.0 - r2));
+  double a_hat = 0.0, b_hat = 0.0;
+  ASSERT_EQ(f.finish(a_hat, b_hat), Status::kOk);
+  EXPECT_LT(std::fabs(a_hat - a), 4.0 * se) << "se " << se;
+  EXPECT_LT(se, 0.05 * a);  // the bound is a real test: 4 se is under 20 % of a
+}
+
+// Collinear regressors (v proportional to dP), or a rod that does not move: kNotReady, the
+// output untouched; a non-positive speed spread is refused at configure.
+TEST_F(PressureGainTest, InFlightFitRefusesCollinearOrMotionlessRuns) {
+  PressureGainFeature f;
+  ASSERT_EQ(f.configure(flight_config()), Status::kOk);
+  f.begin(0.0);
+  for (int i = 0; i < 1000; ++i) {
+    const double dp = 4e6 + 2e6 * std::sin(2.0 * M_PI * 0.7 * 1e-3 * i);
+    const double v = 1e-9 * dp;
+    ASSERT_EQ(f.add(1.2e-12 * dp + 8.3e-4 * v, dp, v), Status::kOk);
+  }
+  double out = 42.0, b = 42.0;
+  EXPECT_EQ(f.finish(out, b), Status::kNotReady);
+  f.begin(0.0);
+  for (int i = 0; i < 1000; ++i) {
+    const double dp = 4e6 + 2e6 * std::sin(2.0 * M_PI * 0.7 * 1e-3 * i);
+    ASSERT_EQ(f.add(1.2e-12 * dp, dp, 0.0), Status::kOk);
+  }
+  EXPECT_EQ(f.finish(out, b), Status::kNotReady);
+  EXPECT_EQ(out, 42.0);
+  EXPECT_EQ(b, 42.0);
+  PressureGainConfig c = flight_config();
+  c.min_speed_spread_m_s = 0.0;
+  EXPECT_EQ(f.configure(c), Status::kInvalidArgument);
+}
