@@ -71,11 +71,7 @@ inline plant::HeliParams window_params(const plant::HeliParams& p, const HeliCam
 // start-up).
 inline constexpr double kReferenceSettleS = 1.5;
 inline plant::HeliMission ramped_into(const plant::MissionSegment& segment) {
-  plant::MissionSegment rest = plant::reference_segment_pool().front().segment, seg = segment;
-  rest.duration_s = 0.0;
-  seg.duration_s = 1e9;
-  seg.ramp_s = 0.5;
-  return plant::HeliMission{{rest, seg}};
+  return plant::segment_transition(plant::reference_segment_pool().front().segment, segment, 0.5);
 }
 
 }  // namespace ehsa::campaign::detail

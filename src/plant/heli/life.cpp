@@ -20,14 +20,18 @@ void check_setting(const char* name, double v, double lo, double hi, const char*
 // The flight's window of the fast plant: the previous segment's trim blended into this one's
 // over a 50 ms raised cosine (no command step at the flight boundary for the loops to pass on).
 HeliMission window_mission(const MissionSegment& previous, const MissionSegment& next, double window_s) {
-  MissionSegment a = previous, b = next;
-  a.duration_s = 0.0;
-  b.duration_s = window_s;
-  b.ramp_s = std::min(0.05, 0.25 * window_s);
-  return HeliMission{{a, b}};
+  return segment_transition(previous, next, std::min(0.05, 0.25 * window_s), window_s);
 }
 
 }  // namespace
+
+HeliMission segment_transition(const MissionSegment& from, const MissionSegment& to, double ramp_s, double hold_s) {
+  MissionSegment a = from, b = to;
+  a.duration_s = 0.0;
+  b.duration_s = hold_s;
+  b.ramp_s = ramp_s;
+  return HeliMission{{a, b}};
+}
 
 std::vector<PoolSegment> reference_segment_pool() {
   std::vector<PoolSegment> pool;

@@ -11,6 +11,7 @@ ehsa_add_gtest(test_heli_mission SOURCES test_mission.cpp LIBS ehsa::plant LABEL
 ehsa_add_gtest(test_heli_life SOURCES test_life.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_heli_flow_estimate SOURCES test_flow_estimate.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_heli_fo1_feature SOURCES test_fo1_feature.cpp LIBS ehsa::plant LABELS plant)
+ehsa_add_gtest(test_heli_aw1_feature SOURCES test_aw1_feature.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_heli_pump_wear_estimate SOURCES test_pump_wear_estimate.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_heli_assembly_conservation SOURCES test_assembly_conservation.cpp LIBS ehsa::plant LABELS plant)
 ehsa_add_gtest(test_heli_line_wave SOURCES test_line_wave.cpp LIBS ehsa::plant LABELS plant)

@@ -356,18 +356,14 @@ TEST(HeliPlantTest, LoopsOnTheSensedStrokesTrackWithinTheSensorError) {
 // below zero, where only the vapour pin acts (pump.hpp) and the yoke sits on its full-stroke
 // stop with the relief valve open. Before the control chamber's absolute tolerance resolved the
 // cavitation gate (heli_model.cpp, state_scale) 4 of these 8 seeds went below zero within the
-// 0.5 s, to -1.1e7 .. -1.6e8 Pa (in the campaign such a dive reached -2e10 Pa). Bounds: P_c >= 0 (the exact solution stays above the case pressure, ~3 bar, minus the
-// 2 kPa tolerance); relief flow after 0.2 s below 0.5 l/min, the campaign's relief-window limit
-// (closed: ~1e-12 m^3/s).
+// 0.5 s, to -1.1e7 .. -1.6e8 Pa (in the campaign such a dive reached -2e10 Pa). Bounds: P_c >= 0
+// (the exact solution stays above the case pressure, ~3 bar, minus the 2 kPa tolerance); relief
+// flow after 0.2 s below 0.5 l/min, the campaign's relief-window limit (closed: ~1e-12 m^3/s).
 TEST(HeliPlantTest, StartUpControlPressureStaysOutOfTheCavitatedRegion) {
   HeliParams p;
   p.integrator.max_steps_per_sample = 20000;  // as the life (life.cpp)
   const std::vector<PoolSegment> pool = reference_segment_pool();
-  MissionSegment from = pool.front().segment, to = pool[2].segment;
-  from.duration_s = 0.0;
-  to.duration_s = 10.0;
-  to.ramp_s = 0.05;
-  const HeliMission mission{{from, to}};
+  const HeliMission mission = segment_transition(pool.front().segment, pool[2].segment, 0.05);
   const double dt = p.controller.sample_period_s;
   int dived = 0;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {

@@ -36,6 +36,11 @@ struct PoolSegment {
 };
 // The reference pool: hover (150 m), forward-flight cruise (1000 m), manoeuvre turn (600 m) [E].
 std::vector<PoolSegment> reference_segment_pool();
+// `from`'s trim (held from t = 0, no activity of its own) blended into `to` over a raised cosine
+// of ramp_s, `to` then held for hold_s (past it, it continues: HeliMission::command). The flights'
+// windows and the campaign's reference runs start this way.
+HeliMission segment_transition(const MissionSegment& from, const MissionSegment& to, double ramp_s,
+                               double hold_s = 1e9);
 
 struct LifeSettings {
   double flight_hours = 500.0;     ///< total FH of the history
