@@ -20,6 +20,7 @@
 #include "ehsa/campaign/campaign.hpp"
 #include "ehsa/campaign/heli_campaign.hpp"
 #include "ehsa/campaign/heli_selection.hpp"
+#include "ehsa/campaign/heli_settings.hpp"
 #include "ehsa/campaign/selection.hpp"
 #include "ehsa/campaign/settings.hpp"
 #include "ehsa/campaign/shard.hpp"
@@ -156,43 +157,80 @@ int main(int argc, char** argv) {
   run->add_option("--history-param", history_params,
                   "override a plant parameter of one history only: degraded:ID:key=value or "
                   "healthy:ID:key=value, from flight F on with ID@F (repeatable)");
-  // Seed 001's helicopter campaign (campaign/heli_campaign.hpp): its own plant and settings.
-  ehsa::campaign::HeliCampaignConfig heli;
+  // Seed 001's helicopter campaign (campaign/heli_campaign.hpp): its own plant and settings
+  // (config/heli_campaign.yaml, the built-in copy or --settings FILE); as for the EHSA's, an
+  // option below overrides its key only when given, through a staging copy whose values start
+  // at the built-in file's (so --help shows them).
+  using HC = ehsa::campaign::HeliCampaignConfig;
+  HC heli;
+  try {
+    heli = ehsa::campaign::load_heli_campaign_settings("");
+  } catch (const ehsa::sim::ConfigError& e) {
+    std::fprintf(stderr, "ehsa-campaign: error: %s\n", e.what());
+    return 2;
+  }
   heli.jobs = cli.jobs;
+  std::vector<std::function<void(HC&)>> heli_given;
+  const auto heli_override = [&heli_given](CLI::Option* opt, std::function<void(HC&)> copy) {
+    heli_given.push_back([opt, copy](HC& c) {
+      if (opt->count() > 0) copy(c);
+    });
+  };
   std::string heli_out = "heli-campaign-out";
   std::string heli_config_path;
+  std::string heli_settings_path;
   std::vector<std::string> heli_params;
+  std::vector<std::string> heli_settings_set;
   auto* heli_cmd = app.add_subcommand(
       "heli", "seed 001's helicopter campaign: HP filter clogging, solutions 01 (F_fo1) and 02 (F_fo2)");
-  heli_cmd->add_option("--histories", heli.degraded_histories, "degraded histories (default 10)")
-      ->check(CLI::Range(0, 1000));
-  heli_cmd->add_option("--healthy", heli.healthy_histories, "healthy histories (default 10)")
-      ->check(CLI::Range(0, 1000));
-  heli_cmd->add_option("--seed", heli.seed, "campaign seed (default 1)");
+  heli_cmd->add_option("--settings", heli_settings_path,
+                       "campaign settings (YAML); default: the built-in config/heli_campaign.yaml");
+  heli_cmd->add_option("--setting", heli_settings_set,
+                       "override one key of the settings file, key=value, e.g. windows.window_s=4 (repeatable)");
+  heli_override(heli_cmd->add_option("--histories", heli.degraded_histories, "degraded histories")
+                    ->check(CLI::Range(0, 1000)),
+                [&](HC& c) { c.degraded_histories = heli.degraded_histories; });
+  heli_override(heli_cmd->add_option("--healthy", heli.healthy_histories, "healthy histories")
+                    ->check(CLI::Range(0, 1000)),
+                [&](HC& c) { c.healthy_histories = heli.healthy_histories; });
+  heli_override(heli_cmd->add_option("--seed", heli.seed, "campaign seed"), [&](HC& c) { c.seed = heli.seed; });
   heli_cmd->add_option("--jobs", heli.jobs, "worker threads (results do not depend on it)")
       ->check(CLI::Range(1, 64));
-  heli_cmd->add_option("--out", heli_out, "output directory (default heli-campaign-out)");
-  heli_cmd->add_option("--acceleration", heli.acceleration,
-                       "wear multiplier of the accelerated histories (default 10)");
-  heli_cmd->add_option("--accelerated-every", heli.accelerated_every,
-                       "every n-th degraded history is accelerated (0: none; default 2)");
-  heli_cmd->add_option("--healthy-fh", heli.healthy_fh, "length of a healthy history (FH, default 150)");
-  heli_cmd->add_option("--window", heli.window_s, "feature window per flight (s, default 2)");
-  heli_cmd->add_option("--baseline", heli.baseline_windows, "detector baseline windows (default 100)");
-  heli_cmd->add_option("--broadband", heli.broadband_scale,
-                       "factor on the broadband airframe motion in the windows (default 0)");
-  heli_cmd->add_option("--particles", heli.particles, "particles per chain (default 1000)");
-  heli_cmd->add_flag("--turbulent-correction,!--no-turbulent-correction", heli.turbulent_correction,
-                     "remove the clean element's turbulent drop from the features (default on)");
-  heli_cmd->add_flag("--fluid-laws,!--no-fluid-laws", heli.fluid_laws,
-                     "refer the features to 40 C with the fluid's Walther law and density (default on)");
+  heli_cmd->add_option("--out", heli_out, "output directory");
+  heli_override(heli_cmd->add_option("--acceleration", heli.acceleration, "wear multiplier of the accelerated histories"),
+                [&](HC& c) { c.acceleration = heli.acceleration; });
+  heli_override(heli_cmd->add_option("--accelerated-every", heli.accelerated_every,
+                                     "every n-th degraded history is accelerated (0: none)"),
+                [&](HC& c) { c.accelerated_every = heli.accelerated_every; });
+  heli_override(heli_cmd->add_option("--healthy-fh", heli.healthy_fh, "length of a healthy history (FH)"),
+                [&](HC& c) { c.healthy_fh = heli.healthy_fh; });
+  heli_override(heli_cmd->add_option("--window", heli.window_s, "feature window per flight (s)"),
+                [&](HC& c) { c.window_s = heli.window_s; });
+  heli_override(heli_cmd->add_option("--baseline", heli.baseline_windows, "detector baseline windows"),
+                [&](HC& c) { c.baseline_windows = heli.baseline_windows; });
+  heli_override(heli_cmd->add_option("--broadband", heli.broadband_scale,
+                                     "factor on the broadband airframe motion in the windows"),
+                [&](HC& c) { c.broadband_scale = heli.broadband_scale; });
+  heli_override(heli_cmd->add_option("--particles", heli.particles, "particles per chain"),
+                [&](HC& c) { c.particles = heli.particles; });
+  heli_override(heli_cmd->add_flag("--turbulent-correction,!--no-turbulent-correction", heli.turbulent_correction,
+                                   "remove the clean element's turbulent drop from the features"),
+                [&](HC& c) { c.turbulent_correction = heli.turbulent_correction; });
+  heli_override(heli_cmd->add_flag("--fluid-laws,!--no-fluid-laws", heli.fluid_laws,
+                                   "refer the features to 40 C with the fluid's Walther law and density"),
+                [&](HC& c) { c.fluid_laws = heli.fluid_laws; });
   std::string heli_growth = "clogging";
-  heli_cmd->add_option("--growth", heli_growth,
-                       "filter model: clogging (the clogging ratio through h(c), default) or exponential "
-                       "(the indicator's growth)")
-      ->check(CLI::IsMember({"clogging", "exponential"}));
-  heli_cmd->add_option("--detector-floor", heli.detector_min_relative_sd,
-                       "the detectors' repeatability floor, relative sd, solutions 01 and 02");
+  heli_override(heli_cmd->add_option("--growth", heli_growth,
+                                     "filter model: clogging (the clogging ratio through h(c)) or exponential "
+                                     "(the indicator's growth)")
+                    ->check(CLI::IsMember({"clogging", "exponential"})),
+                [&](HC& c) {
+                  c.growth_form = heli_growth == "clogging" ? ehsa::prognosis::GrowthForm::kClogging
+                                                            : ehsa::prognosis::GrowthForm::kExponential;
+                });
+  heli_override(heli_cmd->add_option("--detector-floor", heli.detector_min_relative_sd,
+                                     "the detectors' repeatability floor, relative sd, solutions 01 and 02"),
+                [&](HC& c) { c.detector_min_relative_sd = heli.detector_min_relative_sd; });
   bool heli_select = false;
   ehsa::campaign::HeliSelectionConfig heli_selection;
   heli_cmd->add_flag("--select", heli_select,
@@ -295,8 +333,15 @@ int main(int argc, char** argv) {
       ehsa::plant::HeliParams p = heli_config_path.empty() ? ehsa::sim::load_builtin_heli_params()
                                                            : ehsa::sim::load_heli_params_file(heli_config_path);
       for (const auto& a : heli_params) ehsa::sim::apply_heli_param_override(p, a);
-      heli.growth_form = heli_growth == "clogging" ? ehsa::prognosis::GrowthForm::kClogging
-                                                   : ehsa::prognosis::GrowthForm::kExponential;
+      // The file, its --setting keys, then the options that were given, under the file's rules.
+      {
+        HC loaded = ehsa::campaign::load_heli_campaign_settings(heli_settings_path);
+        for (const auto& a : heli_settings_set) ehsa::campaign::apply_heli_campaign_setting(loaded, a, "--setting");
+        for (const auto& apply : heli_given) apply(loaded);
+        ehsa::campaign::check_heli_campaign_settings(loaded, "command line");
+        loaded.jobs = heli.jobs;
+        heli = loaded;
+      }
       if (heli_select) {
         const auto t0 = std::chrono::steady_clock::now();
         const auto r = ehsa::campaign::run_heli_selection(p, heli, heli_selection);

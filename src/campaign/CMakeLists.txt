@@ -4,7 +4,7 @@
 if(NOT TARGET ehsa_plant OR NOT TARGET ehsa_sim)
   return()
 endif()
-add_library(ehsa_campaign STATIC campaign.cpp engine_setup.cpp failure.cpp features.cpp heli_campaign.cpp heli_selection.cpp life.cpp
+add_library(ehsa_campaign STATIC campaign.cpp engine_setup.cpp failure.cpp features.cpp heli_campaign.cpp heli_selection.cpp heli_settings.cpp life.cpp
   scoring.cpp shard.cpp
   selection.cpp settings.cpp)
 add_library(ehsa::campaign ALIAS ehsa_campaign)

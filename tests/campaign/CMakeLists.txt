@@ -66,3 +66,20 @@ add_test(NAME ehsa_campaign_e2e.SolverFailureInTheSharedSweepExitsWith3
           -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
 set_tests_properties(ehsa_campaign_e2e.SolverFailureInTheSharedSweepExitsWith3
   PROPERTIES LABELS "campaign;e2e" TIMEOUT 300)
+# ehsa-campaign heli's settings: a --setting out of its limit, and the plant's file given as the
+# campaign's settings, each exit 2 with one line naming the key (and the file and line) before
+# any plant runs.
+add_test(NAME ehsa_campaign_e2e.HeliBadSettingNamesTheKeyAndItsLimit
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-campaign>
+          "-DARGS=heli|--setting|windows.window_s=0.1|--out|${_e2e_dir}/heli_bad_setting"
+          -DEXPECT_CODE=2
+          "-DEXPECT_STDERR=^ehsa-campaign: error: --setting: windows.window_s: value 0.1 below minimum 0.5 \\(s\\)\n$"
+          -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+add_test(NAME ehsa_campaign_e2e.HeliWrongSettingsFileNamesFileLineAndKey
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ehsa-campaign>
+          "-DARGS=heli|--settings|${PROJECT_SOURCE_DIR}/config/heli_reference.yaml|--out|${_e2e_dir}/heli_bad_file"
+          -DEXPECT_CODE=2
+          "-DEXPECT_STDERR=^ehsa-campaign: error: [^\n]*config/heli_reference.yaml:[0-9]+:1: fluid: unknown key\n$"
+          -P ${PROJECT_SOURCE_DIR}/tests/support/run_expect.cmake)
+set_tests_properties(ehsa_campaign_e2e.HeliBadSettingNamesTheKeyAndItsLimit
+  ehsa_campaign_e2e.HeliWrongSettingsFileNamesFileLineAndKey PROPERTIES LABELS "campaign;e2e" TIMEOUT 60)

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "ehsa/campaign/campaign.hpp"
+#include "ehsa/campaign/heli_settings.hpp"
 #include "ehsa/campaign/settings.hpp"
 #include "ehsa/hil/life.hpp"
 #include "ehsa/hil/settings.hpp"
@@ -50,6 +51,7 @@ struct Bound {
   campaign::CampaignConfig campaign;
   campaign::SelectionConfig selection;
   hil::LifeConfig hil;
+  campaign::HeliCampaignConfig heli;
 };
 
 struct SettingsFile {
@@ -87,6 +89,12 @@ std::vector<SettingsFile> settings_files() {
          campaign::CampaignConfig c;
          campaign::SelectionConfig s;
          campaign::load_campaign_text(text, file, c, s);
+       },
+       {}},
+      {"heli_campaign.yaml", [](Bound& b) { return campaign::heli_campaign_field_table(b.heli); },
+       [](const std::string& text, const std::string& file) {
+         campaign::HeliCampaignConfig c;
+         campaign::load_heli_campaign_text(text, file, c);
        },
        {}},
       {"hil.yaml", [](Bound& b) { return hil::life_field_table(b.hil); },
@@ -159,6 +167,8 @@ TEST_P(SettingsEveryKeyTest, EveryValueOfTheFileReachesItsField) {
     campaign::load_life_text(text_, path_, loaded.life, loaded.failure);
   } else if (file_.name == "campaign.yaml") {
     campaign::load_campaign_text(text_, path_, loaded.campaign, loaded.selection);
+  } else if (file_.name == "heli_campaign.yaml") {
+    campaign::load_heli_campaign_text(text_, path_, loaded.heli);
   } else {
     hil::load_life_text(text_, path_, loaded.hil);
   }
@@ -423,6 +433,48 @@ TEST(SettingsRulesTest, EnginePredictionGridBoundsMustBracketTheStep) {
   (void)load_engine_settings_text(source_text("engine.yaml"), "config/engine.yaml");
 }
 
+// The helicopter campaign's file: the hazard zone must hold c_eol, the settle time lie inside
+// the window, the filter model be one the filter chains run, and one history exist.
+TEST(SettingsRulesTest, HeliCampaignHazardZoneWindowAndModelAreChecked) {
+  const auto load = [](const std::string& t, const std::string& f) {
+    campaign::HeliCampaignConfig c;
+    campaign::load_heli_campaign_text(t, f, c);
+  };
+  expect_rule("heli_campaign.yaml", load, {{"failure.hazard_c_lower", "0.95"}}, "failure.hazard_c_lower",
+              "must be <= failure.c_eol");
+  expect_rule("heli_campaign.yaml", load, {{"failure.hazard_c_upper", "0.85"}}, "failure.hazard_c_upper",
+              "must be >= failure.c_eol");
+  expect_rule("heli_campaign.yaml", load, {{"windows.settle_s", "2"}}, "windows.settle_s",
+              "must be < windows.window_s");
+  expect_rule("heli_campaign.yaml", load, {{"prognosis.growth_form", "shape"}}, "prognosis.growth_form",
+              "the filter chains run");
+  expect_rule("heli_campaign.yaml", load, {{"histories.degraded", "0"}, {"histories.healthy", "0"}},
+              "histories.healthy", "at least one history");
+}
+
+// The built-in file is the struct's defaults, key for key (the campaign's results in the README
+// were run on the defaults before the file existed), and an override goes through its table.
+TEST(SettingsUseTest, HeliCampaignFileIsTheDefaultsAndOverridesAreChecked) {
+  const campaign::HeliCampaignConfig loaded = campaign::load_heli_campaign_settings("");
+  campaign::HeliCampaignConfig def, file = loaded;
+  const FieldTable a = campaign::heli_campaign_field_table(def), b = campaign::heli_campaign_field_table(file);
+  ASSERT_EQ(a.fields().size(), b.fields().size());
+  for (std::size_t i = 0; i < a.fields().size(); ++i)
+    EXPECT_EQ(field_value_text(a.fields()[i]), field_value_text(b.fields()[i])) << a.fields()[i].path;
+  campaign::HeliCampaignConfig c = loaded;
+  campaign::apply_heli_campaign_setting(c, "windows.window_s=4", "--setting");
+  EXPECT_EQ(c.window_s, 4.0);
+  try {
+    campaign::apply_heli_campaign_setting(c, "windows.settle_s=5", "--setting");
+    ADD_FAILURE() << "settle_s above window_s accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "windows.settle_s");
+    EXPECT_EQ(c.settle_s, loaded.settle_s);  // unchanged
+  }
+  c.particles = 5;  // as a command-line option would set it
+  EXPECT_THROW(campaign::check_heli_campaign_settings(c, "command line"), ConfigError);
+}
+
 TEST(SettingsRulesTest, HilHealthyFlightsMustBeFewerThanTheFlights) {
   const auto load = [](const std::string& t, const std::string& f) {
     hil::LifeConfig c;
@@ -506,7 +558,7 @@ TEST(SettingOverrideTest, EveryKeyOfEveryFileCanBeSetAndIsCheckedByItsTable) {
   campaign::CampaignConfig c = campaign::load_campaign_config({}, &s);
   // Each file's table, with every key set to its own value: accepted and unchanged.
   for (const SettingsFile& f : settings_files()) {
-    if (f.name == "hil.yaml") continue;  // ehsa-hil's (below)
+    if (f.name == "hil.yaml" || f.name == "heli_campaign.yaml") continue;  // ehsa-hil's, ehsa-campaign heli's (below)
     Bound b;
     const FieldTable t = f.table(b);
     const std::string stem = f.name.substr(0, f.name.find('.'));
@@ -525,6 +577,19 @@ TEST(SettingOverrideTest, EveryKeyOfEveryFileCanBeSetAndIsCheckedByItsTable) {
           << stem << ":" << field.path;
     }
   }
+  // ehsa-campaign heli's file: its own --setting, key=value.
+  campaign::HeliCampaignConfig h = campaign::load_heli_campaign_settings("");
+  {
+    campaign::HeliCampaignConfig bound;
+    const FieldTable keys = campaign::heli_campaign_field_table(bound);
+    for (const Field& field : keys.fields()) {
+      campaign::HeliCampaignConfig now = h;
+      const std::string value = field_value_text(*campaign::heli_campaign_field_table(now).find(field.path));
+      EXPECT_NO_THROW(campaign::apply_heli_campaign_setting(h, field.path + "=" + value, "--setting")) << field.path;
+    }
+  }
+  campaign::apply_heli_campaign_setting(h, "prognosis.growth_form=exponential", "--setting");
+  EXPECT_EQ(h.growth_form, prognosis::GrowthForm::kExponential);
   // A change arrives where the key says.
   campaign::apply_setting(c, s, "bit:level_s=0.75");
   EXPECT_EQ(c.bit.level_s, 0.75);
