@@ -184,6 +184,9 @@ ReferenceWindow reference_median(const plant::HeliParams& base, const HeliCampai
   return out;
 }
 
+// Degraded history `id` runs at the accelerated wear.
+bool accelerated(const HeliCampaignConfig& c, int id) { return c.accelerated_every > 0 && id % c.accelerated_every == 0; }
+
 // Per-history draws (3.7 step 1), its own stream: fixed order pump, capacity, seals.
 struct HistoryDraw {
   double pump = 1.0, capacity = 1.0, seal = 1.0, acceleration = 1.0;
@@ -195,7 +198,7 @@ HistoryDraw draw_history(const HeliCampaignConfig& c, bool degraded, int id) {
   d.pump = std::exp(rng.normal(0.0, c.pump_wear_log_sd));
   d.capacity = rng.uniform(1.0 - c.capacity_spread, 1.0 + c.capacity_spread);
   d.seal = std::max(0.0, rng.normal(1.0, c.seal_wear_rel_sd));
-  if (degraded && c.accelerated_every > 0 && id % c.accelerated_every == 0) d.acceleration = c.acceleration;
+  if (degraded && accelerated(c, id)) d.acceleration = c.acceleration;
   if (!degraded) d.pump = d.seal = 0.0;  // healthy: no wear, no debris
   return d;
 }
@@ -573,15 +576,23 @@ HeliCampaignResult run_heli_campaign(const plant::HeliParams& p, const HeliCampa
   }
   const int n = c.degraded_histories + c.healthy_histories;
   r.histories.resize(static_cast<std::size_t>(n));
-  detail::run_parallel(c.jobs, [&](int j) {
-    for (int i = j; i < n; i += c.jobs) {
-      const bool degraded = i < c.degraded_histories;
-      const int id = degraded ? i : i - c.degraded_histories;
-      r.histories[static_cast<std::size_t>(i)] =
-          c.growth_form == prognosis::GrowthForm::kClogging
-              ? run_heli_history<engine::PhmClogEngine>(p, c, r.engine_config, r.pump_wear, degraded, id)
-              : run_heli_history<engine::PhmEngine>(p, c, r.engine_config, r.pump_wear, degraded, id);
-    }
+  // Longest first on a shared queue: the degraded histories at natural wear (300-550 FH), the
+  // healthy ones (healthy_fh), then the accelerated ones (30-40 FH). Dealt round robin, with
+  // accelerated_every = 2 one worker got every accelerated history and the other every long
+  // one (10 + 10 on 2 jobs: 111 % CPU over a 25 min run).
+  std::vector<int> order;
+  for (int i = 0; i < c.degraded_histories; ++i)
+    if (!accelerated(c, i)) order.push_back(i);
+  for (int i = c.degraded_histories; i < n; ++i) order.push_back(i);
+  for (int i = 0; i < c.degraded_histories; ++i)
+    if (accelerated(c, i)) order.push_back(i);
+  detail::run_queue(c.jobs, order, [&](int i) {
+    const bool degraded = i < c.degraded_histories;
+    const int id = degraded ? i : i - c.degraded_histories;
+    r.histories[static_cast<std::size_t>(i)] =
+        c.growth_form == prognosis::GrowthForm::kClogging
+            ? run_heli_history<engine::PhmClogEngine>(p, c, r.engine_config, r.pump_wear, degraded, id)
+            : run_heli_history<engine::PhmEngine>(p, c, r.engine_config, r.pump_wear, degraded, id);
   });
   for (std::size_t s = 0; s < kHeliSolutions; ++s) {
     std::vector<ScoredHistory> scored;

@@ -3,6 +3,8 @@ if(NOT TARGET ehsa_campaign)
 endif()
 ehsa_add_gtest(test_campaign_bit SOURCES test_bit.cpp LIBS ehsa::campaign LABELS campaign)
 ehsa_add_gtest(test_campaign_life SOURCES test_life.cpp LIBS ehsa::campaign LABELS campaign)
+ehsa_add_gtest(test_campaign_parallel SOURCES test_parallel.cpp LIBS ehsa::campaign LABELS campaign)
+target_include_directories(test_campaign_parallel PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the internal header
 # One process for the whole suite: its fixture runs the campaign once (SetUpTestSuite);
 # discovering the tests separately would rerun it for every test.
 add_executable(test_campaign_e2e test_campaign_e2e.cpp)
