@@ -3,7 +3,6 @@
 #include <map>
 
 #include "ehsa/engine/capacity.hpp"
-#include "ehsa/sim/config_error.hpp"
 #include "ehsa/sim/embedded.hpp"
 #include "ehsa/sim/scenario_config.hpp"
 
@@ -15,21 +14,16 @@ constexpr const char* kHeliCampaignFile = "heli_campaign.yaml";
 
 using Locations = std::map<std::string, sim::SourceLocation>;
 
-// A cross-field rule, reported at the line where `key` was written (line 0 when not known).
-void require(bool ok, const Locations& at, const std::string& file, const std::string& key, const std::string& rule) {
-  if (ok) return;
-  const auto it = at.find(key);
-  const sim::SourceLocation where = it != at.end() ? it->second : sim::SourceLocation{file, 0, 0};
-  throw sim::ConfigError(file, where.line, where.column, key, rule);
-}
-
 void check_rules(const HeliCampaignConfig& c, const Locations& at, const std::string& file) {
-  require(c.hazard_c_lower <= c.c_eol, at, file, "failure.hazard_c_lower", "must be <= failure.c_eol");
-  require(c.hazard_c_upper >= c.c_eol, at, file, "failure.hazard_c_upper", "must be >= failure.c_eol");
-  require(c.settle_s < c.window_s, at, file, "windows.settle_s", "must be < windows.window_s");
-  require(c.growth_form != prognosis::GrowthForm::kShape, at, file, "prognosis.growth_form",
+  const auto require = [&](bool ok, const std::string& key, const std::string& rule) {
+    sim::require_rule(ok, at, file, key, rule);
+  };
+  require(c.hazard_c_lower <= c.c_eol, "failure.hazard_c_lower", "must be <= failure.c_eol");
+  require(c.hazard_c_upper >= c.c_eol, "failure.hazard_c_upper", "must be >= failure.c_eol");
+  require(c.settle_s < c.window_s, "windows.settle_s", "must be < windows.window_s");
+  require(c.growth_form != prognosis::GrowthForm::kShape, "prognosis.growth_form",
           "shape is the EHSA's leakage model; the filter chains run clogging, exponential, power_law or linear");
-  require(c.degraded_histories + c.healthy_histories > 0, at, file, "histories.healthy",
+  require(c.degraded_histories + c.healthy_histories > 0, "histories.healthy",
           "the campaign needs at least one history (degraded + healthy > 0)");
 }
 

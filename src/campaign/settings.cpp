@@ -19,19 +19,10 @@ constexpr const char* kCampaignFile = "campaign.yaml";
 
 using Locations = std::map<std::string, sim::SourceLocation>;
 
-// A cross-field rule, reported at the line where `key` was written.
-void require(bool ok, const Locations& at, const std::string& file, const std::string& key,
-             const std::string& rule) {
-  if (ok) return;
-  const auto it = at.find(key);
-  const sim::SourceLocation where = it != at.end() ? it->second : sim::SourceLocation{file, 0, 0};
-  throw sim::ConfigError(file, where.line, where.column, key, rule);
-}
-
 // The cross-field rules of the two files, at the key's line when `at` knows it.
 void check_life_rules(const LifeConfig& l, const Locations& at, const std::string& file) {
   const auto ordered = [&](double lo, double hi, const char* lo_key, const char* hi_key) {
-    require(hi >= lo, at, file, hi_key, std::string("must be >= ") + lo_key);
+    sim::require_rule(hi >= lo, at, file, hi_key, std::string("must be >= ") + lo_key);
   };
   ordered(l.hours_per_flight_min, l.hours_per_flight_max, "histories.hours_per_flight_min",
           "histories.hours_per_flight_max");
@@ -50,17 +41,17 @@ void check_life_rules(const LifeConfig& l, const Locations& at, const std::strin
   double shapes = 0.0, classes = 0.0;
   for (double w : l.shape_weight) shapes += w;
   for (double w : l.temp_class_weight) classes += w;
-  require(shapes > 0.0, at, file, "histories.shape_weight_saturating",
-          "the shape weights must not all be 0");
-  require(classes > 0.0, at, file, "environment.temp_class_hot_weight",
-          "the temperature-class weights must not all be 0");
+  sim::require_rule(shapes > 0.0, at, file, "histories.shape_weight_saturating",
+                    "the shape weights must not all be 0");
+  sim::require_rule(classes > 0.0, at, file, "environment.temp_class_hot_weight",
+                    "the temperature-class weights must not all be 0");
 }
 
 void check_campaign_rules(const CampaignConfig& c, const Locations& at, const std::string& file) {
-  require(c.persistence_k <= c.persistence_n, at, file, "persistence_k",
-          "must be <= persistence_n");
-  require(c.degraded_histories + c.healthy_histories > 0, at, file, "healthy_histories",
-          "the campaign needs at least one history (degraded_histories + healthy_histories > 0)");
+  sim::require_rule(c.persistence_k <= c.persistence_n, at, file, "persistence_k",
+                    "must be <= persistence_n");
+  sim::require_rule(c.degraded_histories + c.healthy_histories > 0, at, file, "healthy_histories",
+                    "the campaign needs at least one history (degraded_histories + healthy_histories > 0)");
 }
 
 std::string text_of(const std::string& path, const char* builtin, std::string& file) {

@@ -16,11 +16,8 @@ constexpr const char* kLifeFile = "hil.yaml";
 // healthy_flights < flights, at healthy_flights' line when `at` knows it.
 void check_rules(const LifeConfig& c, const std::map<std::string, sim::SourceLocation>& at,
                  const std::string& file) {
-  if (c.healthy_flights < c.flights) return;
-  const auto it = at.find("healthy_flights");
-  const sim::SourceLocation where = it != at.end() ? it->second : sim::SourceLocation{file, 0, 0};
-  throw sim::ConfigError(file, where.line, where.column, "healthy_flights",
-                         "must be below flights (" + std::to_string(c.flights) + ")");
+  sim::require_rule(c.healthy_flights < c.flights, at, file, "healthy_flights",
+                    "must be below flights (" + std::to_string(c.flights) + ")");
 }
 }  // namespace
 

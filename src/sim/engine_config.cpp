@@ -109,10 +109,7 @@ namespace {
 void check_engine_rules(const EngineSettings& s,
                         const std::map<std::string, SourceLocation>& at, const std::string& file) {
   const auto require = [&](bool ok, const std::string& key, const std::string& rule) {
-    if (ok) return;
-    const auto it = at.find(key);
-    const SourceLocation where = it != at.end() ? it->second : SourceLocation{file, 0, 0};
-    throw ConfigError(file, where.line, where.column, key, rule);
+    require_rule(ok, at, file, key, rule);
   };
   const CampaignEngineSettings& c = s.campaign;
   if (c.prediction_span_factor == 0.0) return;

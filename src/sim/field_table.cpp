@@ -271,6 +271,14 @@ void assign_field(const Field& field, std::string_view raw, bool quoted,
   }
 }
 
+void require_rule(bool ok, const std::map<std::string, SourceLocation>& at, const std::string& file,
+                  const std::string& key, const std::string& rule) {
+  if (ok) return;
+  const auto it = at.find(key);
+  const SourceLocation where = it != at.end() ? it->second : SourceLocation{file, 0, 0};
+  throw ConfigError(file, where.line, where.column, key, rule);
+}
+
 void apply_override(const FieldTable& table, std::string_view assignment,
                     std::string_view source) {
   const std::string src(source);

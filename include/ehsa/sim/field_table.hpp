@@ -97,6 +97,12 @@ void assign_field(const Field& field, std::string_view text, bool quoted,
 void load_yaml_text(std::string_view text, const std::string& file, const FieldTable& table,
                     std::map<std::string, SourceLocation>* value_at = nullptr);
 
+// A cross-field rule of a settings file: when !ok, ConfigError naming `key` and `rule` at the
+// line where `key` was written (`at`, from load_yaml_text's value_at; line 0 when it is not
+// there, e.g. after a --setting, whose `file` is the option).
+void require_rule(bool ok, const std::map<std::string, SourceLocation>& at, const std::string& file,
+                  const std::string& key, const std::string& rule);
+
 // Apply one "key=value" assignment (the --param syntax) through `table`. Unknown key, bad
 // syntax, wrong type or range -> ConfigError whose file is `source` and key is the key.
 void apply_override(const FieldTable& table, std::string_view assignment,
